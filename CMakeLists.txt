@@ -1,0 +1,106 @@
+cmake_minimum_required(VERSION 3.22)
+project(orca VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(ORCA_BUILD_PYTHON "Build the nanobind Python extension" ${SKBUILD})
+option(ORCA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_program(ORCA_CCACHE ccache)
+if(ORCA_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${ORCA_CCACHE})
+endif()
+
+include(cmake/CmeelPrefix.cmake)
+orca_add_cmeel_prefix()
+
+find_package(Eigen3 REQUIRED)
+# Boost comes with Pinocchio's wheel, newer than this CMake's FindBoost knows.
+set(Boost_NO_WARN_NEW_VERSIONS ON)
+find_package(pinocchio REQUIRED)
+find_package(proxsuite REQUIRED COMPONENTS proxsuite)
+
+set(ORCA_SOURCES
+  src/common/CartesianAccelerationPID.cc
+  src/common/PIDController.cc
+  src/common/TaskBase.cc
+  src/common/TaskState.cc
+  src/constraint/DynamicsEquationConstraint.cc
+  src/constraint/GenericConstraint.cc
+  src/constraint/JointAccelerationLimitConstraint.cc
+  src/constraint/JointBoundConstraint.cc
+  src/constraint/JointTorqueLimitConstraint.cc
+  src/math/ConstraintFunction.cc
+  src/math/SE3Error.cc
+  src/math/WeightedEuclidianNormFunction.cc
+  src/optim/Controller.cc
+  src/optim/ControlVariable.cc
+  src/optim/ControlVariableMapping.cc
+  src/optim/Problem.cc
+  src/optim/ProxQPSolver.cc
+  src/optim/QPSolver.cc
+  src/optim/QPSolverImplType.cc
+  src/optim/ResolutionStrategy.cc
+  src/optim/ReturnCode.cc
+  src/robot/PackagePaths.cc
+  src/robot/RobotModel.cc
+  src/task/CartesianTask.cc
+  src/task/GenericTask.cc
+  src/task/JointAccelerationTask.cc
+  src/task/RegularisationTask.cc
+)
+
+add_library(orca SHARED ${ORCA_SOURCES})
+add_library(orca::orca ALIAS orca)
+target_include_directories(orca PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_include_directories(orca PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_features(orca PUBLIC cxx_std_17)
+target_compile_options(orca PRIVATE -Wall -Wextra)
+# The public surface is Eigen and the standard library; Pinocchio and the QP
+# solvers are private so that a user's build never sees their headers.
+target_link_libraries(orca
+  PUBLIC Eigen3::Eigen
+  PRIVATE pinocchio::pinocchio_default pinocchio::pinocchio_parsers proxsuite::proxsuite ${CMAKE_DL_LIBS})
+set_target_properties(orca PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+if(ORCA_SANITIZE)
+  target_compile_options(orca PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(orca PUBLIC -fsanitize=address,undefined)
+endif()
+
+# Inside a wheel the library lands in site-packages/orca/lib, next to
+# site-packages/cmeel.prefix/lib where Pinocchio lives.
+# Outside a wheel, the robot descriptions are found in the dependencies'
+# prefix the library was built against.
+if(SKBUILD)
+  set_target_properties(orca PROPERTIES INSTALL_RPATH "$ORIGIN/../../cmeel.prefix/lib")
+else()
+  set_target_properties(orca PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE)
+  target_compile_definitions(orca PRIVATE ORCA_DEPENDENCIES_SHARE_DIR="${ORCA_CMEEL_PREFIX_USED}/share")
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(ORCA_CMAKE_DIR lib/cmake/orca)
+install(TARGETS orca EXPORT orcaTargets
+  LIBRARY DESTINATION lib ARCHIVE DESTINATION lib RUNTIME DESTINATION bin
+  INCLUDES DESTINATION include)
+install(DIRECTORY include/ DESTINATION include)
+install(EXPORT orcaTargets NAMESPACE orca:: DESTINATION ${ORCA_CMAKE_DIR})
+configure_package_config_file(cmake/orcaConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/orcaConfig.cmake INSTALL_DESTINATION ${ORCA_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/orcaConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/orcaConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/orcaConfigVersion.cmake DESTINATION ${ORCA_CMAKE_DIR})
+
+if(ORCA_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <Eigen/Core>
+
+namespace orca::math {
+
+/// The affine residual r(x) = E x + f measured with a diagonal weighted norm:
+///   || E x + f ||^2_W = x' (E' W E) x + 2 x' (E' W f) + f' W f,  W = diag(norm_weights)
+/// A task fills E and f each cycle; the problem adds w * Hessian and
+/// w * gradient to the QP (the constant term does not change the minimiser).
+class WeightedEuclidianNormFunction {
+public:
+    /// E is rows x cols, f and the norm weights are rows long (weights 1).
+    void resize(int rows, int cols);
+    int rows() const { return static_cast<int>(E_.rows()); }
+    int cols() const { return static_cast<int>(E_.cols()); }
+
+    Eigen::MatrixXd& E() { return E_; }
+    Eigen::VectorXd& f() { return f_; }
+    const Eigen::MatrixXd& E() const { return E_; }
+    const Eigen::VectorXd& f() const { return f_; }
+
+    /// Per-row weights of the norm (all 1 by default), non-negative.
+    void setNormWeights(const Eigen::VectorXd& weights);
+    const Eigen::VectorXd& getNormWeights() const { return W_; }
+
+    /// Computes E' W E and E' W f from the current E, f (no allocation).
+    void computeQuadraticCost();
+    const Eigen::MatrixXd& getHessian() const { return hessian_; }
+    const Eigen::VectorXd& getGradient() const { return gradient_; }
+
+    /// || E x + f ||^2_W at x.
+    double evaluate(const Eigen::VectorXd& x) const;
+
+private:
+    Eigen::MatrixXd E_;
+    Eigen::VectorXd f_;
+    Eigen::VectorXd W_;
+    Eigen::MatrixXd WE_;
+    Eigen::MatrixXd hessian_;
+    Eigen::VectorXd gradient_;
+};
+
+} // namespace orca::math

@@ -1,0 +1,123 @@
+#pragma once
+
+#include <orca/optim/ControlVariableMapping.h>
+#include <orca/optim/Problem.h>
+#include <orca/optim/QPSolver.h>
+#include <orca/optim/QPSolverImplType.h>
+#include <orca/optim/ResolutionStrategy.h>
+#include <orca/optim/ReturnCode.h>
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace orca::robot {
+class RobotModel;
+}
+namespace orca::task {
+class GenericTask;
+}
+namespace orca::constraint {
+class GenericConstraint;
+class DynamicsEquationConstraint;
+}
+
+namespace orca::optim {
+
+/// The whole-body controller. Each update(t, dt) reads the robot's state,
+/// updates every active task and constraint, assembles the QP on
+///   X = [ dnu_fb ; dnu_j ; tau_fb ; tau_j ; w_0 ... w_n ]
+/// solves it and extracts the joint torque command tau_j (minus the gravity
+/// torques when removeGravityTorquesFromSolution(true), for robots whose
+/// drives already compensate gravity).
+///
+/// The dynamics equation (constraint "DynamicsEquation") and a global
+/// regularisation (task "GlobalRegularisation", weight 1e-8 on X, so the QP
+/// is strictly convex) are always present.
+class Controller {
+public:
+    Controller(std::string name, std::shared_ptr<robot::RobotModel> robot,
+               ResolutionStrategy strategy = ResolutionStrategy::OneLevelWeighted,
+               QPSolverImplType solver = QPSolverImplType::proxqp);
+    ~Controller();
+    Controller(const Controller&) = delete;
+    Controller& operator=(const Controller&) = delete;
+
+    const std::string& getName() const { return name_; }
+    std::shared_ptr<robot::RobotModel> getRobotModel() const { return robot_; }
+    const ControlVariableMapping& getControlVariableMapping() const { return *mapping_; }
+
+    template <class Task>
+    std::shared_ptr<Task> addTask(const std::string& name)
+    {
+        auto task = std::make_shared<Task>(name);
+        addTask(task);
+        return task;
+    }
+    template <class Constraint>
+    std::shared_ptr<Constraint> addConstraint(const std::string& name)
+    {
+        auto constraint = std::make_shared<Constraint>(name);
+        addConstraint(constraint);
+        return constraint;
+    }
+    /// Names are unique among tasks and among constraints (orca::Error otherwise).
+    void addTask(std::shared_ptr<task::GenericTask> task);
+    void addConstraint(std::shared_ptr<constraint::GenericConstraint> constraint);
+    std::shared_ptr<task::GenericTask> getTask(const std::string& name) const;
+    std::shared_ptr<constraint::GenericConstraint> getConstraint(const std::string& name) const;
+    void removeTask(const std::string& name);
+    void removeConstraint(const std::string& name);
+    const std::vector<std::shared_ptr<task::GenericTask>>& getTasks() const { return tasks_; }
+    const std::vector<std::shared_ptr<constraint::GenericConstraint>>& getConstraints() const
+    {
+        return constraints_;
+    }
+
+    void activateTasksAndConstraints();
+    void deactivateTasksAndConstraints();
+    bool tasksAndConstraintsDeactivated() const;
+
+    void setGlobalRegularisationWeight(double weight);
+
+    /// One control cycle at the robot's current state. Never throws: on
+    /// failure it returns false, getReturnCode() says why and the previous
+    /// torque command is kept (zero before the first success).
+    bool update(double current_time, double dt);
+    bool solutionFound() const { return return_code_ == ReturnCode::Success; }
+    ReturnCode getReturnCode() const { return return_code_; }
+
+    const Eigen::VectorXd& getSolution() const { return solution_; }
+    const Eigen::VectorXd& getJointTorqueCommand() const { return joint_torque_command_; }
+    const Eigen::VectorXd& getJointAccelerationCommand() const { return joint_acceleration_command_; }
+    void removeGravityTorquesFromSolution(bool remove) { remove_gravity_ = remove; }
+
+    const Problem& getProblem() const { return problem_; }
+    const QPSolver& getSolver() const { return *solver_; }
+
+private:
+    void attach(common::TaskBase& object);
+
+    std::string name_;
+    std::shared_ptr<robot::RobotModel> robot_;
+    std::shared_ptr<ControlVariableMapping> mapping_;
+    std::unique_ptr<QPSolver> solver_;
+    Problem problem_;
+
+    std::vector<std::shared_ptr<task::GenericTask>> tasks_;
+    std::vector<std::shared_ptr<constraint::GenericConstraint>> constraints_;
+    std::shared_ptr<task::GenericTask> global_regularisation_;
+    std::shared_ptr<constraint::DynamicsEquationConstraint> dynamics_;
+    std::vector<task::GenericTask*> active_tasks_;
+    std::vector<constraint::GenericConstraint*> active_constraints_;
+
+    ReturnCode return_code_ = ReturnCode::NotSolvedYet;
+    bool remove_gravity_ = false;
+    Eigen::VectorXd solution_;
+    Eigen::VectorXd joint_torque_command_;
+    Eigen::VectorXd joint_acceleration_command_;
+};
+
+} // namespace orca::optim

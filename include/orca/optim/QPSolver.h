@@ -1,0 +1,40 @@
+#pragma once
+
+#include <orca/optim/QPSolverImplType.h>
+#include <orca/optim/ReturnCode.h>
+
+#include <Eigen/Core>
+
+#include <memory>
+
+namespace orca::optim {
+
+class Problem;
+
+/// A QP backend. Each cycle solve() takes the problem as assembled
+/// (double-bounded rows, equalities where lbA == ubA, variable bounds) and
+/// warm-starts from the previous solution when the sizes have not changed.
+/// Infinite bounds are allowed. solve() never throws.
+class QPSolver {
+public:
+    virtual ~QPSolver() = default;
+
+    /// Throws orca::Error for a backend this build does not have.
+    static std::unique_ptr<QPSolver> create(QPSolverImplType type);
+
+    virtual QPSolverImplType getImplType() const = 0;
+    virtual ReturnCode solve(const Problem& problem) = 0;
+    /// The minimiser of the last successful solve.
+    virtual const Eigen::VectorXd& getPrimalSolution() const = 0;
+    /// Iterations the last solve took.
+    virtual int getIterations() const = 0;
+
+    /// Convergence tolerance (primal and dual residuals, absolute).
+    void setTolerance(double tolerance) { tolerance_ = tolerance; }
+    double getTolerance() const { return tolerance_; }
+
+protected:
+    double tolerance_ = 1e-9;
+};
+
+} // namespace orca::optim

@@ -1,0 +1,10 @@
+#pragma once
+
+namespace orca::optim {
+
+/// QP solver backends, all behind optim::QPSolver.
+enum class QPSolverImplType { proxqp, eiquadprog, qpOASES };
+
+const char* toString(QPSolverImplType type);
+
+} // namespace orca::optim

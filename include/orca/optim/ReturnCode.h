@@ -1,0 +1,18 @@
+#pragma once
+
+namespace orca::optim {
+
+/// Outcome of one control cycle.
+enum class ReturnCode {
+    Success,
+    NotSolvedYet,         ///< update() has not run
+    PrimalInfeasible,     ///< the constraints cannot all hold
+    DualInfeasible,       ///< the cost is unbounded below
+    MaxIterationsReached, ///< the solver stopped before converging
+    InvalidInput,         ///< the robot state held a NaN or an infinity
+    NumericalFailure      ///< the solver returned a non-finite or unusable result
+};
+
+const char* toString(ReturnCode code);
+
+} // namespace orca::optim

@@ -1,0 +1,113 @@
+#pragma once
+
+#include <orca/math/Types.h>
+#include <orca/robot/BaseType.h>
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace orca::robot {
+
+/// A robot's kinematic and dynamic model (Pinocchio inside) and its current state.
+///
+/// The description is loaded once; each call to setRobotState invalidates the
+/// per-state results (placements, Jacobians, mass matrix, bias forces, centre
+/// of mass), which are then computed once, on first use, and shared by every
+/// task and constraint of the cycle.
+///
+/// Conventions. The generalised velocity is nu = [nu_fb (6) ; qdot (ndof)]
+/// where nu_fb is the base twist expressed in the base frame (zero-size on a
+/// fixed base), and M dnu + C + G = S tau + sum J' w. Frames are reported at
+/// their origin with world-aligned axes: Jacobians map nu to the frame's
+/// [linear; angular] velocity in world axes, and getFrameBiasAcc is the
+/// classical acceleration of the frame origin when dnu = 0 (dJ nu). SI units.
+class RobotModel {
+public:
+    explicit RobotModel(std::string name = "");
+    ~RobotModel();
+    RobotModel(const RobotModel&) = delete;
+    RobotModel& operator=(const RobotModel&) = delete;
+
+    /// Loads a URDF from a path or a package:// URI. package:// resolves
+    /// through ROS_PACKAGE_PATH, AMENT_PREFIX_PATH and the robot descriptions
+    /// installed beside orca's dependencies (example-robot-data).
+    /// Throws orca::Error when the file is missing or not a valid URDF.
+    void loadModelFromFile(const std::string& urdf_url, BaseType base = BaseType::Fixed);
+    /// Same, from the URDF text itself.
+    void loadModelFromString(const std::string& urdf_xml, BaseType base = BaseType::Fixed);
+    bool isInitialized() const;
+
+    const std::string& getName() const { return name_; }
+    BaseType getBaseType() const;
+    bool isFloatingBase() const { return getBaseType() == BaseType::Floating; }
+    const std::string& getUrdfUrl() const;
+
+    /// Frame whose pose and velocity the floating-base setRobotState gives;
+    /// it must be rigidly attached to the root link (default: the root link).
+    void setBaseFrame(const std::string& frame);
+    const std::string& getBaseFrame() const;
+    void setGravity(const Eigen::Vector3d& gravity);
+    Eigen::Vector3d getGravity() const;
+
+    /// Fixed base: one position (rad or m) and velocity per degree of freedom.
+    void setRobotState(const Eigen::VectorXd& joint_pos, const Eigen::VectorXd& joint_vel);
+    /// Floating base: world_H_base is the base frame's pose; base_vel its
+    /// [linear; angular] velocity (at the frame origin, world axes).
+    void setRobotState(const Eigen::Matrix4d& world_H_base, const Eigen::VectorXd& joint_pos,
+                       const math::Vector6d& base_vel, const Eigen::VectorXd& joint_vel,
+                       const Eigen::Vector3d& gravity);
+    /// False when the last state given held a NaN or an infinity, or a base
+    /// pose that is not a rigid transform; the model then keeps the last valid
+    /// state. Sizes are checked by setRobotState (orca::Error), not by this.
+    bool isStateValid() const;
+
+    int getNrOfDegreesOfFreedom() const;
+    /// ndof + 6 on a floating base, ndof on a fixed one.
+    int getGeneralisedVelocitySize() const;
+    const std::vector<std::string>& getJointNames() const;
+    const Eigen::VectorXd& getJointPos() const;
+    const Eigen::VectorXd& getJointVel() const;
+    /// nu = [nu_fb ; qdot] as defined above.
+    const Eigen::VectorXd& getGeneralisedVelocity() const;
+    /// Limits from the URDF, one per degree of freedom (+-inf where absent).
+    const Eigen::VectorXd& getJointPosMin() const;
+    const Eigen::VectorXd& getJointPosMax() const;
+    const Eigen::VectorXd& getJointVelMax() const;
+    const Eigen::VectorXd& getJointTorqueMax() const;
+
+    /// Dynamics at the current state (sizes nv x nv and nv).
+    const Eigen::MatrixXd& getMassMatrix() const;
+    const Eigen::VectorXd& getGeneralizedBiasForces() const; ///< C(q, nu) nu + G(q)
+    const Eigen::VectorXd& getGeneralizedGravityTorques() const; ///< G(q)
+    double getTotalMass() const;
+
+    /// Frames by name (throws orca::Error for an unknown frame) ...
+    bool hasFrame(const std::string& frame) const;
+    int getFrameIndex(const std::string& frame) const;
+    const std::vector<std::string>& getFrameNames() const;
+    Eigen::Matrix4d getTransform(const std::string& frame) const;
+    Eigen::MatrixXd getFrameFreeFloatingJacobian(const std::string& frame) const;
+    math::Vector6d getFrameBiasAcc(const std::string& frame) const;
+    math::Vector6d getFrameVelocity(const std::string& frame) const;
+    /// ... and by index, for the control loop (no look-up, no allocation).
+    Eigen::Matrix4d getTransform(int frame_index) const;
+    void getFrameFreeFloatingJacobian(int frame_index, Eigen::Ref<Eigen::MatrixXd> J) const;
+    math::Vector6d getFrameBiasAcc(int frame_index) const;
+    math::Vector6d getFrameVelocity(int frame_index) const;
+
+    Eigen::Vector3d getCenterOfMassPosition() const;
+
+private:
+    struct Impl;
+    void load(const std::string& urdf_xml, const std::string& url, BaseType base);
+    const Impl& computed() const;
+    const Impl& loaded(const char* what) const;
+
+    std::string name_;
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace orca::robot

@@ -1,0 +1,11 @@
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+execute_process(
+  COMMAND ${Python_EXECUTABLE} -m nanobind --cmake_dir
+  OUTPUT_VARIABLE nanobind_ROOT OUTPUT_STRIP_TRAILING_WHITESPACE)
+find_package(nanobind CONFIG REQUIRED)
+
+nanobind_add_module(_orca NB_STATIC src/module.cc)
+target_link_libraries(_orca PRIVATE orca)
+# _orca lives in site-packages/orca, liborca in site-packages/orca/lib.
+set_target_properties(_orca PROPERTIES INSTALL_RPATH "$ORIGIN/lib;$ORIGIN/../cmeel.prefix/lib")
+install(TARGETS _orca LIBRARY DESTINATION .)

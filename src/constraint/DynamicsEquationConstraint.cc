@@ -1,0 +1,61 @@
+#include <orca/constraint/DynamicsEquationConstraint.h>
+#include <orca/robot/RobotModel.h>
+
+namespace orca::constraint {
+
+using optim::ControlVariable;
+
+DynamicsEquationConstraint::DynamicsEquationConstraint(std::string name)
+    : GenericConstraint(std::move(name), ControlVariable::X)
+{
+}
+
+void DynamicsEquationConstraint::loadRobotModel(const std::string& urdf_url, robot::BaseType base)
+{
+    auto robot = std::make_shared<robot::RobotModel>();
+    robot->loadModelFromFile(urdf_url, base);
+    setRobotModel(robot);
+    setControlVariableMapping(std::make_shared<optim::ControlVariableMapping>(
+        robot->getNrOfDegreesOfFreedom(), robot->isFloatingBase()));
+    resize();
+}
+
+void DynamicsEquationConstraint::setGravity(const Eigen::Vector3d& gravity)
+{
+    robot().setGravity(gravity);
+}
+
+void DynamicsEquationConstraint::onResize()
+{
+    const auto& layout = mapping();
+    const int nv = robot().getGeneralisedVelocitySize();
+    constraintFunction().resize(nv, getVariableSize());
+    wrench_frames_.clear();
+    for (const auto& frame : layout.getExternalWrenchFrames())
+        wrench_frames_.push_back(robot().getFrameIndex(frame));
+    wrench_jacobian_.setZero(6, nv);
+}
+
+void DynamicsEquationConstraint::onUpdateConstraintFunction(double, double)
+{
+    const auto& layout = mapping();
+    auto& C = constraintFunction().C();
+    const auto acceleration = layout.getSegment(ControlVariable::GeneralisedAcceleration);
+    const auto floating_base_wrench = layout.getSegment(ControlVariable::FloatingBaseWrench);
+    const auto joint_torque = layout.getSegment(ControlVariable::JointTorque);
+
+    C.middleCols(acceleration.start, acceleration.size) = -robot().getMassMatrix();
+    // S_tau: the floating base is not actuated, so its wrench columns stay zero.
+    C.middleCols(floating_base_wrench.start, floating_base_wrench.size).setZero();
+    C.middleCols(joint_torque.start, joint_torque.size).setZero();
+    C.block(floating_base_wrench.size, joint_torque.start, joint_torque.size, joint_torque.size).setIdentity();
+    for (std::size_t i = 0; i < wrench_frames_.size(); ++i) {
+        robot().getFrameFreeFloatingJacobian(wrench_frames_[i], wrench_jacobian_);
+        const auto wrench = layout.getSegment(ControlVariable::ExternalWrench, static_cast<int>(i));
+        C.middleCols(wrench.start, wrench.size) = wrench_jacobian_.transpose();
+    }
+    constraintFunction().lowerBound() = robot().getGeneralizedBiasForces();
+    constraintFunction().upperBound() = constraintFunction().lowerBound();
+}
+
+} // namespace orca::constraint

@@ -1,0 +1,39 @@
+#include <orca/common/Error.h>
+#include <orca/math/WeightedEuclidianNormFunction.h>
+
+namespace orca::math {
+
+void WeightedEuclidianNormFunction::resize(int rows, int cols)
+{
+    E_.setZero(rows, cols);
+    f_.setZero(rows);
+    W_.setOnes(rows);
+    WE_.setZero(rows, cols);
+    hessian_.setZero(cols, cols);
+    gradient_.setZero(cols);
+}
+
+void WeightedEuclidianNormFunction::setNormWeights(const Eigen::VectorXd& weights)
+{
+    if (weights.size() != W_.size())
+        throw Error("WeightedEuclidianNormFunction: norm weights have size " + std::to_string(weights.size()) +
+                    ", expected " + std::to_string(W_.size()) + " (one per row of E)");
+    if (!weights.allFinite() || (weights.array() < 0.0).any())
+        throw Error("WeightedEuclidianNormFunction: norm weights must be finite and non-negative");
+    W_ = weights;
+}
+
+void WeightedEuclidianNormFunction::computeQuadraticCost()
+{
+    WE_.noalias() = W_.asDiagonal() * E_;
+    hessian_.noalias() = E_.transpose() * WE_;
+    gradient_.noalias() = WE_.transpose() * f_;
+}
+
+double WeightedEuclidianNormFunction::evaluate(const Eigen::VectorXd& x) const
+{
+    const Eigen::VectorXd r = E_ * x + f_;
+    return r.dot(W_.asDiagonal() * r);
+}
+
+} // namespace orca::math

@@ -1,0 +1,186 @@
+#include <orca/common/Error.h>
+#include <orca/constraint/DynamicsEquationConstraint.h>
+#include <orca/optim/Controller.h>
+#include <orca/robot/RobotModel.h>
+#include <orca/task/RegularisationTask.h>
+
+#include <algorithm>
+
+namespace orca::optim {
+
+namespace {
+constexpr double kDefaultGlobalRegularisation = 1e-8;
+
+template <class Object>
+auto findByName(const std::vector<std::shared_ptr<Object>>& objects, const std::string& name)
+{
+    return std::find_if(objects.begin(), objects.end(), [&](const auto& o) { return o->getName() == name; });
+}
+
+template <class Object>
+std::string listNames(const std::vector<std::shared_ptr<Object>>& objects)
+{
+    std::string names;
+    for (const auto& o : objects)
+        names += (names.empty() ? "" : ", ") + o->getName();
+    return names.empty() ? "none" : names;
+}
+} // namespace
+
+Controller::Controller(std::string name, std::shared_ptr<robot::RobotModel> robot, ResolutionStrategy strategy,
+                       QPSolverImplType solver)
+    : name_(std::move(name))
+    , robot_(std::move(robot))
+{
+    if (!robot_ || !robot_->isInitialized())
+        throw Error("Controller '" + name_ + "': the robot model must be loaded (loadModelFromFile) before "
+                    "building a controller on it");
+    if (strategy != ResolutionStrategy::OneLevelWeighted)
+        throw Error("Controller '" + name_ + "': resolution strategy " + toString(strategy) +
+                    " is not part of this build; available: OneLevelWeighted");
+    solver_ = QPSolver::create(solver);
+    mapping_ = std::make_shared<ControlVariableMapping>(robot_->getNrOfDegreesOfFreedom(), robot_->isFloatingBase());
+
+    dynamics_ = std::make_shared<constraint::DynamicsEquationConstraint>("DynamicsEquation");
+    addConstraint(dynamics_);
+    global_regularisation_ = std::make_shared<task::RegularisationTask<ControlVariable::X>>("GlobalRegularisation");
+    global_regularisation_->setWeight(kDefaultGlobalRegularisation);
+    addTask(global_regularisation_);
+
+    const int ndof = robot_->getNrOfDegreesOfFreedom();
+    solution_.setZero(mapping_->getTotalSize());
+    joint_torque_command_.setZero(ndof);
+    joint_acceleration_command_.setZero(ndof);
+}
+
+Controller::~Controller() = default;
+
+void Controller::attach(common::TaskBase& object)
+{
+    object.setRobotModel(robot_);
+    object.setControlVariableMapping(mapping_);
+    object.resize();
+}
+
+void Controller::addTask(std::shared_ptr<task::GenericTask> task)
+{
+    if (!task)
+        throw Error("Controller '" + name_ + "': addTask got a null task");
+    if (findByName(tasks_, task->getName()) != tasks_.end())
+        throw Error("Controller '" + name_ + "': a task named '" + task->getName() + "' is already added");
+    attach(*task);
+    tasks_.push_back(std::move(task));
+}
+
+void Controller::addConstraint(std::shared_ptr<constraint::GenericConstraint> constraint)
+{
+    if (!constraint)
+        throw Error("Controller '" + name_ + "': addConstraint got a null constraint");
+    if (findByName(constraints_, constraint->getName()) != constraints_.end())
+        throw Error("Controller '" + name_ + "': a constraint named '" + constraint->getName() +
+                    "' is already added");
+    attach(*constraint);
+    constraints_.push_back(std::move(constraint));
+}
+
+std::shared_ptr<task::GenericTask> Controller::getTask(const std::string& name) const
+{
+    const auto it = findByName(tasks_, name);
+    if (it == tasks_.end())
+        throw Error("Controller '" + name_ + "': no task named '" + name + "' (tasks: " + listNames(tasks_) + ")");
+    return *it;
+}
+
+std::shared_ptr<constraint::GenericConstraint> Controller::getConstraint(const std::string& name) const
+{
+    const auto it = findByName(constraints_, name);
+    if (it == constraints_.end())
+        throw Error("Controller '" + name_ + "': no constraint named '" + name +
+                    "' (constraints: " + listNames(constraints_) + ")");
+    return *it;
+}
+
+void Controller::removeTask(const std::string& name)
+{
+    const auto task = getTask(name);
+    if (task == global_regularisation_)
+        throw Error("Controller '" + name_ + "': the global regularisation cannot be removed; "
+                    "set its weight with setGlobalRegularisationWeight");
+    tasks_.erase(findByName(tasks_, name));
+}
+
+void Controller::removeConstraint(const std::string& name)
+{
+    const auto constraint = getConstraint(name);
+    if (constraint == dynamics_)
+        throw Error("Controller '" + name_ + "': the dynamics equation cannot be removed");
+    constraints_.erase(findByName(constraints_, name));
+}
+
+void Controller::activateTasksAndConstraints()
+{
+    for (auto& task : tasks_)
+        task->activate();
+    for (auto& constraint : constraints_)
+        constraint->activate();
+}
+
+void Controller::deactivateTasksAndConstraints()
+{
+    for (auto& task : tasks_)
+        task->deactivate();
+    for (auto& constraint : constraints_)
+        constraint->deactivate();
+}
+
+bool Controller::tasksAndConstraintsDeactivated() const
+{
+    const auto inactive = [](const auto& o) { return !o->isActive(); };
+    return std::all_of(tasks_.begin(), tasks_.end(), inactive) &&
+           std::all_of(constraints_.begin(), constraints_.end(), inactive);
+}
+
+void Controller::setGlobalRegularisationWeight(double weight)
+{
+    global_regularisation_->setWeight(weight);
+}
+
+bool Controller::update(double current_time, double dt)
+{
+    if (!robot_->isStateValid()) {
+        return_code_ = ReturnCode::InvalidInput;
+        return false;
+    }
+
+    active_tasks_.clear();
+    for (auto& task : tasks_) {
+        if (!task->isActive())
+            continue;
+        task->update(current_time, dt);
+        active_tasks_.push_back(task.get());
+    }
+    active_constraints_.clear();
+    for (auto& constraint : constraints_) {
+        if (!constraint->isActive())
+            continue;
+        constraint->update(current_time, dt);
+        active_constraints_.push_back(constraint.get());
+    }
+
+    problem_.build(mapping_->getTotalSize(), active_tasks_, active_constraints_);
+    return_code_ = solver_->solve(problem_);
+    if (return_code_ != ReturnCode::Success)
+        return false;
+
+    const auto& x = solver_->getPrimalSolution();
+    const auto torque = mapping_->getSegment(ControlVariable::JointTorque);
+    const auto acceleration = mapping_->getSegment(ControlVariable::JointAcceleration);
+    solution_ = x;
+    joint_torque_command_ = x.segment(torque.start, torque.size);
+    joint_acceleration_command_ = x.segment(acceleration.start, acceleration.size);
+    if (remove_gravity_)
+        joint_torque_command_ -= robot_->getGeneralizedGravityTorques().tail(torque.size);
+    return true;
+}
+
+} // namespace orca::optim

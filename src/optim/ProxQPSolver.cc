@@ -1,0 +1,111 @@
+#include "optim/ProxQPSolver.h"
+
+#include <orca/optim/Problem.h>
+
+#include <proxsuite/proxqp/dense/dense.hpp>
+
+namespace orca::optim {
+
+namespace {
+// ProxQP reads bounds beyond +-1e20 as absent.
+constexpr double kInfiniteBound = 1e20;
+
+void clampBounds(Eigen::VectorXd& v)
+{
+    v = v.cwiseMax(-kInfiniteBound).cwiseMin(kInfiniteBound);
+}
+} // namespace
+
+struct ProxQPSolver::Impl {
+    std::unique_ptr<proxsuite::proxqp::dense::QP<double>> qp;
+    int n = -1, n_eq = -1, n_in = -1;
+    Eigen::MatrixXd A_eq, C_in;
+    Eigen::VectorXd b, l, u, l_box, u_box;
+};
+
+ProxQPSolver::ProxQPSolver()
+    : impl_(std::make_unique<Impl>())
+{
+}
+
+ProxQPSolver::~ProxQPSolver() = default;
+
+ReturnCode ProxQPSolver::solve(const Problem& problem)
+{
+    using namespace proxsuite::proxqp;
+    auto& d = *impl_;
+    const auto& A = problem.getConstraintMatrix();
+    const auto& lbA = problem.getLowerBound();
+    const auto& ubA = problem.getUpperBound();
+    const int n = problem.getNumberOfVariables();
+    const int m = problem.getNumberOfConstraints();
+    int n_eq = 0;
+    for (int i = 0; i < m; ++i)
+        n_eq += lbA[i] == ubA[i] ? 1 : 0;
+    const int n_in = m - n_eq;
+
+    const bool new_structure = !d.qp || n != d.n || n_eq != d.n_eq || n_in != d.n_in;
+    if (new_structure) {
+        d.qp = std::make_unique<dense::QP<double>>(n, n_eq, n_in, true);
+        d.n = n;
+        d.n_eq = n_eq;
+        d.n_in = n_in;
+        d.A_eq.resize(n_eq, n);
+        d.b.resize(n_eq);
+        d.C_in.resize(n_in, n);
+        d.l.resize(n_in);
+        d.u.resize(n_in);
+        solution_.setZero(n);
+    }
+    d.qp->settings.eps_abs = tolerance_;
+    d.qp->settings.eps_rel = 0.0;
+    d.qp->settings.verbose = false;
+    d.qp->settings.initial_guess = InitialGuessStatus::WARM_START_WITH_PREVIOUS_RESULT;
+
+    for (int i = 0, ie = 0, ii = 0; i < m; ++i) {
+        if (lbA[i] == ubA[i]) {
+            d.A_eq.row(ie) = A.row(i);
+            d.b[ie++] = lbA[i];
+        } else {
+            d.C_in.row(ii) = A.row(i);
+            d.l[ii] = lbA[i];
+            d.u[ii++] = ubA[i];
+        }
+    }
+    clampBounds(d.l);
+    clampBounds(d.u);
+    d.l_box = problem.getVariableLowerBound();
+    d.u_box = problem.getVariableUpperBound();
+    clampBounds(d.l_box);
+    clampBounds(d.u_box);
+
+    try {
+        if (new_structure) {
+            d.qp->init(problem.getHessian(), problem.getGradient(), d.A_eq, d.b, d.C_in, d.l, d.u, d.l_box,
+                       d.u_box);
+        } else {
+            d.qp->update(problem.getHessian(), problem.getGradient(), d.A_eq, d.b, d.C_in, d.l, d.u, d.l_box,
+                         d.u_box, true);
+        }
+        d.qp->solve();
+    } catch (const std::exception&) {
+        d.qp.reset();
+        return ReturnCode::NumericalFailure;
+    }
+
+    iterations_ = static_cast<int>(d.qp->results.info.iter);
+    switch (d.qp->results.info.status) {
+    case QPSolverOutput::PROXQP_SOLVED:
+        if (!d.qp->results.x.allFinite())
+            return ReturnCode::NumericalFailure;
+        solution_ = d.qp->results.x;
+        return ReturnCode::Success;
+    case QPSolverOutput::PROXQP_MAX_ITER_REACHED: return ReturnCode::MaxIterationsReached;
+    case QPSolverOutput::PROXQP_PRIMAL_INFEASIBLE:
+    case QPSolverOutput::PROXQP_SOLVED_CLOSEST_PRIMAL_FEASIBLE: return ReturnCode::PrimalInfeasible;
+    case QPSolverOutput::PROXQP_DUAL_INFEASIBLE: return ReturnCode::DualInfeasible;
+    default: return ReturnCode::NumericalFailure;
+    }
+}
+
+} // namespace orca::optim

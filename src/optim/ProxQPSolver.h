@@ -1,0 +1,32 @@
+#pragma once
+
+#include <orca/optim/QPSolver.h>
+
+#include <Eigen/Core>
+
+#include <memory>
+
+namespace orca::optim {
+
+/// ProxQP (dense) backend. ProxQP takes equalities A x = b apart from
+/// inequalities l <= C x <= u, so the rows with lbA == ubA are moved to A.
+/// The solver object is kept while the sizes stay the same, and each solve
+/// starts from the previous primal-dual solution.
+class ProxQPSolver final : public QPSolver {
+public:
+    ProxQPSolver();
+    ~ProxQPSolver() override;
+
+    QPSolverImplType getImplType() const override { return QPSolverImplType::proxqp; }
+    ReturnCode solve(const Problem& problem) override;
+    const Eigen::VectorXd& getPrimalSolution() const override { return solution_; }
+    int getIterations() const override { return iterations_; }
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+    Eigen::VectorXd solution_;
+    int iterations_ = 0;
+};
+
+} // namespace orca::optim

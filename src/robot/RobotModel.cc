@@ -1,0 +1,365 @@
+// The only translation unit that includes Pinocchio's headers.
+#include <orca/robot/PackagePaths.h>
+
+#include <orca/common/Error.h>
+#include <orca/robot/RobotModel.h>
+
+#include <pinocchio/algorithm/compute-all-terms.hpp>
+#include <pinocchio/algorithm/frames.hpp>
+#include <pinocchio/algorithm/joint-configuration.hpp>
+#include <pinocchio/multibody/data.hpp>
+#include <pinocchio/multibody/model.hpp>
+#include <pinocchio/parsers/urdf.hpp>
+
+#include <Eigen/Geometry>
+
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace orca::robot {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// URDF parsers write "no limit" as the largest double.
+Eigen::VectorXd infiniteWhereUnset(Eigen::VectorXd v)
+{
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+        if (std::abs(v[i]) >= std::numeric_limits<double>::max() / 2)
+            v[i] = v[i] > 0 ? kInf : -kInf;
+    return v;
+}
+
+std::string sizeMismatch(const std::string& robot, const char* what, Eigen::Index got, Eigen::Index expected)
+{
+    return "RobotModel '" + robot + "': " + what + " has size " + std::to_string(got) + ", expected " +
+           std::to_string(expected);
+}
+} // namespace
+
+struct RobotModel::Impl {
+    pinocchio::Model model;
+    pinocchio::Data data;
+    BaseType base = BaseType::Fixed;
+    std::string urdf_url;
+    std::string base_frame;
+    pinocchio::SE3 root_H_base = pinocchio::SE3::Identity();
+    std::vector<std::string> joint_names;
+    std::vector<std::string> frame_names;
+    /// Per degree of freedom: where it sits in Pinocchio's q, and whether it
+    /// is an unbounded revolute joint (stored as cos, sin).
+    std::vector<int> q_index;
+    std::vector<bool> unbounded;
+    int ndof = 0;
+    int nfb = 0;
+
+    Eigen::VectorXd q, v;
+    Eigen::VectorXd joint_pos, joint_vel;
+    Eigen::VectorXd pos_min, pos_max, vel_max, torque_max;
+    Eigen::MatrixXd M;
+    Eigen::VectorXd bias, gravity_torques;
+    pinocchio::Data::Matrix6x J;
+    bool dirty = true;
+    bool valid = true;
+
+    void compute()
+    {
+        pinocchio::computeAllTerms(model, data, q, v);
+        pinocchio::updateFramePlacements(model, data);
+        M = data.M;
+        M.triangularView<Eigen::StrictlyLower>() = M.transpose().triangularView<Eigen::StrictlyLower>();
+        bias = data.nle;
+        gravity_torques = data.g;
+        dirty = false;
+    }
+};
+
+RobotModel::RobotModel(std::string name)
+    : name_(std::move(name))
+{
+}
+
+RobotModel::~RobotModel() = default;
+
+void RobotModel::loadModelFromFile(const std::string& urdf_url, BaseType base)
+{
+    const std::string path = resolvePackageUri(urdf_url);
+    std::ifstream file(path);
+    if (!file)
+        throw Error("RobotModel '" + name_ + "': cannot open URDF '" + urdf_url + "'" +
+                    (path != urdf_url ? " (resolved to '" + path + "')" : "") + ": expected a readable file");
+    std::stringstream content;
+    content << file.rdbuf();
+    load(content.str(), urdf_url, base);
+}
+
+void RobotModel::loadModelFromString(const std::string& urdf_xml, BaseType base)
+{
+    load(urdf_xml, "", base);
+}
+
+void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseType base)
+{
+    auto impl = std::make_unique<Impl>();
+    const std::string source = url.empty() ? "the URDF string" : "'" + url + "'";
+    try {
+        if (base == BaseType::Floating)
+            pinocchio::urdf::buildModelFromXML(urdf_xml, pinocchio::JointModelFreeFlyer(), impl->model);
+        else
+            pinocchio::urdf::buildModelFromXML(urdf_xml, impl->model);
+    } catch (const std::exception& e) {
+        throw Error("RobotModel '" + name_ + "': " + source + " is not a valid URDF: " + e.what());
+    }
+    auto& model = impl->model;
+    impl->base = base;
+    impl->urdf_url = url;
+    impl->nfb = base == BaseType::Floating ? 6 : 0;
+    if (name_.empty())
+        name_ = model.name;
+
+    const int first_joint = base == BaseType::Floating ? 2 : 1;
+    for (int j = first_joint; j < model.njoints; ++j) {
+        const auto& joint = model.joints[j];
+        if (joint.nv() != 1)
+            throw Error("RobotModel '" + name_ + "': joint '" + model.names[j] + "' has " +
+                        std::to_string(joint.nv()) + " degrees of freedom; expected 1-dof joints "
+                        "(revolute, continuous, prismatic)");
+        impl->joint_names.push_back(model.names[j]);
+        impl->q_index.push_back(joint.idx_q());
+        impl->unbounded.push_back(joint.nq() == 2);
+    }
+    impl->ndof = static_cast<int>(impl->joint_names.size());
+    for (const auto& frame : model.frames)
+        impl->frame_names.push_back(frame.name);
+
+    const int ndof = impl->ndof;
+    impl->pos_min.resize(ndof);
+    impl->pos_max.resize(ndof);
+    for (int i = 0; i < ndof; ++i) {
+        const bool limited = !impl->unbounded[i];
+        impl->pos_min[i] = limited ? model.lowerPositionLimit[impl->q_index[i]] : -kInf;
+        impl->pos_max[i] = limited ? model.upperPositionLimit[impl->q_index[i]] : kInf;
+    }
+    impl->pos_min = infiniteWhereUnset(impl->pos_min);
+    impl->pos_max = infiniteWhereUnset(impl->pos_max);
+    impl->vel_max = infiniteWhereUnset(model.velocityLimit.tail(ndof));
+    impl->torque_max = infiniteWhereUnset(model.effortLimit.tail(ndof));
+
+    impl->data = pinocchio::Data(model);
+    impl->q = pinocchio::neutral(model);
+    impl->v.setZero(model.nv);
+    impl->joint_pos.setZero(ndof);
+    for (int i = 0; i < ndof; ++i)
+        if (!impl->unbounded[i])
+            impl->joint_pos[i] = impl->q[impl->q_index[i]];
+    impl->joint_vel.setZero(ndof);
+    impl->J.setZero(6, model.nv);
+    // The root link's frame: the first body frame (attached to the free
+    // flyer on a floating base, to the universe on a fixed one).
+    for (const auto& frame : model.frames) {
+        if (frame.type == pinocchio::BODY) {
+            impl->base_frame = frame.name;
+            break;
+        }
+    }
+    impl_ = std::move(impl);
+}
+
+bool RobotModel::isInitialized() const
+{
+    return impl_ != nullptr;
+}
+
+const RobotModel::Impl& RobotModel::loaded(const char* what) const
+{
+    if (!impl_)
+        throw Error("RobotModel '" + name_ + "': " + what + " needs a loaded model; call loadModelFromFile first");
+    return *impl_;
+}
+
+const RobotModel::Impl& RobotModel::computed() const
+{
+    auto& impl = const_cast<Impl&>(loaded("a state query"));
+    if (impl.dirty)
+        impl.compute();
+    return impl;
+}
+
+BaseType RobotModel::getBaseType() const { return loaded("getBaseType").base; }
+const std::string& RobotModel::getUrdfUrl() const { return loaded("getUrdfUrl").urdf_url; }
+const std::string& RobotModel::getBaseFrame() const { return loaded("getBaseFrame").base_frame; }
+
+void RobotModel::setBaseFrame(const std::string& frame)
+{
+    auto& impl = const_cast<Impl&>(loaded("setBaseFrame"));
+    const int id = getFrameIndex(frame);
+    const auto& f = impl.model.frames[id];
+    if (impl.base == BaseType::Floating) {
+        if (f.parentJoint != 1)
+            throw Error("RobotModel '" + name_ + "': base frame '" + frame +
+                        "' must be rigidly attached to the root link '" + impl.model.frames[1].name + "'");
+        impl.root_H_base = f.placement;
+    }
+    impl.base_frame = frame;
+}
+
+void RobotModel::setGravity(const Eigen::Vector3d& gravity)
+{
+    auto& impl = const_cast<Impl&>(loaded("setGravity"));
+    if (!gravity.allFinite())
+        throw Error("RobotModel '" + name_ + "': gravity must be finite");
+    impl.model.gravity.linear(gravity);
+    impl.dirty = true;
+}
+
+Eigen::Vector3d RobotModel::getGravity() const
+{
+    return loaded("getGravity").model.gravity.linear();
+}
+
+void RobotModel::setRobotState(const Eigen::VectorXd& joint_pos, const Eigen::VectorXd& joint_vel)
+{
+    const auto& impl = loaded("setRobotState");
+    if (impl.base == BaseType::Floating)
+        throw Error("RobotModel '" + name_ + "' has a floating base: use setRobotState(world_H_base, "
+                    "joint_pos, base_vel, joint_vel, gravity)");
+    setRobotState(Eigen::Matrix4d::Identity(), joint_pos, math::Vector6d::Zero(), joint_vel, getGravity());
+}
+
+void RobotModel::setRobotState(const Eigen::Matrix4d& world_H_base, const Eigen::VectorXd& joint_pos,
+                               const math::Vector6d& base_vel, const Eigen::VectorXd& joint_vel,
+                               const Eigen::Vector3d& gravity)
+{
+    auto& impl = const_cast<Impl&>(loaded("setRobotState"));
+    if (joint_pos.size() != impl.ndof)
+        throw Error(sizeMismatch(name_, "the joint position vector", joint_pos.size(), impl.ndof));
+    if (joint_vel.size() != impl.ndof)
+        throw Error(sizeMismatch(name_, "the joint velocity vector", joint_vel.size(), impl.ndof));
+
+    const Eigen::Matrix3d R = world_H_base.topLeftCorner<3, 3>();
+    const bool finite = world_H_base.allFinite() && joint_pos.allFinite() && base_vel.allFinite() &&
+                        joint_vel.allFinite() && gravity.allFinite();
+    const bool rigid = finite && (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-6 &&
+                       R.determinant() > 0.0;
+    impl.valid = finite && rigid;
+    if (!impl.valid)
+        return; // keep the last valid state; the controller reports InvalidInput
+
+    for (int i = 0; i < impl.ndof; ++i) {
+        const int iq = impl.q_index[i];
+        if (impl.unbounded[i]) {
+            impl.q[iq] = std::cos(joint_pos[i]);
+            impl.q[iq + 1] = std::sin(joint_pos[i]);
+        } else {
+            impl.q[iq] = joint_pos[i];
+        }
+    }
+    impl.v.tail(impl.ndof) = joint_vel;
+    if (impl.base == BaseType::Floating) {
+        const pinocchio::SE3 world_H_base_frame(R, world_H_base.topRightCorner<3, 1>());
+        const pinocchio::SE3 world_H_root = world_H_base_frame * impl.root_H_base.inverse();
+        const Eigen::Quaterniond quaternion(world_H_root.rotation());
+        impl.q.head<3>() = world_H_root.translation();
+        impl.q.segment<4>(3) = quaternion.normalized().coeffs();
+        // The free flyer's velocity is the root's twist in the root frame.
+        const Eigen::Vector3d omega = base_vel.tail<3>();
+        const Eigen::Vector3d root_linear =
+            base_vel.head<3>() + omega.cross(world_H_root.translation() - world_H_base_frame.translation());
+        impl.v.head<3>() = world_H_root.rotation().transpose() * root_linear;
+        impl.v.segment<3>(3) = world_H_root.rotation().transpose() * omega;
+        impl.model.gravity.linear(gravity);
+    }
+    impl.joint_pos = joint_pos;
+    impl.joint_vel = joint_vel;
+    impl.dirty = true;
+}
+
+bool RobotModel::isStateValid() const { return loaded("isStateValid").valid; }
+int RobotModel::getNrOfDegreesOfFreedom() const { return loaded("getNrOfDegreesOfFreedom").ndof; }
+int RobotModel::getGeneralisedVelocitySize() const { return loaded("getGeneralisedVelocitySize").model.nv; }
+const std::vector<std::string>& RobotModel::getJointNames() const { return loaded("getJointNames").joint_names; }
+const Eigen::VectorXd& RobotModel::getJointPos() const { return loaded("getJointPos").joint_pos; }
+const Eigen::VectorXd& RobotModel::getJointVel() const { return loaded("getJointVel").joint_vel; }
+const Eigen::VectorXd& RobotModel::getGeneralisedVelocity() const { return loaded("getGeneralisedVelocity").v; }
+const Eigen::VectorXd& RobotModel::getJointPosMin() const { return loaded("getJointPosMin").pos_min; }
+const Eigen::VectorXd& RobotModel::getJointPosMax() const { return loaded("getJointPosMax").pos_max; }
+const Eigen::VectorXd& RobotModel::getJointVelMax() const { return loaded("getJointVelMax").vel_max; }
+const Eigen::VectorXd& RobotModel::getJointTorqueMax() const { return loaded("getJointTorqueMax").torque_max; }
+
+const Eigen::MatrixXd& RobotModel::getMassMatrix() const { return computed().M; }
+const Eigen::VectorXd& RobotModel::getGeneralizedBiasForces() const { return computed().bias; }
+const Eigen::VectorXd& RobotModel::getGeneralizedGravityTorques() const { return computed().gravity_torques; }
+double RobotModel::getTotalMass() const { return computed().data.mass[0]; }
+Eigen::Vector3d RobotModel::getCenterOfMassPosition() const { return computed().data.com[0]; }
+
+bool RobotModel::hasFrame(const std::string& frame) const
+{
+    return loaded("hasFrame").model.existFrame(frame);
+}
+
+const std::vector<std::string>& RobotModel::getFrameNames() const { return loaded("getFrameNames").frame_names; }
+
+int RobotModel::getFrameIndex(const std::string& frame) const
+{
+    const auto& impl = loaded("getFrameIndex");
+    if (!impl.model.existFrame(frame)) {
+        std::string links;
+        for (const auto& f : impl.model.frames)
+            if (f.type == pinocchio::BODY)
+                links += (links.empty() ? "" : ", ") + f.name;
+        throw Error("RobotModel '" + name_ + "': unknown frame '" + frame + "'; expected a frame of the model, "
+                    "e.g. a link: " + links);
+    }
+    return static_cast<int>(impl.model.getFrameId(frame));
+}
+
+Eigen::Matrix4d RobotModel::getTransform(int frame_index) const
+{
+    return computed().data.oMf[frame_index].toHomogeneousMatrix();
+}
+
+void RobotModel::getFrameFreeFloatingJacobian(int frame_index, Eigen::Ref<Eigen::MatrixXd> J) const
+{
+    auto& impl = const_cast<Impl&>(computed());
+    impl.J.setZero();
+    pinocchio::getFrameJacobian(impl.model, impl.data, frame_index, pinocchio::LOCAL_WORLD_ALIGNED, impl.J);
+    J = impl.J;
+}
+
+math::Vector6d RobotModel::getFrameBiasAcc(int frame_index) const
+{
+    const auto& impl = computed();
+    // computeAllTerms ran with dnu = 0, so this is dJ nu (classical, not spatial).
+    return pinocchio::getFrameClassicalAcceleration(impl.model, impl.data, frame_index,
+                                                    pinocchio::LOCAL_WORLD_ALIGNED)
+        .toVector();
+}
+
+math::Vector6d RobotModel::getFrameVelocity(int frame_index) const
+{
+    const auto& impl = computed();
+    return pinocchio::getFrameVelocity(impl.model, impl.data, frame_index, pinocchio::LOCAL_WORLD_ALIGNED)
+        .toVector();
+}
+
+Eigen::Matrix4d RobotModel::getTransform(const std::string& frame) const { return getTransform(getFrameIndex(frame)); }
+
+Eigen::MatrixXd RobotModel::getFrameFreeFloatingJacobian(const std::string& frame) const
+{
+    Eigen::MatrixXd J(6, getGeneralisedVelocitySize());
+    getFrameFreeFloatingJacobian(getFrameIndex(frame), J);
+    return J;
+}
+
+math::Vector6d RobotModel::getFrameBiasAcc(const std::string& frame) const
+{
+    return getFrameBiasAcc(getFrameIndex(frame));
+}
+
+math::Vector6d RobotModel::getFrameVelocity(const std::string& frame) const
+{
+    return getFrameVelocity(getFrameIndex(frame));
+}
+
+} // namespace orca::robot

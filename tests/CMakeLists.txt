@@ -1,0 +1,49 @@
+# The C++ tests build against the *installed* orca (find_package(orca)), the
+# way a user's project does, so they check the package as well as the code.
+cmake_minimum_required(VERSION 3.22)
+project(orca_tests LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+find_program(ORCA_CCACHE ccache)
+if(ORCA_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${ORCA_CCACHE})
+endif()
+
+find_package(orca REQUIRED)
+find_package(GTest REQUIRED)
+# Pinocchio is the independent reference the tests compare against.
+# Boost comes with Pinocchio's wheel, newer than this CMake's FindBoost knows.
+set(Boost_NO_WARN_NEW_VERSIONS ON)
+find_package(pinocchio REQUIRED)
+find_package(example-robot-data REQUIRED)
+get_filename_component(ORCA_TEST_ROBOTS_DIR
+  "${example-robot-data_DIR}/../../../share/example-robot-data/robots" ABSOLUTE)
+
+enable_testing()
+include(GoogleTest)
+
+add_executable(orca_unit_tests
+  cpp/test_control_variable_mapping.cc
+  cpp/test_errors.cc
+  cpp/test_problem.cc
+  cpp/test_qp_solver.cc
+  cpp/test_tasks.cc
+  cpp/test_finite_differences.cc)
+target_link_libraries(orca_unit_tests PRIVATE orca::orca GTest::gtest_main)
+target_compile_options(orca_unit_tests PRIVATE -Wall -Wextra)
+gtest_discover_tests(orca_unit_tests DISCOVERY_TIMEOUT 60)
+
+# The only test file that includes Pinocchio.
+add_executable(orca_pinocchio_tests cpp/test_against_pinocchio.cc)
+target_link_libraries(orca_pinocchio_tests PRIVATE orca::orca pinocchio::pinocchio_default
+  pinocchio::pinocchio_parsers GTest::gtest_main)
+target_compile_definitions(orca_pinocchio_tests PRIVATE ORCA_TEST_ROBOTS_DIR="${ORCA_TEST_ROBOTS_DIR}")
+gtest_discover_tests(orca_pinocchio_tests DISCOVERY_TIMEOUT 60)
+
+# The closed-loop example is a test too: the Panda must reach its target.
+add_subdirectory(../examples/cpp examples)
+add_test(NAME example_panda_reach COMMAND panda_reach --duration 3.0 --max-final-error 0.001)

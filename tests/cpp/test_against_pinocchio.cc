@@ -1,0 +1,205 @@
+// orca's dynamics against Pinocchio's own algorithms, called directly here.
+#include "TestRobots.h"
+
+#include <orca/orca.h>
+
+#include <pinocchio/algorithm/crba.hpp>
+#include <pinocchio/algorithm/joint-configuration.hpp>
+#include <pinocchio/algorithm/kinematics.hpp>
+#include <pinocchio/algorithm/rnea.hpp>
+#include <pinocchio/multibody/data.hpp>
+#include <pinocchio/multibody/model.hpp>
+#include <pinocchio/parsers/urdf.hpp>
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace orca;
+using optim::ControlVariable;
+
+namespace {
+
+struct Reference {
+    pinocchio::Model model;
+    std::unique_ptr<pinocchio::Data> data;
+};
+
+Reference loadReference(const robot::RobotModel& robot)
+{
+    Reference ref;
+    const std::string path = robot.getUrdfUrl();
+    // Resolve the URI with a plain string replacement, not orca's resolver.
+    const std::string prefix = "package://example-robot-data/robots/";
+    const std::string file = std::string(ORCA_TEST_ROBOTS_DIR) + "/" + path.substr(prefix.size());
+    if (robot.isFloatingBase())
+        pinocchio::urdf::buildModel(file, pinocchio::JointModelFreeFlyer(), ref.model);
+    else
+        pinocchio::urdf::buildModel(file, ref.model);
+    ref.data = std::make_unique<pinocchio::Data>(ref.model);
+    return ref;
+}
+
+/// Pinocchio's (q, v) for the state orca was given: the free flyer takes the
+/// root pose and the root twist expressed in the root frame.
+void toPinocchio(const robot::RobotModel& robot, const Eigen::Matrix4d& world_H_base, const Eigen::VectorXd& base_vel,
+                 const Reference& ref, Eigen::VectorXd& q, Eigen::VectorXd& v)
+{
+    const int n = robot.getNrOfDegreesOfFreedom();
+    q = pinocchio::neutral(ref.model);
+    v.setZero(ref.model.nv);
+    q.tail(n) = robot.getJointPos();
+    v.tail(n) = robot.getJointVel();
+    if (robot.isFloatingBase()) {
+        const Eigen::Matrix3d R = world_H_base.topLeftCorner<3, 3>();
+        q.head<3>() = world_H_base.topRightCorner<3, 1>();
+        q.segment<4>(3) = Eigen::Quaterniond(R).coeffs();
+        v.head<3>() = R.transpose() * base_vel.head<3>();
+        v.segment<3>(3) = R.transpose() * base_vel.tail<3>();
+    }
+}
+
+class DynamicsAgainstRnea : public ::testing::TestWithParam<std::pair<std::string, robot::BaseType>> {};
+
+} // namespace
+
+// -M dnu + S tau + sum J_i' w_i - (C + G) must equal S tau - rnea(q, v, dnu, fext).
+TEST_P(DynamicsAgainstRnea, MatchesRneaAndCrbaAtRandomStates)
+{
+    const auto [url, base] = GetParam();
+    auto robot = test::loadRobot(url, base);
+    const Reference ref = loadReference(*robot);
+    const bool floating = robot->isFloatingBase();
+    const std::vector<std::string> wrench_frames =
+        floating ? std::vector<std::string>{"left_sole_link", "right_sole_link"} : std::vector<std::string>{"panda_hand"};
+
+    auto mapping = std::make_shared<optim::ControlVariableMapping>(robot->getNrOfDegreesOfFreedom(), floating);
+    for (const auto& frame : wrench_frames)
+        mapping->addExternalWrench(frame);
+    constraint::DynamicsEquationConstraint dynamics;
+    dynamics.setRobotModel(robot);
+    dynamics.setControlVariableMapping(mapping);
+    dynamics.resize();
+
+    std::mt19937 rng(7);
+    const int nv = robot->getGeneralisedVelocitySize();
+    const int n = robot->getNrOfDegreesOfFreedom();
+    for (int trial = 0; trial < 20; ++trial) {
+        const Eigen::Matrix4d world_H_base = floating ? test::randomPose(rng) : Eigen::Matrix4d::Identity();
+        const Eigen::VectorXd base_vel = test::randomVector(6, rng);
+        const Eigen::VectorXd q = test::randomWithin(robot->getJointPosMin(), robot->getJointPosMax(), rng);
+        const Eigen::VectorXd qd = test::randomVector(n, rng);
+        if (floating)
+            robot->setRobotState(world_H_base, q, base_vel, qd, Eigen::Vector3d(0, 0, -9.81));
+        else
+            robot->setRobotState(q, qd);
+        dynamics.update();
+
+        Eigen::VectorXd pin_q, pin_v;
+        toPinocchio(*robot, world_H_base, base_vel, ref, pin_q, pin_v);
+        const Eigen::VectorXd X = test::randomVector(mapping->getTotalSize(), rng, 10.0);
+        const Eigen::VectorXd dnu = X.segment(mapping->getIndex(ControlVariable::GeneralisedAcceleration), nv);
+        const Eigen::VectorXd tau_j = X.segment(mapping->getIndex(ControlVariable::JointTorque), n);
+
+        // External wrenches, given at each frame origin in world axes, as
+        // Pinocchio's forces in the local frame of the frame's parent joint.
+        pinocchio::forwardKinematics(ref.model, *ref.data, pin_q);
+        pinocchio::container::aligned_vector<pinocchio::Force> fext(ref.model.njoints, pinocchio::Force::Zero());
+        for (std::size_t i = 0; i < wrench_frames.size(); ++i) {
+            const auto& frame = ref.model.frames[ref.model.getFrameId(wrench_frames[i])];
+            const pinocchio::SE3 oMf = ref.data->oMi[frame.parentJoint] * frame.placement;
+            const pinocchio::SE3 world_aligned_at_frame(Eigen::Matrix3d::Identity(), oMf.translation());
+            const Eigen::VectorXd w = X.segment(mapping->getIndex(ControlVariable::ExternalWrench, int(i)), 6);
+            const pinocchio::Force wrench(w.head<3>(), w.tail<3>());
+            fext[frame.parentJoint] +=
+                (ref.data->oMi[frame.parentJoint].inverse() * world_aligned_at_frame).act(wrench);
+        }
+        const Eigen::VectorXd tau_rnea = pinocchio::rnea(ref.model, *ref.data, pin_q, pin_v, dnu, fext);
+
+        Eigen::VectorXd S_tau = Eigen::VectorXd::Zero(nv);
+        S_tau.tail(n) = tau_j;
+        const Eigen::VectorXd residual = dynamics.getConstraintMatrix() * X - dynamics.getLowerBound();
+        EXPECT_LT((residual - (S_tau - tau_rnea)).norm(), 1e-8 * (1.0 + tau_rnea.norm())) << "trial " << trial;
+        EXPECT_EQ(dynamics.getLowerBound(), dynamics.getUpperBound());
+
+        pinocchio::crba(ref.model, *ref.data, pin_q);
+        Eigen::MatrixXd M = ref.data->M;
+        M.triangularView<Eigen::StrictlyLower>() = M.transpose().triangularView<Eigen::StrictlyLower>();
+        EXPECT_LT((robot->getMassMatrix() - M).norm(), 1e-9 * M.norm());
+        const Eigen::VectorXd h = pinocchio::nonLinearEffects(ref.model, *ref.data, pin_q, pin_v);
+        EXPECT_LT((robot->getGeneralizedBiasForces() - h).norm(), 1e-9 * (1.0 + h.norm()));
+        const Eigen::VectorXd g = pinocchio::computeGeneralizedGravity(ref.model, *ref.data, pin_q);
+        EXPECT_LT((robot->getGeneralizedGravityTorques() - g).norm(), 1e-9 * (1.0 + g.norm()));
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(PandaAndTalos, DynamicsAgainstRnea,
+                         ::testing::Values(std::make_pair(test::kPandaUrdf, robot::BaseType::Fixed),
+                                           std::make_pair(test::kTalosUrdf, robot::BaseType::Floating)));
+
+// The standalone use from the original documentation, as written there.
+TEST(DynamicsEquationStandalone, HoldsTheEquationAtTheModelState)
+{
+    const std::string urdf = test::kPandaUrdf;
+    orca::constraint::DynamicsEquationConstraint dyn_eq;
+    dyn_eq.loadRobotModel( urdf );
+    dyn_eq.setGravity( Eigen::Vector3d(0,0,-9.81) );
+    dyn_eq.update(); // <-- Now initialized
+
+    const auto& robot = *dyn_eq.getRobotModel();
+    const Reference ref = loadReference(robot);
+    const int n = robot.getNrOfDegreesOfFreedom();
+    Eigen::VectorXd q = pinocchio::neutral(ref.model);
+    pinocchio::crba(ref.model, *ref.data, q);
+    Eigen::MatrixXd M = ref.data->M;
+    M.triangularView<Eigen::StrictlyLower>() = M.transpose().triangularView<Eigen::StrictlyLower>();
+
+    Eigen::MatrixXd expected(n, 2 * n);
+    expected << -M, Eigen::MatrixXd::Identity(n, n);
+    EXPECT_LT((dyn_eq.getConstraintMatrix() - expected).norm(), 1e-9);
+    const Eigen::VectorXd g = pinocchio::computeGeneralizedGravity(ref.model, *ref.data, q);
+    EXPECT_LT((dyn_eq.getLowerBound() - g).norm(), 1e-9);
+    EXPECT_LT((dyn_eq.getUpperBound() - g).norm(), 1e-9);
+    EXPECT_GT(g.norm(), 1.0); // gravity really loads the arm at the neutral posture
+}
+
+// One controller cycle: the torque is the inverse dynamics of the returned
+// accelerations, and those realise the Cartesian task's desired acceleration.
+TEST(ControllerCycle, TorqueIsRneaOfTheAccelerationsAndTheTaskIsRealised)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    const Reference ref = loadReference(*robot);
+    std::mt19937 rng(3);
+    for (int trial = 0; trial < 5; ++trial) {
+        test::setRandomState(*robot, rng);
+        optim::Controller controller("controller", robot);
+        auto servo = std::make_shared<common::CartesianAccelerationPID>("servo");
+        servo->setControlFrame("panda_hand");
+        servo->pid()->setProportionalGain(100.0);
+        servo->pid()->setDerivativeGain(20.0);
+        Eigen::Matrix4d target = robot->getTransform("panda_hand");
+        target.topRightCorner<3, 1>() += Eigen::Vector3d(0.05, -0.03, 0.02);
+        servo->setDesired(target, math::Vector6d::Zero(), math::Vector6d::Zero());
+        auto task = std::make_shared<task::CartesianTask>("hand");
+        task->setServoController(servo);
+        controller.addTask(task);
+        controller.activateTasksAndConstraints();
+
+        ASSERT_TRUE(controller.update(0.0, 0.001)) << optim::toString(controller.getReturnCode());
+        const Eigen::VectorXd dnu = controller.getJointAccelerationCommand();
+        Eigen::VectorXd pin_q, pin_v;
+        toPinocchio(*robot, Eigen::Matrix4d::Identity(), Eigen::VectorXd::Zero(6), ref, pin_q, pin_v);
+        const Eigen::VectorXd tau = pinocchio::rnea(ref.model, *ref.data, pin_q, pin_v, dnu);
+        EXPECT_LT((controller.getJointTorqueCommand() - tau).norm(), 1e-6 * tau.norm()) << "trial " << trial;
+
+        const Eigen::VectorXd achieved =
+            robot->getFrameFreeFloatingJacobian("panda_hand") * dnu + robot->getFrameBiasAcc("panda_hand");
+        const math::Vector6d desired = servo->getCommand();
+        EXPECT_LT((achieved - desired).norm(), 1e-4 * desired.norm()) << "trial " << trial;
+
+        controller.removeGravityTorquesFromSolution(true);
+        ASSERT_TRUE(controller.update(0.0, 0.001));
+        const Eigen::VectorXd g = pinocchio::computeGeneralizedGravity(ref.model, *ref.data, pin_q);
+        EXPECT_LT((controller.getJointTorqueCommand() - (tau - g)).norm(), 1e-6 * tau.norm());
+    }
+}

@@ -1,0 +1,122 @@
+// Bad input gets an orca::Error naming what was wrong and what was expected;
+// a non-finite state in the loop makes update() return false, never throw.
+#include "TestRobots.h"
+
+#include <orca/orca.h>
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+using namespace orca;
+
+namespace {
+/// Runs f, expects an orca::Error whose message contains every fragment.
+template <class F>
+void expectError(F&& f, std::initializer_list<std::string> fragments)
+{
+    try {
+        f();
+        ADD_FAILURE() << "no orca::Error thrown";
+    } catch (const Error& e) {
+        const std::string message = e.what();
+        for (const auto& fragment : fragments)
+            EXPECT_NE(message.find(fragment), std::string::npos) << "'" << fragment << "' not in: " << message;
+    }
+}
+} // namespace
+
+TEST(Errors, MissingUrdfFile)
+{
+    robot::RobotModel robot("r");
+    expectError([&] { robot.loadModelFromFile("/nonexistent/robot.urdf"); }, {"/nonexistent/robot.urdf", "readable file"});
+    expectError([&] { robot.loadModelFromFile("package://no_such_package/robot.urdf"); }, {"no_such_package", "not found"});
+}
+
+TEST(Errors, MalformedUrdf)
+{
+    robot::RobotModel robot("r");
+    expectError([&] { robot.loadModelFromString("<robot name='x'><link name='a'></robot"); }, {"not a valid URDF"});
+    expectError([&] { robot.loadModelFromString("this is not xml"); }, {"not a valid URDF"});
+    EXPECT_FALSE(robot.isInitialized());
+    expectError([&] { robot.getMassMatrix(); }, {"loadModelFromFile"});
+}
+
+TEST(Errors, UnknownFrame)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    expectError([&] { robot->getTransform("panda_wrist"); }, {"unknown frame 'panda_wrist'", "panda_hand"});
+    optim::Controller controller("c", robot);
+    auto servo = std::make_shared<common::CartesianAccelerationPID>("servo");
+    servo->setControlFrame("not_a_frame");
+    auto task = std::make_shared<task::CartesianTask>("reach");
+    task->setServoController(servo);
+    expectError([&] { controller.addTask(task); }, {"not_a_frame"});
+}
+
+TEST(Errors, WrongVectorSizes)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    expectError([&] { robot->setRobotState(Eigen::VectorXd::Zero(n - 1), Eigen::VectorXd::Zero(n)); },
+                {"joint position", "size 8", "expected 9"});
+    expectError([&] { robot->setRobotState(Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n + 2)); },
+                {"joint velocity", "size 11", "expected 9"});
+    optim::Controller controller("c", robot);
+    auto limits = controller.addConstraint<constraint::JointTorqueLimitConstraint>("torque");
+    expectError([&] { limits->setLimits(Eigen::VectorXd::Zero(3), Eigen::VectorXd::Ones(3)); }, {"torque", "size 3", "expected 9"});
+    expectError([&] { limits->setLimits(Eigen::VectorXd::Ones(n), Eigen::VectorXd::Zero(n)); }, {"min <= max"});
+    auto posture = controller.addTask<task::JointAccelerationTask>("posture");
+    expectError([&] { posture->setDesired(Eigen::VectorXd::Zero(4), Eigen::VectorXd::Zero(4), Eigen::VectorXd::Zero(4)); },
+                {"posture", "size 4", "expected 9"});
+    expectError([&] { posture->pid()->setProportionalGain(Eigen::VectorXd::Ones(3)); }, {"proportional gain", "expected 9"});
+}
+
+TEST(Errors, UnknownOrDuplicateNames)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    optim::Controller controller("c", robot);
+    controller.addTask<task::JointAccelerationTask>("posture");
+    expectError([&] { controller.getTask("postur"); }, {"no task named 'postur'", "posture"});
+    expectError([&] { controller.removeConstraint("limits"); }, {"no constraint named 'limits'"});
+    expectError([&] { controller.addTask<task::JointAccelerationTask>("posture"); }, {"already added"});
+    expectError([] { optim::Controller("c", std::make_shared<robot::RobotModel>()); }, {"must be loaded"});
+}
+
+TEST(Errors, NonFiniteStateMakesUpdateFailWithFiniteTorque)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    optim::Controller controller("c", robot);
+    controller.addTask<task::JointAccelerationTask>("posture");
+    controller.addConstraint<constraint::JointTorqueLimitConstraint>("torque");
+    controller.activateTasksAndConstraints();
+    robot->setRobotState(Eigen::VectorXd::Constant(n, 0.1), Eigen::VectorXd::Zero(n));
+    ASSERT_TRUE(controller.update(0.0, 0.001));
+    const Eigen::VectorXd last_good = controller.getJointTorqueCommand();
+
+    for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+        Eigen::VectorXd q = Eigen::VectorXd::Constant(n, 0.1);
+        q[3] = bad;
+        EXPECT_NO_THROW(robot->setRobotState(q, Eigen::VectorXd::Zero(n)));
+        EXPECT_FALSE(robot->isStateValid());
+        EXPECT_FALSE(controller.update(0.001, 0.001));
+        EXPECT_EQ(controller.getReturnCode(), optim::ReturnCode::InvalidInput);
+        EXPECT_TRUE(controller.getJointTorqueCommand().allFinite());
+        EXPECT_EQ(controller.getJointTorqueCommand(), last_good);
+    }
+    robot->setRobotState(Eigen::VectorXd::Constant(n, 0.1), Eigen::VectorXd::Zero(n));
+    EXPECT_TRUE(controller.update(0.002, 0.001));
+}
+
+TEST(Errors, FloatingBaseStateRejectsANonRigidPose)
+{
+    auto robot = test::loadRobot(test::kTalosUrdf, robot::BaseType::Floating);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    Eigen::Matrix4d squashed = Eigen::Matrix4d::Identity();
+    squashed(0, 0) = 2.0;
+    robot->setRobotState(squashed, Eigen::VectorXd::Zero(n), math::Vector6d::Zero(), Eigen::VectorXd::Zero(n),
+                         Eigen::Vector3d(0, 0, -9.81));
+    EXPECT_FALSE(robot->isStateValid());
+    expectError([&] { robot->setRobotState(Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)); }, {"floating base"});
+}

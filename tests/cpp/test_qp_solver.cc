@@ -1,0 +1,141 @@
+// QP solutions against the closed form (no active inequality) and against
+// the KKT conditions (active torque limits).
+#include "FixedFunctions.h"
+#include "TestRobots.h"
+
+#include <orca/orca.h>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+using namespace orca;
+using optim::ControlVariable;
+
+namespace {
+
+/// Solves min 1/2 x'Hx + g'x s.t. A x = b by its KKT system.
+Eigen::VectorXd equalityConstrainedMinimiser(const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
+                                             const Eigen::MatrixXd& A, const Eigen::VectorXd& b)
+{
+    const auto n = H.rows(), m = A.rows();
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + m, n + m);
+    K.topLeftCorner(n, n) = H;
+    K.topRightCorner(n, m) = A.transpose();
+    K.bottomLeftCorner(m, n) = A;
+    Eigen::VectorXd rhs(n + m);
+    rhs << -g, b;
+    return K.fullPivLu().solve(rhs).head(n);
+}
+
+} // namespace
+
+TEST(QPSolver, MatchesTheClosedFormWithoutActiveInequalities)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    auto layout = std::make_shared<optim::ControlVariableMapping>(robot->getNrOfDegreesOfFreedom(), false);
+    const int N = layout->getTotalSize();
+    std::mt19937 rng(21);
+    auto solver = optim::QPSolver::create(optim::QPSolverImplType::proxqp);
+
+    for (int trial = 0; trial < 10; ++trial) {
+        const Eigen::MatrixXd E = test::randomVector((N + 4) * N, rng).reshaped(N + 4, N);
+        const Eigen::VectorXd f = test::randomVector(N + 4, rng);
+        const Eigen::MatrixXd A = test::randomVector(5 * N, rng).reshaped(5, N);
+        const Eigen::VectorXd b = test::randomVector(5, rng);
+        const Eigen::MatrixXd Cin = test::randomVector(3 * N, rng).reshaped(3, N);
+        const Eigen::VectorXd wide = Eigen::VectorXd::Constant(3, 1e6);
+        test::FixedQuadraticTask task("task", ControlVariable::X, E, f);
+        test::FixedLinearConstraint equality("eq", ControlVariable::X, A, b, b);
+        test::FixedLinearConstraint inactive("in", ControlVariable::X, Cin, -wide, wide);
+        for (common::TaskBase* o : std::initializer_list<common::TaskBase*>{&task, &equality, &inactive}) {
+            o->setRobotModel(robot);
+            o->setControlVariableMapping(layout);
+            o->activate();
+            o->update(0.0, 0.001);
+        }
+        optim::Problem problem;
+        problem.build(N, {&task}, {&equality, &inactive});
+        ASSERT_EQ(solver->solve(problem), optim::ReturnCode::Success);
+        const Eigen::VectorXd expected = equalityConstrainedMinimiser(E.transpose() * E, E.transpose() * f, A, b);
+        EXPECT_LT((solver->getPrimalSolution() - expected).norm(), 1e-6 * (1.0 + expected.norm())) << "trial " << trial;
+    }
+}
+
+TEST(QPSolver, SatisfiesKktConditionsWithActiveTorqueLimits)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    std::mt19937 rng(4);
+    int active_total = 0;
+    for (int trial = 0; trial < 5; ++trial) {
+        test::setRandomState(*robot, rng);
+        optim::Controller controller("controller", robot);
+        auto servo = std::make_shared<common::CartesianAccelerationPID>("servo");
+        servo->setControlFrame("panda_hand");
+        servo->pid()->setProportionalGain(2000.0);
+        servo->setDesiredPose(test::randomPose(rng));
+        auto task = controller.addTask<task::CartesianTask>("hand");
+        task->setServoController(servo);
+        auto limits = controller.addConstraint<constraint::JointTorqueLimitConstraint>("torque");
+        limits->setLimits(Eigen::VectorXd::Constant(n, -10.0), Eigen::VectorXd::Constant(n, 10.0));
+        controller.activateTasksAndConstraints();
+        ASSERT_TRUE(controller.update(0.0, 0.001)) << optim::toString(controller.getReturnCode());
+
+        const auto& p = controller.getProblem();
+        const Eigen::VectorXd& x = controller.getSolution();
+        const Eigen::MatrixXd& A = p.getConstraintMatrix(); // the dynamics: all equalities here
+        ASSERT_TRUE(p.getLowerBound() == p.getUpperBound());
+        const double tol = 1e-6;
+        EXPECT_LT((A * x - p.getLowerBound()).cwiseAbs().maxCoeff(), 1e-6);
+        EXPECT_TRUE((x.array() >= p.getVariableLowerBound().array() - tol).all());
+        EXPECT_TRUE((x.array() <= p.getVariableUpperBound().array() + tol).all());
+
+        // Active bounds join the equalities; the minimiser of that equality
+        // problem must be x, and the multipliers must have the right signs.
+        std::vector<int> lower, upper;
+        for (int i = 0; i < x.size(); ++i) {
+            if (x[i] - p.getVariableLowerBound()[i] < 1e-5) lower.push_back(i);
+            if (p.getVariableUpperBound()[i] - x[i] < 1e-5) upper.push_back(i);
+        }
+        const int n_active = static_cast<int>(lower.size() + upper.size());
+        active_total += n_active;
+        Eigen::MatrixXd Aa(A.rows() + n_active, x.size());
+        Eigen::VectorXd ba(A.rows() + n_active);
+        Aa.topRows(A.rows()) = A;
+        ba.head(A.rows()) = p.getLowerBound();
+        int r = static_cast<int>(A.rows());
+        for (int i : lower) { Aa.row(r) = Eigen::RowVectorXd::Unit(x.size(), i); ba[r++] = p.getVariableLowerBound()[i]; }
+        for (int i : upper) { Aa.row(r) = Eigen::RowVectorXd::Unit(x.size(), i); ba[r++] = p.getVariableUpperBound()[i]; }
+        const Eigen::VectorXd x_kkt = equalityConstrainedMinimiser(p.getHessian(), p.getGradient(), Aa, ba);
+        EXPECT_LT((x - x_kkt).norm(), 1e-5 * (1.0 + x.norm())) << "trial " << trial;
+
+        // H x + g + A' lambda + mu = 0 with mu >= 0 on upper, <= 0 on lower bounds.
+        const Eigen::VectorXd multipliers =
+            Aa.transpose().colPivHouseholderQr().solve(-(p.getHessian() * x + p.getGradient()));
+        const Eigen::VectorXd stationarity = p.getHessian() * x + p.getGradient() + Aa.transpose() * multipliers;
+        EXPECT_LT(stationarity.norm(), 1e-5 * (1.0 + p.getGradient().norm()));
+        const double mu_tol = 1e-6 * (1.0 + multipliers.cwiseAbs().maxCoeff());
+        for (std::size_t k = 0; k < lower.size(); ++k)
+            EXPECT_LE(multipliers[A.rows() + k], mu_tol);
+        for (std::size_t k = 0; k < upper.size(); ++k)
+            EXPECT_GE(multipliers[A.rows() + lower.size() + k], -mu_tol);
+    }
+    EXPECT_GT(active_total, 0) << "the torque limits never bound: the test checked nothing";
+}
+
+TEST(QPSolver, WarmStartKeepsTheSameSolution)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    std::mt19937 rng(8);
+    test::setRandomState(*robot, rng);
+    optim::Controller controller("controller", robot);
+    auto posture = controller.addTask<task::JointAccelerationTask>("posture");
+    posture->pid()->setProportionalGain(10.0);
+    controller.activateTasksAndConstraints();
+    ASSERT_TRUE(controller.update(0.0, 0.001));
+    const Eigen::VectorXd first = controller.getSolution();
+    const int cold_iterations = controller.getSolver().getIterations();
+    ASSERT_TRUE(controller.update(0.001, 0.001));
+    EXPECT_LT((controller.getSolution() - first).norm(), 1e-6 * first.norm());
+    EXPECT_LE(controller.getSolver().getIterations(), cold_iterations);
+}

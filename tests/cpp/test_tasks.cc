@@ -1,0 +1,144 @@
+// Tasks' (E, f) against their equations, computed here from the robot's
+// kinematics and the servo's gains.
+#include "TestRobots.h"
+
+#include <orca/orca.h>
+
+#include <gtest/gtest.h>
+
+using namespace orca;
+
+namespace {
+std::shared_ptr<optim::ControlVariableMapping> layoutOf(const robot::RobotModel& robot)
+{
+    return std::make_shared<optim::ControlVariableMapping>(robot.getNrOfDegreesOfFreedom(), robot.isFloatingBase());
+}
+
+template <class Object>
+void attach(Object& object, const std::shared_ptr<robot::RobotModel>& robot,
+            const std::shared_ptr<optim::ControlVariableMapping>& layout)
+{
+    object.setRobotModel(robot);
+    object.setControlVariableMapping(layout);
+    object.resize();
+}
+} // namespace
+
+TEST(CartesianTask, AffineFunctionIsJacobianAndBiasMinusDesiredAcceleration)
+{
+    auto robot = test::loadRobot(test::kTalosUrdf, robot::BaseType::Floating);
+    std::mt19937 rng(11);
+    test::setRandomState(*robot, rng);
+    auto layout = layoutOf(*robot);
+
+    const std::string frame = "arm_left_7_link";
+    auto servo = std::make_shared<common::CartesianAccelerationPID>("servo");
+    servo->setControlFrame(frame);
+    math::Vector6d kp, kd;
+    kp << 100, 200, 300, 40, 50, 60;
+    kd << 10, 20, 30, 4, 5, 6;
+    servo->pid()->setProportionalGain(kp);
+    servo->pid()->setDerivativeGain(kd);
+
+    // Desired: shifted by dp and rotated by theta about a world axis, so the
+    // error is known in closed form: [dp ; theta * axis].
+    const Eigen::Matrix4d current = robot->getTransform(frame);
+    const Eigen::Vector3d dp(0.01, -0.02, 0.03);
+    const Eigen::Vector3d axis = Eigen::Vector3d(1, 2, -1).normalized();
+    const double theta = 0.3;
+    Eigen::Matrix4d desired = current;
+    desired.topLeftCorner<3, 3>() = Eigen::AngleAxisd(theta, axis) * current.topLeftCorner<3, 3>();
+    desired.topRightCorner<3, 1>() += dp;
+    const math::Vector6d v_des = test::randomVector(6, rng);
+    const math::Vector6d a_ff = test::randomVector(6, rng);
+    servo->setDesired(desired, v_des, a_ff);
+
+    task::CartesianTask task("hand");
+    task.setServoController(servo);
+    attach(task, robot, layout);
+    task.activate();
+    task.update(0.0, 0.001);
+
+    math::Vector6d error;
+    error << dp, theta * axis;
+    const Eigen::MatrixXd J = robot->getFrameFreeFloatingJacobian(frame);
+    const math::Vector6d velocity = J * robot->getGeneralisedVelocity();
+    const math::Vector6d a_des = a_ff + kp.cwiseProduct(error) + kd.cwiseProduct(v_des - velocity);
+
+    EXPECT_LT((task.getE() - J).norm(), 1e-12);
+    EXPECT_LT((task.getf() - (robot->getFrameBiasAcc(frame) - a_des)).norm(), 1e-9 * a_des.norm());
+    EXPECT_EQ(task.getControlVariable(), optim::ControlVariable::GeneralisedAcceleration);
+}
+
+TEST(CartesianTask, BaseFrameExpressesTheReferenceInThatFrame)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    std::mt19937 rng(5);
+    test::setRandomState(*robot, rng);
+    auto servo = std::make_shared<common::CartesianAccelerationPID>("servo");
+    servo->setControlFrame("panda_hand");
+    servo->setBaseFrame("panda_link3");
+    servo->pid()->setProportionalGain(10.0);
+    const Eigen::Matrix4d base = robot->getTransform("panda_link3");
+    const Eigen::Matrix4d target_in_world = test::randomPose(rng);
+    servo->setDesiredPose(base.inverse() * target_in_world);
+    task::CartesianTask task("hand");
+    task.setServoController(servo);
+    attach(task, robot, layoutOf(*robot));
+    task.activate();
+    task.update(0.0, 0.001);
+    EXPECT_LT((servo->getDesiredPoseInWorld() - target_in_world).norm(), 1e-12);
+    EXPECT_LT((servo->getPoseError() - math::poseError(target_in_world, robot->getTransform("panda_hand"))).norm(),
+              1e-12);
+}
+
+TEST(JointAccelerationTask, AffineFunctionIsMinusThePdAcceleration)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    std::mt19937 rng(2);
+    test::setRandomState(*robot, rng);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    task::JointAccelerationTask task("posture");
+    const Eigen::VectorXd kp = test::randomVector(n, rng).cwiseAbs() * 100;
+    task.pid()->setProportionalGain(kp);
+    task.pid()->setDerivativeGain(7.0);
+    attach(task, robot, layoutOf(*robot));
+    const Eigen::VectorXd q_des = test::randomVector(n, rng), qd_des = test::randomVector(n, rng),
+                          qdd_des = test::randomVector(n, rng);
+    task.setDesired(q_des, qd_des, qdd_des);
+    task.activate();
+    task.update(0.0, 0.001);
+    const Eigen::VectorXd a_des = qdd_des + kp.cwiseProduct(q_des - robot->getJointPos()) +
+                                  7.0 * (qd_des - robot->getJointVel());
+    EXPECT_LT((task.getE() - Eigen::MatrixXd::Identity(n, n)).norm(), 1e-15);
+    EXPECT_LT((task.getf() + a_des).norm(), 1e-12);
+}
+
+TEST(TaskLifecycle, WeightRampsMonotonicallyOverTheRampDuration)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    task::RegularisationTask<optim::ControlVariable::JointTorque> task("reg");
+    attach(task, robot, layoutOf(*robot));
+    task.setWeight(2.0);
+    task.setRampDuration(0.1);
+    EXPECT_EQ(task.getState(), common::TaskState::Init);
+    ASSERT_TRUE(task.activate());
+    EXPECT_EQ(task.getState(), common::TaskState::Activating);
+    double previous = task.getEffectiveWeight();
+    EXPECT_EQ(previous, 0.0);
+    for (int k = 0; k < 100; ++k) {
+        task.update(k * 0.001, 0.001);
+        EXPECT_GE(task.getEffectiveWeight(), previous);
+        previous = task.getEffectiveWeight();
+    }
+    EXPECT_EQ(task.getState(), common::TaskState::Activated);
+    EXPECT_DOUBLE_EQ(task.getEffectiveWeight(), 2.0);
+    ASSERT_TRUE(task.deactivate());
+    for (int k = 0; k < 100; ++k) {
+        task.update(k * 0.001, 0.001);
+        EXPECT_LE(task.getEffectiveWeight(), previous);
+        previous = task.getEffectiveWeight();
+    }
+    EXPECT_EQ(task.getState(), common::TaskState::Deactivated);
+    EXPECT_EQ(task.getEffectiveWeight(), 0.0);
+}
