@@ -8,7 +8,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-option(ORCA_BUILD_PYTHON "Build the nanobind Python extension" ${SKBUILD})
+if(SKBUILD)
+  set(orca_python_default ON)
+else()
+  set(orca_python_default OFF)
+endif()
+option(ORCA_BUILD_PYTHON "Build the nanobind Python extension" ${orca_python_default})
 option(ORCA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 find_program(ORCA_CCACHE ccache)

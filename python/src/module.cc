@@ -14,13 +14,7 @@ NB_MODULE(_orca, m)
 {
     m.doc() = "ORCA whole-body controller (C++ core)";
     m.attr("__version__") = "0.1.0";
-    nb::register_exception_translator([](const std::exception_ptr& p, void*) {
-        try {
-            std::rethrow_exception(p);
-        } catch (const orca::Error& e) {
-            PyErr_SetString(PyExc_RuntimeError, e.what());
-        }
-    });
+    // orca::Error is a std::runtime_error: nanobind raises it as RuntimeError with its message.
 
     auto robot = m.def_submodule("robot", "Robot models: URDF loading, state, kinematics and dynamics");
     nb::enum_<BaseType>(robot, "BaseType")

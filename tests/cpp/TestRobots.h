@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include <gtest/gtest.h>
+
 #include <memory>
 #include <random>
 #include <string>
@@ -22,6 +24,12 @@ inline std::shared_ptr<robot::RobotModel> loadRobot(const std::string& url,
     auto robot = std::make_shared<robot::RobotModel>();
     robot->loadModelFromFile(url, base);
     return robot;
+}
+
+/// "Panda" / "Talos": readable names for tests parameterised by (URDF, base type).
+inline std::string robotName(const ::testing::TestParamInfo<std::pair<std::string, robot::BaseType>>& info)
+{
+    return info.param.first.find("talos") != std::string::npos ? "Talos" : "Panda";
 }
 
 /// Uniform in [min, max] where the limits are finite, in [-1, 1] elsewhere.

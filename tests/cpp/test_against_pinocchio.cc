@@ -135,7 +135,8 @@ TEST_P(DynamicsAgainstRnea, MatchesRneaAndCrbaAtRandomStates)
 
 INSTANTIATE_TEST_SUITE_P(PandaAndTalos, DynamicsAgainstRnea,
                          ::testing::Values(std::make_pair(test::kPandaUrdf, robot::BaseType::Fixed),
-                                           std::make_pair(test::kTalosUrdf, robot::BaseType::Floating)));
+                                           std::make_pair(test::kTalosUrdf, robot::BaseType::Floating)),
+                         test::robotName);
 
 // The standalone use from the original documentation, as written there.
 TEST(DynamicsEquationStandalone, HoldsTheEquationAtTheModelState)

@@ -102,4 +102,5 @@ TEST_P(FiniteDifferences, JacobianAndBiasAccelerationMatchTheMotion)
 
 INSTANTIATE_TEST_SUITE_P(PandaAndTalos, FiniteDifferences,
                          ::testing::Values(std::make_pair(test::kPandaUrdf, robot::BaseType::Fixed),
-                                           std::make_pair(test::kTalosUrdf, robot::BaseType::Floating)));
+                                           std::make_pair(test::kTalosUrdf, robot::BaseType::Floating)),
+                         test::robotName);

@@ -1,0 +1,33 @@
+# The two set-up commands of the README:
+#   make demo   installs orca and runs the C++ Panda example
+#   make test   installs orca with its test dependencies and runs every test
+PYTHON ?= python3
+BUILD ?= build
+JOBS ?= 2
+PREFIX_PATH = $$($(PYTHON) -m orca --cmake-prefix-path)
+
+.PHONY: install install-test demo test test-cpp test-python clean
+
+install:
+	$(PYTHON) -m pip install ".[demo]"
+
+install-test:
+	$(PYTHON) -m pip install ".[test]"
+
+demo: install
+	cmake -S examples/cpp -B $(BUILD)/examples -DCMAKE_PREFIX_PATH="$(PREFIX_PATH)"
+	cmake --build $(BUILD)/examples -j $(JOBS)
+	$(BUILD)/examples/panda_reach --duration 3
+
+test: install-test test-cpp test-python
+
+test-cpp:
+	cmake -S tests -B $(BUILD)/tests -DCMAKE_PREFIX_PATH="$(PREFIX_PATH)"
+	cmake --build $(BUILD)/tests -j $(JOBS)
+	cd $(BUILD)/tests && ctest --output-on-failure -j $(JOBS)
+
+test-python:
+	$(PYTHON) -m pytest tests/python -q
+
+clean:
+	rm -rf $(BUILD)
