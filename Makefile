@@ -6,7 +6,7 @@ BUILD ?= build
 JOBS ?= 2
 PREFIX_PATH = $$($(PYTHON) -m orca --cmake-prefix-path)
 
-.PHONY: install install-test demo test test-cpp test-python clean
+.PHONY: install install-test demo test test-cpp test-python bench clean
 
 install:
 	$(PYTHON) -m pip install ".[demo]"
@@ -28,6 +28,12 @@ test-cpp:
 
 test-python:
 	$(PYTHON) -m pytest tests/python -q
+
+# Benchmarks (Release build, never part of the tests).
+bench: install
+	cmake -S bench -B $(BUILD)/bench -DCMAKE_PREFIX_PATH="$(PREFIX_PATH)"
+	cmake --build $(BUILD)/bench -j $(JOBS)
+	$(BUILD)/bench/bench_controller --cycles 5000 --warmup 500
 
 clean:
 	rm -rf $(BUILD)

@@ -1,0 +1,85 @@
+// Controller time per cycle, from state in to torque out, on a Panda reaching
+// through moving Cartesian targets while Pinocchio's forward dynamics
+// integrates the torques at 1 kHz (so the state is never frozen).
+//
+//   bench_controller [--cycles N] [--warmup N]
+#include "PandaReachScenario.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <new>
+#include <string>
+#include <vector>
+
+// Counts every operator new of the process, to report allocations per cycle.
+static std::atomic<long> g_allocations{0};
+void* operator new(std::size_t size)
+{
+    g_allocations.fetch_add(1, std::memory_order_relaxed);
+    if (void* p = std::malloc(size))
+        return p;
+    throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace orca;
+
+int main(int argc, char** argv)
+{
+    int cycles = 5000, warmup = 500;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        const std::string arg = argv[i];
+        if (arg == "--cycles")
+            cycles = std::atoi(argv[i + 1]);
+        else if (arg == "--warmup")
+            warmup = std::atoi(argv[i + 1]);
+    }
+    const double dt = 0.001;
+    examples::PandaReachScenario scenario;
+    auto& controller = *scenario.controller;
+
+    std::vector<double> times;
+    times.reserve(cycles);
+    long allocations = 0;
+    int failures = 0;
+    for (int k = 0; k < warmup + cycles; ++k) {
+        const double t = k * dt;
+        // A target moving on a circle, so the task keeps working.
+        Eigen::Matrix4d target = scenario.start_pose;
+        target.topRightCorner<3, 1>() += 0.1 * Eigen::Vector3d(std::cos(t) - 1.0, std::sin(t), 0.0);
+        scenario.servo->setDesiredPose(target);
+
+        const long allocations_before = g_allocations.load();
+        const auto begin = std::chrono::steady_clock::now();
+        scenario.robot->setRobotState(scenario.q, scenario.v);
+        failures += controller.update(t, dt) ? 0 : 1;
+        const Eigen::VectorXd& tau = controller.getJointTorqueCommand();
+        const auto end = std::chrono::steady_clock::now();
+        if (k >= warmup) {
+            times.push_back(std::chrono::duration<double, std::micro>(end - begin).count());
+            allocations += g_allocations.load() - allocations_before;
+        }
+        scenario.simulate(tau, dt);
+    }
+    std::sort(times.begin(), times.end());
+    const auto percentile = [&](double p) { return times[std::min<std::size_t>(times.size() - 1, p * times.size())]; };
+    const auto& problem = controller.getProblem();
+    int equalities = 0, bounded_variables = 0;
+    for (int i = 0; i < problem.getNumberOfConstraints(); ++i)
+        equalities += problem.getLowerBound()[i] == problem.getUpperBound()[i] ? 1 : 0;
+    for (int i = 0; i < problem.getNumberOfVariables(); ++i)
+        bounded_variables += std::isfinite(problem.getVariableLowerBound()[i]) ||
+                                     std::isfinite(problem.getVariableUpperBound()[i]) ? 1 : 0;
+    std::printf("| scenario | backend | QP variables | equalities | inequalities | median [us] | p99 [us] | max [us] | allocations / cycle | failures |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| panda_reach | %s | %d | %d | %d (+%d bounded variables) | %.1f | %.1f | %.1f | %.1f | %d |\n",
+                optim::toString(controller.getSolver().getImplType()), problem.getNumberOfVariables(), equalities,
+                problem.getNumberOfConstraints() - equalities, bounded_variables, percentile(0.5), percentile(0.99),
+                times.back(), double(allocations) / cycles, failures);
+    return 0;
+}

@@ -1,0 +1,78 @@
+#pragma once
+
+// The Panda reaching scenario shared by the example and the benchmark: a
+// controller (Cartesian reach, posture, torque and acceleration limits) on
+// a Panda from example-robot-data, and a simulation of the same robot that
+// integrates Pinocchio's forward dynamics (semi-implicit Euler).
+#include <orca/orca.h>
+
+#include <pinocchio/algorithm/aba.hpp>
+#include <pinocchio/multibody/data.hpp>
+#include <pinocchio/multibody/model.hpp>
+#include <pinocchio/parsers/urdf.hpp>
+
+#include <memory>
+#include <string>
+
+namespace orca::examples {
+
+class PandaReachScenario {
+public:
+    static constexpr const char* kUrdf = "package://example-robot-data/robots/panda_description/urdf/panda.urdf";
+    static constexpr const char* kHand = "panda_hand";
+
+    PandaReachScenario()
+        : robot(std::make_shared<robot::RobotModel>("panda"))
+    {
+        robot->loadModelFromFile(kUrdf);
+        const int ndof = robot->getNrOfDegreesOfFreedom();
+        pinocchio::urdf::buildModel(robot::resolvePackageUri(kUrdf), sim_model_);
+        sim_data_ = pinocchio::Data(sim_model_);
+        q.resize(ndof);
+        q << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02;
+        v.setZero(ndof);
+        robot->setRobotState(q, v);
+        start_pose = robot->getTransform(kHand);
+
+        controller = std::make_unique<optim::Controller>("controller", robot, optim::ResolutionStrategy::OneLevelWeighted,
+                                                         optim::QPSolverImplType::proxqp);
+        servo = std::make_shared<common::CartesianAccelerationPID>("hand_servo");
+        servo->setControlFrame(kHand);
+        servo->pid()->setProportionalGain(100.0);
+        servo->pid()->setDerivativeGain(20.0);
+        servo->setDesiredPose(start_pose);
+        controller->addTask<task::CartesianTask>("reach")->setServoController(servo);
+
+        // Posture in the arm's null space (a small weight, so it yields to the reach).
+        auto posture = controller->addTask<task::JointAccelerationTask>("posture");
+        posture->setWeight(1e-4);
+        posture->pid()->setProportionalGain(25.0);
+        posture->pid()->setDerivativeGain(10.0);
+        posture->setDesired(q, Eigen::VectorXd::Zero(ndof), Eigen::VectorXd::Zero(ndof));
+
+        controller->addConstraint<constraint::JointTorqueLimitConstraint>("torque_limits");
+        controller->addConstraint<constraint::JointAccelerationLimitConstraint>("acceleration_limits")
+            ->setLimits(Eigen::VectorXd::Constant(ndof, -20.0), Eigen::VectorXd::Constant(ndof, 20.0));
+        controller->activateTasksAndConstraints();
+    }
+
+    /// Applies tau to the simulated robot for dt.
+    void simulate(const Eigen::VectorXd& tau, double dt)
+    {
+        const Eigen::VectorXd& ddq = pinocchio::aba(sim_model_, sim_data_, q, v, tau);
+        v += dt * ddq;
+        q += dt * v;
+    }
+
+    std::shared_ptr<robot::RobotModel> robot;
+    std::unique_ptr<optim::Controller> controller;
+    std::shared_ptr<common::CartesianAccelerationPID> servo;
+    Eigen::Matrix4d start_pose;
+    Eigen::VectorXd q, v; ///< the simulated state
+
+private:
+    pinocchio::Model sim_model_;
+    pinocchio::Data sim_data_;
+};
+
+} // namespace orca::examples
