@@ -29,6 +29,16 @@ find_package(Eigen3 REQUIRED)
 set(Boost_NO_WARN_NEW_VERSIONS ON)
 find_package(pinocchio REQUIRED)
 find_package(proxsuite REQUIRED COMPONENTS proxsuite)
+find_package(eiquadprog REQUIRED)
+find_package(qpOASES REQUIRED)
+# qpOASES' package config sets variables only: wrap them in a target like the
+# other dependencies (its headers then come in as system headers).
+if(NOT TARGET qpOASES::qpOASES)
+  add_library(qpOASES::qpOASES SHARED IMPORTED)
+  set_target_properties(qpOASES::qpOASES PROPERTIES
+    IMPORTED_LOCATION "${qpOASES_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${qpOASES_INCLUDE_DIR}")
+endif()
 
 set(ORCA_SOURCES
   src/common/CartesianAccelerationPID.cc
@@ -46,8 +56,10 @@ set(ORCA_SOURCES
   src/optim/Controller.cc
   src/optim/ControlVariable.cc
   src/optim/ControlVariableMapping.cc
+  src/optim/EiquadprogSolver.cc
   src/optim/Problem.cc
   src/optim/ProxQPSolver.cc
+  src/optim/QPOASESSolver.cc
   src/optim/QPSolver.cc
   src/optim/QPSolverImplType.cc
   src/optim/ResolutionStrategy.cc
@@ -72,7 +84,8 @@ target_compile_options(orca PRIVATE -Wall -Wextra)
 # solvers are private so that a user's build never sees their headers.
 target_link_libraries(orca
   PUBLIC Eigen3::Eigen
-  PRIVATE pinocchio::pinocchio_default pinocchio::pinocchio_parsers proxsuite::proxsuite ${CMAKE_DL_LIBS})
+  PRIVATE pinocchio::pinocchio_default pinocchio::pinocchio_parsers eiquadprog::eiquadprog proxsuite::proxsuite
+          qpOASES::qpOASES ${CMAKE_DL_LIBS})
 set_target_properties(orca PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 if(ORCA_SANITIZE)

@@ -12,7 +12,7 @@ function(orca_add_cmeel_prefix)
       RESULT_VARIABLE status)
     if(NOT status EQUAL 0)
       message(FATAL_ERROR "'${Python_EXECUTABLE} -m cmeel cmake' failed: install the "
-                          "build requirements listed in pyproject.toml (pip install cmeel pin proxsuite)")
+                          "build requirements listed in pyproject.toml (pip install cmeel pin proxsuite eiquadprog cmeel-qpoases)")
     endif()
   endif()
   string(REPLACE ":" ";" prefix "${prefix}")

@@ -1,4 +1,6 @@
+#include "optim/EiquadprogSolver.h"
 #include "optim/ProxQPSolver.h"
+#include "optim/QPOASESSolver.h"
 
 #include <orca/common/Error.h>
 #include <orca/optim/QPSolver.h>
@@ -9,11 +11,11 @@ std::unique_ptr<QPSolver> QPSolver::create(QPSolverImplType type)
 {
     switch (type) {
     case QPSolverImplType::proxqp: return std::make_unique<ProxQPSolver>();
-    case QPSolverImplType::eiquadprog:
-    case QPSolverImplType::qpOASES: break;
+    case QPSolverImplType::eiquadprog: return std::make_unique<EiquadprogSolver>();
+    case QPSolverImplType::qpOASES: return std::make_unique<QPOASESSolver>();
     }
-    throw Error(std::string("QPSolver: the '") + toString(type) +
-                "' backend is not part of this build; available: proxqp");
+    throw Error(std::string("QPSolver: unknown backend '") + toString(type) +
+                "'; available: proxqp, eiquadprog, qpOASES");
 }
 
 } // namespace orca::optim

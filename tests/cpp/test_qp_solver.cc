@@ -1,5 +1,5 @@
 // QP solutions against the closed form (no active inequality) and against
-// the KKT conditions (active torque limits).
+// the KKT conditions (active torque limits), for every backend.
 #include "FixedFunctions.h"
 #include "TestRobots.h"
 
@@ -7,6 +7,9 @@
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
+
+#include <ostream>
+#include <string>
 
 using namespace orca;
 using optim::ControlVariable;
@@ -27,15 +30,36 @@ Eigen::VectorXd equalityConstrainedMinimiser(const Eigen::MatrixXd& H, const Eig
     return K.fullPivLu().solve(rhs).head(n);
 }
 
+/// Every test runs on each backend.
+class QPSolver : public ::testing::TestWithParam<optim::QPSolverImplType> {};
+
+std::string backendName(const ::testing::TestParamInfo<optim::QPSolverImplType>& info)
+{
+    return optim::toString(info.param);
+}
+
 } // namespace
 
-TEST(QPSolver, MatchesTheClosedFormWithoutActiveInequalities)
+namespace orca::optim {
+// GoogleTest prints a parameter through PrintTo, found next to the type.
+inline void PrintTo(QPSolverImplType type, std::ostream* os)
+{
+    *os << toString(type);
+}
+} // namespace orca::optim
+
+INSTANTIATE_TEST_SUITE_P(Backends, QPSolver,
+                         ::testing::Values(optim::QPSolverImplType::proxqp, optim::QPSolverImplType::eiquadprog,
+                                           optim::QPSolverImplType::qpOASES),
+                         backendName);
+
+TEST_P(QPSolver, MatchesTheClosedFormWithoutActiveInequalities)
 {
     auto robot = test::loadRobot(test::kPandaUrdf);
     auto layout = std::make_shared<optim::ControlVariableMapping>(robot->getNrOfDegreesOfFreedom(), false);
     const int N = layout->getTotalSize();
     std::mt19937 rng(21);
-    auto solver = optim::QPSolver::create(optim::QPSolverImplType::proxqp);
+    auto solver = optim::QPSolver::create(GetParam());
 
     for (int trial = 0; trial < 10; ++trial) {
         const Eigen::MatrixXd E = test::randomVector((N + 4) * N, rng).reshaped(N + 4, N);
@@ -61,7 +85,7 @@ TEST(QPSolver, MatchesTheClosedFormWithoutActiveInequalities)
     }
 }
 
-TEST(QPSolver, SatisfiesKktConditionsWithActiveTorqueLimits)
+TEST_P(QPSolver, SatisfiesKktConditionsWithActiveTorqueLimits)
 {
     auto robot = test::loadRobot(test::kPandaUrdf);
     const int n = robot->getNrOfDegreesOfFreedom();
@@ -69,7 +93,7 @@ TEST(QPSolver, SatisfiesKktConditionsWithActiveTorqueLimits)
     int active_total = 0;
     for (int trial = 0; trial < 5; ++trial) {
         test::setRandomState(*robot, rng);
-        optim::Controller controller("controller", robot);
+        optim::Controller controller("controller", robot, optim::ResolutionStrategy::OneLevelWeighted, GetParam());
         auto servo = std::make_shared<common::CartesianAccelerationPID>("servo");
         servo->setControlFrame("panda_hand");
         servo->pid()->setProportionalGain(2000.0);
@@ -123,12 +147,12 @@ TEST(QPSolver, SatisfiesKktConditionsWithActiveTorqueLimits)
     EXPECT_GT(active_total, 0) << "the torque limits never bound: the test checked nothing";
 }
 
-TEST(QPSolver, WarmStartKeepsTheSameSolution)
+TEST_P(QPSolver, WarmStartKeepsTheSameSolution)
 {
     auto robot = test::loadRobot(test::kPandaUrdf);
     std::mt19937 rng(8);
     test::setRandomState(*robot, rng);
-    optim::Controller controller("controller", robot);
+    optim::Controller controller("controller", robot, optim::ResolutionStrategy::OneLevelWeighted, GetParam());
     auto posture = controller.addTask<task::JointAccelerationTask>("posture");
     posture->pid()->setProportionalGain(10.0);
     controller.activateTasksAndConstraints();
@@ -137,5 +161,50 @@ TEST(QPSolver, WarmStartKeepsTheSameSolution)
     const int cold_iterations = controller.getSolver().getIterations();
     ASSERT_TRUE(controller.update(0.001, 0.001));
     EXPECT_LT((controller.getSolution() - first).norm(), 1e-6 * first.norm());
-    EXPECT_LE(controller.getSolver().getIterations(), cold_iterations);
+    // eiquadprog has no warm start: each solve starts from the unconstrained
+    // minimiser, so only the solution is compared.
+    if (GetParam() != optim::QPSolverImplType::eiquadprog) {
+        EXPECT_LE(controller.getSolver().getIterations(), cold_iterations);
+    }
+}
+
+TEST_P(QPSolver, ReportsContradictoryEqualitiesWithoutThrowing)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    auto layout = std::make_shared<optim::ControlVariableMapping>(robot->getNrOfDegreesOfFreedom(), false);
+    const int N = layout->getTotalSize();
+    std::mt19937 rng(13);
+    auto solver = optim::QPSolver::create(GetParam());
+
+    const Eigen::MatrixXd E = test::randomVector((N + 4) * N, rng).reshaped(N + 4, N);
+    const Eigen::VectorXd f = test::randomVector(N + 4, rng);
+    const Eigen::RowVectorXd a = test::randomVector(N, rng).transpose();
+    Eigen::MatrixXd twice(2, N);
+    twice << a, a;
+    const Eigen::Vector2d contradictory(0.0, 1.0);
+    // The same number of rows, consistent: the solver must recover from the
+    // failure on a problem of the same size (qpOASES would otherwise hotstart
+    // from a failed solve).
+    const Eigen::MatrixXd C = test::randomVector(2 * N, rng).reshaped(2, N);
+    const Eigen::Vector2d d = test::randomVector(2, rng);
+    test::FixedQuadraticTask task("task", ControlVariable::X, E, f);
+    test::FixedLinearConstraint infeasible("infeasible", ControlVariable::X, twice, contradictory, contradictory);
+    test::FixedLinearConstraint feasible("feasible", ControlVariable::X, C, d, d);
+    for (common::TaskBase* o : std::initializer_list<common::TaskBase*>{&task, &infeasible, &feasible}) {
+        o->setRobotModel(robot);
+        o->setControlVariableMapping(layout);
+        o->activate();
+        o->update(0.0, 0.001);
+    }
+
+    optim::Problem problem;
+    problem.build(N, {&task}, {&infeasible});
+    optim::ReturnCode code = optim::ReturnCode::Success;
+    EXPECT_NO_THROW(code = solver->solve(problem));
+    EXPECT_NE(code, optim::ReturnCode::Success) << optim::toString(code);
+
+    problem.build(N, {&task}, {&feasible});
+    ASSERT_EQ(solver->solve(problem), optim::ReturnCode::Success);
+    const Eigen::VectorXd expected = equalityConstrainedMinimiser(E.transpose() * E, E.transpose() * f, C, d);
+    EXPECT_LT((solver->getPrimalSolution() - expected).norm(), 1e-6 * (1.0 + expected.norm()));
 }

@@ -1,0 +1,162 @@
+#include "optim/EiquadprogSolver.h"
+
+#include <orca/optim/Problem.h>
+
+#include <eiquadprog/eiquadprog-fast.hpp>
+
+#include <Eigen/Cholesky>
+
+#include <cmath>
+
+namespace orca::optim {
+
+namespace {
+// The other backends read bounds beyond +-1e20 as absent; so does this one.
+constexpr double kInfiniteBound = 1e20;
+
+// Written so that a NaN bound counts as present: it then poisons the result,
+// which the finiteness check rejects, instead of being dropped silently.
+bool isPresent(double bound)
+{
+    return !(std::abs(bound) >= kInfiniteBound);
+}
+
+// eiquadprog's test for linearly dependent constraints can miss exact
+// duplicates: given two contradictory copies of an equality row it skips the
+// second and reports the result optimal. So the rows are checked at the
+// solution, each relative to the size of its own terms: round-off leaves
+// about 1e-11 there on the controller's problems, a skipped row order one.
+constexpr double kFeasibilityTolerance = 1e-6;
+
+/// Whether C x + c0 == 0 (equality) or >= 0 holds at x, within the tolerance.
+bool holds(const Eigen::MatrixXd& C, const Eigen::VectorXd& c0, const Eigen::VectorXd& x, bool equality,
+           Eigen::VectorXd& residual)
+{
+    if (C.rows() == 0)
+        return true;
+    residual = c0;
+    residual.noalias() += C * x;
+    const double x_max = x.size() > 0 ? x.cwiseAbs().maxCoeff() : 0.0;
+    for (Eigen::Index i = 0; i < C.rows(); ++i) {
+        const double tolerance =
+            kFeasibilityTolerance * (1.0 + C.row(i).cwiseAbs().sum() * x_max + std::abs(c0[i]));
+        if (equality ? !(std::abs(residual[i]) <= tolerance) : !(residual[i] >= -tolerance))
+            return false;
+    }
+    return true;
+}
+} // namespace
+
+struct EiquadprogSolver::Impl {
+    eiquadprog::solvers::EiquadprogFast qp;
+    Eigen::LLT<Eigen::MatrixXd> llt;
+    Eigen::MatrixXd CE, CI;
+    Eigen::VectorXd ce0, ci0, x;
+    Eigen::VectorXd residual_eq, residual_in; // one each, so neither is resized
+};
+
+EiquadprogSolver::EiquadprogSolver()
+    : impl_(std::make_unique<Impl>())
+{
+}
+
+EiquadprogSolver::~EiquadprogSolver() = default;
+
+ReturnCode EiquadprogSolver::solve(const Problem& problem)
+{
+    using namespace eiquadprog::solvers;
+    auto& d = *impl_;
+    const auto& H = problem.getHessian();
+    const auto& A = problem.getConstraintMatrix();
+    const auto& lbA = problem.getLowerBound();
+    const auto& ubA = problem.getUpperBound();
+    const auto& lb = problem.getVariableLowerBound();
+    const auto& ub = problem.getVariableUpperBound();
+    const int n = problem.getNumberOfVariables();
+    const int m = problem.getNumberOfConstraints();
+    iterations_ = 0;
+    if (solution_.size() != n)
+        solution_.setZero(n);
+
+    int n_eq = 0, n_in = 0;
+    for (int i = 0; i < m; ++i) {
+        if (lbA[i] == ubA[i])
+            ++n_eq;
+        else
+            n_in += (isPresent(lbA[i]) ? 1 : 0) + (isPresent(ubA[i]) ? 1 : 0);
+    }
+    for (int i = 0; i < n; ++i)
+        n_in += (isPresent(lb[i]) ? 1 : 0) + (isPresent(ub[i]) ? 1 : 0);
+
+    // Eigen's resize() allocates only when the size changes, so in steady
+    // state (same sizes, same finite sides) nothing is allocated here.
+    d.CE.resize(n_eq, n);
+    d.ce0.resize(n_eq);
+    d.CI.resize(n_in, n);
+    d.ci0.resize(n_in);
+    d.x.resize(n);
+
+    int ie = 0, ii = 0;
+    for (int i = 0; i < m; ++i) {
+        if (lbA[i] == ubA[i]) {
+            d.CE.row(ie) = A.row(i);
+            d.ce0[ie++] = -lbA[i];
+            continue;
+        }
+        if (isPresent(lbA[i])) {
+            d.CI.row(ii) = A.row(i);
+            d.ci0[ii++] = -lbA[i];
+        }
+        if (isPresent(ubA[i])) {
+            d.CI.row(ii) = -A.row(i);
+            d.ci0[ii++] = ubA[i];
+        }
+    }
+    for (int i = 0; i < n; ++i) {
+        if (isPresent(lb[i])) {
+            d.CI.row(ii).setZero();
+            d.CI(ii, i) = 1.0;
+            d.ci0[ii++] = -lb[i];
+        }
+        if (isPresent(ub[i])) {
+            d.CI.row(ii).setZero();
+            d.CI(ii, i) = -1.0;
+            d.ci0[ii++] = ub[i];
+        }
+    }
+
+    EiquadprogFast_status status;
+    try {
+        // eiquadprog factorises H without checking the factorisation: on a
+        // Hessian that is not positive definite it would return a finite but
+        // wrong "optimum". Its factor is private, so this is a second
+        // Cholesky factorisation, the price of never reporting such a result.
+        d.llt.compute(H);
+        if (d.llt.info() != Eigen::Success)
+            return ReturnCode::NumericalFailure;
+        status = d.qp.solve_quadprog(H, problem.getGradient(), d.CE, d.ce0, d.CI, d.ci0, d.x);
+    } catch (const std::exception&) {
+        return ReturnCode::NumericalFailure;
+    }
+
+    iterations_ = d.qp.getIteratios();
+    switch (status) {
+    case EIQUADPROG_FAST_OPTIMAL:
+        if (!d.x.allFinite() || !holds(d.CE, d.ce0, d.x, true, d.residual_eq) ||
+            !holds(d.CI, d.ci0, d.x, false, d.residual_in))
+            return ReturnCode::NumericalFailure;
+        solution_ = d.x;
+        return ReturnCode::Success;
+    // With a positive definite H the cost is bounded below: eiquadprog says
+    // UNBOUNDED when no primal or dual step can satisfy a violated
+    // constraint, i.e. when the constraints are infeasible.
+    case EIQUADPROG_FAST_INFEASIBLE:
+    case EIQUADPROG_FAST_UNBOUNDED: return ReturnCode::PrimalInfeasible;
+    case EIQUADPROG_FAST_MAX_ITER_REACHED: return ReturnCode::MaxIterationsReached;
+    // Linearly dependent equalities, whether consistent or not: eiquadprog
+    // stops without telling which.
+    default: return ReturnCode::NumericalFailure;
+    }
+}
+
+} // namespace orca::optim

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <orca/optim/QPSolver.h>
+
+#include <Eigen/Core>
+
+#include <memory>
+
+namespace orca::optim {
+
+/// eiquadprog (EiquadprogFast, Goldfarb-Idnani dual active set) backend.
+/// eiquadprog takes CE x + ce0 = 0 and CI x + ci0 >= 0 only, so the rows with
+/// lbA == ubA become equalities and every finite side of the other rows and
+/// of the variable bounds becomes one inequality row (lower: a x - lb >= 0,
+/// upper: -a x + ub >= 0); infinite sides are dropped rather than passed as
+/// huge numbers, which would only cost rows. The dual method starts from the
+/// unconstrained minimiser each time: there is no warm start, and the
+/// Hessian must be positive definite. eiquadprog checks neither its Cholesky
+/// factorisation nor, reliably, duplicate constraint rows, so a result is
+/// accepted only after H has been factorised here and the constraints have
+/// been checked at the solution. eiquadprog has no tolerance setting.
+class EiquadprogSolver final : public QPSolver {
+public:
+    EiquadprogSolver();
+    ~EiquadprogSolver() override;
+
+    QPSolverImplType getImplType() const override { return QPSolverImplType::eiquadprog; }
+    ReturnCode solve(const Problem& problem) override;
+    const Eigen::VectorXd& getPrimalSolution() const override { return solution_; }
+    int getIterations() const override { return iterations_; }
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+    Eigen::VectorXd solution_;
+    int iterations_ = 0;
+};
+
+} // namespace orca::optim

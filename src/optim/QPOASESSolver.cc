@@ -1,0 +1,128 @@
+#include "optim/QPOASESSolver.h"
+
+#include <orca/optim/Problem.h>
+
+#include <qpOASES.hpp>
+
+namespace orca::optim {
+
+namespace {
+// Working-set changes allowed per init or hotstart: bounds the time one
+// control cycle can spend in the solver.
+constexpr int kMaxWorkingSetRecalculations = 1000;
+
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// qpOASES reads bounds beyond +-INFTY (1e20) as absent; an actual infinity
+// would turn its ratio tests into NaN.
+void clampBounds(const Eigen::VectorXd& from, Eigen::VectorXd& to)
+{
+    to = from.cwiseMax(-qpOASES::INFTY).cwiseMin(qpOASES::INFTY);
+}
+
+ReturnCode toReturnCode(qpOASES::returnValue value)
+{
+    using namespace qpOASES;
+    switch (value) {
+    case SUCCESSFUL_RETURN: return ReturnCode::Success;
+    case RET_MAX_NWSR_REACHED: return ReturnCode::MaxIterationsReached;
+    case RET_INIT_FAILED_INFEASIBILITY:
+    case RET_HOTSTART_STOPPED_INFEASIBILITY: return ReturnCode::PrimalInfeasible;
+    case RET_INIT_FAILED_UNBOUNDEDNESS:
+    case RET_HOTSTART_STOPPED_UNBOUNDEDNESS: return ReturnCode::DualInfeasible;
+    default: return ReturnCode::NumericalFailure;
+    }
+}
+} // namespace
+
+struct QPOASESSolver::Impl {
+    std::unique_ptr<qpOASES::SQProblem> qp;
+    qpOASES::Options options;
+    // hotstart needs a problem that init or the last hotstart solved.
+    bool initialised = false;
+    int n = -1, m = -1;
+    // qpOASES keeps pointers to H and A (shallow copies) between solves, so
+    // these buffers must outlive every call that received them.
+    RowMajorMatrix H, A;
+    Eigen::VectorXd lb, ub, lbA, ubA, x;
+    // hotstart rejects a null A even when there is no constraint row, and an
+    // empty Eigen matrix has a null data(): point it here instead.
+    double no_constraint_rows = 0.0;
+};
+
+QPOASESSolver::QPOASESSolver()
+    : impl_(std::make_unique<Impl>())
+{
+    // qpOASES prints its errors and warnings by default; a controller
+    // reports them through its return code instead.
+    impl_->options.printLevel = qpOASES::PL_NONE;
+}
+
+QPOASESSolver::~QPOASESSolver() = default;
+
+ReturnCode QPOASESSolver::solve(const Problem& problem)
+{
+    using namespace qpOASES;
+    auto& d = *impl_;
+    const int n = problem.getNumberOfVariables();
+    const int m = problem.getNumberOfConstraints();
+    iterations_ = 0;
+
+    try {
+        if (!d.qp || n != d.n || m != d.m) {
+            d.qp = std::make_unique<SQProblem>(n, m);
+            d.initialised = false;
+            d.n = n;
+            d.m = m;
+            d.H.resize(n, n);
+            d.A.resize(m, n);
+            d.lb.resize(n);
+            d.ub.resize(n);
+            d.lbA.resize(m);
+            d.ubA.resize(m);
+            d.x.resize(n);
+            solution_.setZero(n);
+        }
+        d.options.terminationTolerance = tolerance_;
+        d.qp->setOptions(d.options);
+
+        d.H = problem.getHessian();
+        d.A = problem.getConstraintMatrix();
+        clampBounds(problem.getVariableLowerBound(), d.lb);
+        clampBounds(problem.getVariableUpperBound(), d.ub);
+        clampBounds(problem.getLowerBound(), d.lbA);
+        clampBounds(problem.getUpperBound(), d.ubA);
+        const double* g = problem.getGradient().data();
+        const double* A = m > 0 ? d.A.data() : &d.no_constraint_rows;
+
+        returnValue status = RET_HOTSTART_FAILED;
+        if (d.initialised) {
+            int_t nWSR = kMaxWorkingSetRecalculations;
+            status = d.qp->hotstart(d.H.data(), g, A, d.lb.data(), d.ub.data(), d.lbA.data(), d.ubA.data(), nWSR);
+            iterations_ += static_cast<int>(nWSR);
+        }
+        // A failed hotstart leaves a working set that may not be worth
+        // continuing from (infeasible homotopy, degenerate factorisation):
+        // start again from scratch once.
+        if (status != SUCCESSFUL_RETURN) {
+            int_t nWSR = kMaxWorkingSetRecalculations;
+            status = d.qp->init(d.H.data(), g, A, d.lb.data(), d.ub.data(), d.lbA.data(), d.ubA.data(), nWSR);
+            iterations_ += static_cast<int>(nWSR);
+        }
+        d.initialised = status == SUCCESSFUL_RETURN;
+        if (status != SUCCESSFUL_RETURN)
+            return toReturnCode(status);
+
+        if (d.qp->getPrimalSolution(d.x.data()) != SUCCESSFUL_RETURN || !d.x.allFinite()) {
+            d.initialised = false;
+            return ReturnCode::NumericalFailure;
+        }
+    } catch (const std::exception&) {
+        d.qp.reset();
+        return ReturnCode::NumericalFailure;
+    }
+    solution_ = d.x;
+    return ReturnCode::Success;
+}
+
+} // namespace orca::optim
