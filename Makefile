@@ -5,6 +5,9 @@ PYTHON ?= python3
 BUILD ?= build
 JOBS ?= 2
 PREFIX_PATH = $$($(PYTHON) -m orca --cmake-prefix-path)
+# Forget packages found by an earlier configure, so that the build dirs always
+# use the orca (and dependencies) of the current Python environment.
+CONFIGURE = cmake -U "*_DIR" -DCMAKE_PREFIX_PATH="$(PREFIX_PATH)"
 
 .PHONY: install install-test demo test test-cpp test-python bench clean
 
@@ -15,14 +18,14 @@ install-test:
 	$(PYTHON) -m pip install ".[test]"
 
 demo: install
-	cmake -S examples/cpp -B $(BUILD)/examples -DCMAKE_PREFIX_PATH="$(PREFIX_PATH)"
+	$(CONFIGURE) -S examples/cpp -B $(BUILD)/examples
 	cmake --build $(BUILD)/examples -j $(JOBS)
 	$(BUILD)/examples/panda_reach --duration 3
 
 test: install-test test-cpp test-python
 
 test-cpp:
-	cmake -S tests -B $(BUILD)/tests -DCMAKE_PREFIX_PATH="$(PREFIX_PATH)"
+	$(CONFIGURE) -S tests -B $(BUILD)/tests
 	cmake --build $(BUILD)/tests -j $(JOBS)
 	cd $(BUILD)/tests && ctest --output-on-failure -j $(JOBS)
 
@@ -31,7 +34,7 @@ test-python:
 
 # Benchmarks (Release build, never part of the tests).
 bench: install
-	cmake -S bench -B $(BUILD)/bench -DCMAKE_PREFIX_PATH="$(PREFIX_PATH)"
+	$(CONFIGURE) -S bench -B $(BUILD)/bench
 	cmake --build $(BUILD)/bench -j $(JOBS)
 	$(BUILD)/bench/bench_controller --cycles 5000 --warmup 500
 
