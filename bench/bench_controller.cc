@@ -29,18 +29,12 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace orca;
 
-int main(int argc, char** argv)
+namespace {
+
+void benchPandaReach(optim::QPSolverImplType solver, int cycles, int warmup)
 {
-    int cycles = 5000, warmup = 500;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        const std::string arg = argv[i];
-        if (arg == "--cycles")
-            cycles = std::atoi(argv[i + 1]);
-        else if (arg == "--warmup")
-            warmup = std::atoi(argv[i + 1]);
-    }
     const double dt = 0.001;
-    examples::PandaReachScenario scenario;
+    examples::PandaReachScenario scenario(solver);
     auto& controller = *scenario.controller;
 
     std::vector<double> times;
@@ -75,11 +69,27 @@ int main(int argc, char** argv)
     for (int i = 0; i < problem.getNumberOfVariables(); ++i)
         bounded_variables += std::isfinite(problem.getVariableLowerBound()[i]) ||
                                      std::isfinite(problem.getVariableUpperBound()[i]) ? 1 : 0;
-    std::printf("| scenario | backend | QP variables | equalities | inequalities | median [us] | p99 [us] | max [us] | allocations / cycle | failures |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     std::printf("| panda_reach | %s | %d | %d | %d (+%d bounded variables) | %.1f | %.1f | %.1f | %.1f | %d |\n",
                 optim::toString(controller.getSolver().getImplType()), problem.getNumberOfVariables(), equalities,
                 problem.getNumberOfConstraints() - equalities, bounded_variables, percentile(0.5), percentile(0.99),
                 times.back(), double(allocations) / cycles, failures);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    int cycles = 5000, warmup = 500;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        const std::string arg = argv[i];
+        if (arg == "--cycles")
+            cycles = std::atoi(argv[i + 1]);
+        else if (arg == "--warmup")
+            warmup = std::atoi(argv[i + 1]);
+    }
+    std::printf("| scenario | backend | QP variables | equalities | inequalities | median [us] | p99 [us] | max [us] | allocations / cycle | failures |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+    for (auto solver : {optim::QPSolverImplType::proxqp, optim::QPSolverImplType::eiquadprog, optim::QPSolverImplType::qpOASES})
+        benchPandaReach(solver, cycles, warmup);
     return 0;
 }

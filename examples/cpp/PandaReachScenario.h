@@ -21,7 +21,7 @@ public:
     static constexpr const char* kUrdf = "package://example-robot-data/robots/panda_description/urdf/panda.urdf";
     static constexpr const char* kHand = "panda_hand";
 
-    PandaReachScenario()
+    explicit PandaReachScenario(optim::QPSolverImplType solver = optim::QPSolverImplType::proxqp)
         : robot(std::make_shared<robot::RobotModel>("panda"))
     {
         robot->loadModelFromFile(kUrdf);
@@ -35,7 +35,7 @@ public:
         start_pose = robot->getTransform(kHand);
 
         controller = std::make_unique<optim::Controller>("controller", robot, optim::ResolutionStrategy::OneLevelWeighted,
-                                                         optim::QPSolverImplType::proxqp);
+                                                         solver);
         servo = std::make_shared<common::CartesianAccelerationPID>("hand_servo");
         servo->setControlFrame(kHand);
         servo->pid()->setProportionalGain(100.0);
