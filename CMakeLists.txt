@@ -31,6 +31,7 @@ find_package(pinocchio REQUIRED)
 find_package(proxsuite REQUIRED COMPONENTS proxsuite)
 find_package(eiquadprog REQUIRED)
 find_package(qpOASES REQUIRED)
+find_package(yaml-cpp REQUIRED)
 # qpOASES' package config sets variables only: wrap them in a target like the
 # other dependencies (its headers then come in as system headers).
 if(NOT TARGET qpOASES::qpOASES)
@@ -42,6 +43,9 @@ endif()
 
 set(ORCA_SOURCES
   src/common/CartesianAccelerationPID.cc
+  src/common/ConfigurationNode.cc
+  src/common/ControllerConfiguration.cc
+  src/common/Factory.cc
   src/common/PIDController.cc
   src/common/TaskBase.cc
   src/common/TaskState.cc
@@ -85,10 +89,14 @@ target_compile_options(orca PRIVATE -Wall -Wextra)
 target_link_libraries(orca
   PUBLIC Eigen3::Eigen
   PRIVATE pinocchio::pinocchio_default pinocchio::pinocchio_parsers eiquadprog::eiquadprog proxsuite::proxsuite
-          qpOASES::qpOASES ${CMAKE_DL_LIBS})
+          qpOASES::qpOASES yaml-cpp::yaml-cpp ${CMAKE_DL_LIBS})
 set_target_properties(orca PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 if(ORCA_SANITIZE)
+  # Under ASan, Eigen stops trusting malloc's alignment and frees with its own
+  # scheme, which would not match the objects allocated inside the
+  # (uninstrumented) Pinocchio libraries.
+  target_compile_definitions(orca PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
   target_compile_options(orca PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(orca PUBLIC -fsanitize=address,undefined)
 endif()

@@ -3,7 +3,10 @@
 // Everything ORCA offers, in one include.
 
 #include <orca/common/CartesianAccelerationPID.h>
+#include <orca/common/ConfigurationNode.h>
+#include <orca/common/ControllerConfiguration.h>
 #include <orca/common/Error.h>
+#include <orca/common/Factory.h>
 #include <orca/common/PIDController.h>
 #include <orca/common/TaskBase.h>
 #include <orca/common/TaskState.h>

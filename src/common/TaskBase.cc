@@ -1,3 +1,4 @@
+#include <orca/common/ConfigurationNode.h>
 #include <orca/common/Error.h>
 #include <orca/common/TaskBase.h>
 #include <orca/robot/RobotModel.h>
@@ -82,6 +83,14 @@ void TaskBase::resize()
         throw Error("'" + name_ + "': the robot model has no URDF loaded");
     computeSegments();
     onResize();
+}
+
+void TaskBase::configure(const ConfigurationNode& node)
+{
+    if (node.has("ramp_duration")) {
+        const double duration = node.getDouble("ramp_duration", ramp_duration_);
+        node.guard("ramp_duration", [&] { setRampDuration(duration); });
+    }
 }
 
 bool TaskBase::isActive() const

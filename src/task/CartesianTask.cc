@@ -1,3 +1,4 @@
+#include <orca/common/ConfigurationNode.h>
 #include <orca/common/Error.h>
 #include <orca/robot/RobotModel.h>
 #include <orca/task/CartesianTask.h>
@@ -18,6 +19,16 @@ void CartesianTask::setServoController(std::shared_ptr<common::CartesianAccelera
         servo_->setRobotModel(getRobotModel());
         servo_->resolveFrames();
     }
+}
+
+void CartesianTask::configure(const common::ConfigurationNode& node)
+{
+    GenericTask::configure(node);
+    // Frames are checked by the servo's configure, which reports them with their YAML path.
+    if (!servo_)
+        servo_ = std::make_shared<common::CartesianAccelerationPID>(getName() + "_servo");
+    servo_->setRobotModel(getRobotModel());
+    servo_->configure(node.child("servo"));
 }
 
 void CartesianTask::onResize()

@@ -18,6 +18,9 @@ public:
     void setServoController(std::shared_ptr<common::CartesianAccelerationPID> servo);
     std::shared_ptr<common::CartesianAccelerationPID> servoController() const { return servo_; }
 
+    /// The GenericTask keys and `servo:` (see CartesianAccelerationPID::configure).
+    void configure(const common::ConfigurationNode& node) override;
+
 protected:
     void onResize() override;
     void onActivation() override;

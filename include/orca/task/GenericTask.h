@@ -36,6 +36,9 @@ public:
     const Eigen::VectorXd& getf() const { return norm_.f(); }
     const math::WeightedEuclidianNormFunction& getEuclidianNorm() const { return norm_; }
 
+    /// weight, priority_level and norm_weights, then the TaskBase keys.
+    void configure(const common::ConfigurationNode& node) override;
+
 protected:
     math::WeightedEuclidianNormFunction& euclidianNorm() { return norm_; }
     virtual void onUpdateAffineFunction(double current_time, double dt) = 0;

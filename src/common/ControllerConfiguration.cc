@@ -1,0 +1,141 @@
+#include <orca/common/ConfigurationNode.h>
+#include <orca/common/ControllerConfiguration.h>
+#include <orca/common/Error.h>
+#include <orca/common/Factory.h>
+#include <orca/constraint/GenericConstraint.h>
+#include <orca/optim/Controller.h>
+#include <orca/robot/RobotModel.h>
+#include <orca/task/GenericTask.h>
+
+namespace orca::common {
+
+namespace {
+
+std::string joinNames(const std::vector<std::string>& names)
+{
+    std::string out;
+    for (const auto& name : names)
+        out += (out.empty() ? "" : ", ") + name;
+    return out;
+}
+
+std::shared_ptr<robot::RobotModel> loadRobot(const ConfigurationNode& node, Eigen::VectorXd& home)
+{
+    auto robot = std::make_shared<robot::RobotModel>(node.getString("name", ""));
+    const std::string url = node.getString("urdf_url");
+    const int base = node.getChoice("base_type", {"fixed", "floating"}, 0);
+    if (url.empty())
+        return nullptr;
+    try {
+        robot->loadModelFromFile(url, base == 1 ? robot::BaseType::Floating : robot::BaseType::Fixed);
+    } catch (const Error& e) {
+        node.reportError("urdf_url", e.what());
+        return nullptr;
+    }
+    if (node.has("base_frame")) {
+        const std::string frame = node.getString("base_frame", "");
+        node.guard("base_frame", [&] { robot->setBaseFrame(frame); });
+    }
+    const Eigen::VectorXd gravity = node.getVector("gravity", 3, false, robot->getGravity());
+    node.guard("gravity", [&] { robot->setGravity(gravity); });
+    const int ndof = robot->getNrOfDegreesOfFreedom();
+    home = node.getVector("home_posture", ndof, false, robot->getJointPos());
+    if (home.size() == ndof && !robot->isFloatingBase())
+        robot->setRobotState(home, Eigen::VectorXd::Zero(ndof));
+    return robot;
+}
+
+/// Creates, attaches and configures each task or constraint of a list.
+template <class Object, class Create, class Add>
+void loadObjects(const ConfigurationNode& controller_node, const char* key, const std::vector<std::string>& types,
+                 Create create, Add add)
+{
+    for (const auto& node : controller_node.sequence(key)) {
+        const std::string name = node.getString("name");
+        const std::string type = node.getString("type");
+        std::shared_ptr<Object> object = name.empty() || type.empty() ? nullptr : create(type, name, node);
+        if (!object) {
+            if (!type.empty() && !name.empty())
+                node.reportError("type", "unknown type '" + type + "', expected one of: " + joinNames(types));
+            node.skipUnknownKeyCheck();
+            continue;
+        }
+        try {
+            add(object);
+        } catch (const Error& e) {
+            node.reportError("name", e.what());
+            continue;
+        }
+        node.guard("", [&] { object->configure(node); });
+    }
+}
+
+} // namespace
+
+ControllerConfiguration ControllerConfiguration::fromNode(const ConfigurationNode& root)
+{
+    ControllerConfiguration config;
+    config.robot = loadRobot(root.child("robot"), config.home_posture);
+    const ConfigurationNode node = root.child("controller");
+    const std::string name = node.getString("name", "controller");
+    const int strategy = node.getChoice("resolution_strategy", {"OneLevelWeighted", "MultiLevelWeighted", "Generalized"}, 0);
+    const int solver = node.getChoice("qp_solver", {"proxqp", "eiquadprog", "qpOASES"}, 0);
+    const bool remove_gravity = node.getBool("remove_gravity_torques", false);
+    // Without a robot nothing below can be checked; its problem is already recorded.
+    if (!config.robot)
+        return config;
+    try {
+        config.controller = std::make_shared<optim::Controller>(name, config.robot,
+                                                                static_cast<optim::ResolutionStrategy>(strategy),
+                                                                static_cast<optim::QPSolverImplType>(solver));
+    } catch (const Error& e) {
+        node.reportError("resolution_strategy", e.what());
+        return config;
+    }
+    config.controller->removeGravityTorquesFromSolution(remove_gravity);
+    const Factory& factory = Factory::instance();
+    auto& controller = *config.controller;
+    loadObjects<task::GenericTask>(
+        node, "tasks", factory.getTaskTypes(),
+        [&](const std::string& type, const std::string& task_name, const ConfigurationNode& n) {
+            return factory.createTask(type, task_name, n);
+        },
+        [&](const std::shared_ptr<task::GenericTask>& task) { controller.addTask(task); });
+    loadObjects<constraint::GenericConstraint>(
+        node, "constraints", factory.getConstraintTypes(),
+        [&](const std::string& type, const std::string& constraint_name, const ConfigurationNode& n) {
+            return factory.createConstraint(type, constraint_name, n);
+        },
+        [&](const std::shared_ptr<constraint::GenericConstraint>& constraint) { controller.addConstraint(constraint); });
+    return config;
+}
+
+namespace {
+ControllerConfiguration load(ConfigurationDocument document)
+{
+    ControllerConfiguration config = ControllerConfiguration::fromNode(document.root());
+    document.checkUnknownKeys();
+    document.throwIfProblems();
+    return config;
+}
+} // namespace
+
+ControllerConfiguration ControllerConfiguration::fromFile(const std::string& path)
+{
+    return load(ConfigurationDocument::fromFile(path));
+}
+
+ControllerConfiguration ControllerConfiguration::fromString(const std::string& yaml)
+{
+    return load(ConfigurationDocument::fromString(yaml));
+}
+
+std::vector<std::string> ControllerConfiguration::check(const std::string& path)
+{
+    ConfigurationDocument document = ConfigurationDocument::fromFile(path);
+    ControllerConfiguration::fromNode(document.root());
+    document.checkUnknownKeys();
+    return document.problems();
+}
+
+} // namespace orca::common

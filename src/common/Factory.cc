@@ -1,0 +1,122 @@
+#include <orca/common/ConfigurationNode.h>
+#include <orca/common/Factory.h>
+#include <orca/constraint/JointAccelerationLimitConstraint.h>
+#include <orca/constraint/JointTorqueLimitConstraint.h>
+#include <orca/task/CartesianTask.h>
+#include <orca/task/JointAccelerationTask.h>
+#include <orca/task/RegularisationTask.h>
+
+#include <map>
+#include <mutex>
+
+namespace orca::common {
+
+struct Factory::Registry {
+    mutable std::mutex mutex;
+    std::map<std::string, TaskCreator> tasks;
+    std::map<std::string, ConstraintCreator> constraints;
+};
+
+namespace {
+
+using optim::ControlVariable;
+
+/// RegularisationTask is a template on its variable: `control_variable:` picks the instance.
+std::shared_ptr<task::GenericTask> createRegularisationTask(const std::string& name, const ConfigurationNode& node)
+{
+    const std::vector<std::string> names{"X",
+                                         "GeneralisedAcceleration",
+                                         "FloatingBaseAcceleration",
+                                         "JointAcceleration",
+                                         "GeneralisedTorque",
+                                         "FloatingBaseWrench",
+                                         "JointTorque",
+                                         "ExternalWrenches"};
+    switch (node.getChoice("control_variable", names, 0)) {
+    case 1: return std::make_shared<task::RegularisationTask<ControlVariable::GeneralisedAcceleration>>(name);
+    case 2: return std::make_shared<task::RegularisationTask<ControlVariable::FloatingBaseAcceleration>>(name);
+    case 3: return std::make_shared<task::RegularisationTask<ControlVariable::JointAcceleration>>(name);
+    case 4: return std::make_shared<task::RegularisationTask<ControlVariable::GeneralisedTorque>>(name);
+    case 5: return std::make_shared<task::RegularisationTask<ControlVariable::FloatingBaseWrench>>(name);
+    case 6: return std::make_shared<task::RegularisationTask<ControlVariable::JointTorque>>(name);
+    case 7: return std::make_shared<task::RegularisationTask<ControlVariable::ExternalWrenches>>(name);
+    default: return std::make_shared<task::RegularisationTask<ControlVariable::X>>(name);
+    }
+}
+
+template <class Map>
+std::vector<std::string> keysOf(const Map& map, std::mutex& mutex)
+{
+    std::lock_guard<std::mutex> lock(mutex);
+    std::vector<std::string> keys;
+    for (const auto& entry : map)
+        keys.push_back(entry.first);
+    return keys;
+}
+
+} // namespace
+
+Factory::Factory()
+    : registry_(std::make_shared<Registry>())
+{
+    registerTask<task::CartesianTask>("CartesianTask");
+    registerTask<task::JointAccelerationTask>("JointAccelerationTask");
+    registerTask("RegularisationTask", createRegularisationTask);
+    registerConstraint<constraint::JointTorqueLimitConstraint>("JointTorqueLimitConstraint");
+    registerConstraint<constraint::JointAccelerationLimitConstraint>("JointAccelerationLimitConstraint");
+}
+
+Factory& Factory::instance()
+{
+    static Factory factory;
+    return factory;
+}
+
+void Factory::registerTask(const std::string& type, TaskCreator creator)
+{
+    std::lock_guard<std::mutex> lock(registry_->mutex);
+    registry_->tasks[type] = std::move(creator);
+}
+
+void Factory::registerConstraint(const std::string& type, ConstraintCreator creator)
+{
+    std::lock_guard<std::mutex> lock(registry_->mutex);
+    registry_->constraints[type] = std::move(creator);
+}
+
+std::shared_ptr<task::GenericTask> Factory::createTask(const std::string& type, const std::string& name,
+                                                       const ConfigurationNode& node) const
+{
+    TaskCreator creator;
+    {
+        std::lock_guard<std::mutex> lock(registry_->mutex);
+        const auto it = registry_->tasks.find(type);
+        if (it == registry_->tasks.end())
+            return nullptr;
+        creator = it->second;
+    }
+    return creator(name, node);
+}
+
+std::shared_ptr<constraint::GenericConstraint> Factory::createConstraint(const std::string& type,
+                                                                         const std::string& name,
+                                                                         const ConfigurationNode& node) const
+{
+    ConstraintCreator creator;
+    {
+        std::lock_guard<std::mutex> lock(registry_->mutex);
+        const auto it = registry_->constraints.find(type);
+        if (it == registry_->constraints.end())
+            return nullptr;
+        creator = it->second;
+    }
+    return creator(name, node);
+}
+
+std::vector<std::string> Factory::getTaskTypes() const { return keysOf(registry_->tasks, registry_->mutex); }
+std::vector<std::string> Factory::getConstraintTypes() const
+{
+    return keysOf(registry_->constraints, registry_->mutex);
+}
+
+} // namespace orca::common
