@@ -74,6 +74,8 @@ set(ORCA_SOURCES
   src/task/GenericTask.cc
   src/task/JointAccelerationTask.cc
   src/task/RegularisationTask.cc
+  src/trajectory/MinJerkPoseTrajectory.cc
+  src/trajectory/MinJerkTrajectory.cc
 )
 
 add_library(orca SHARED ${ORCA_SOURCES})

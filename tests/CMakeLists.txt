@@ -33,6 +33,7 @@ add_executable(orca_unit_tests
   cpp/test_problem.cc
   cpp/test_qp_solver.cc
   cpp/test_tasks.cc
+  cpp/test_trajectory.cc
   cpp/test_finite_differences.cc)
 target_link_libraries(orca_unit_tests PRIVATE orca::orca GTest::gtest_main)
 target_compile_options(orca_unit_tests PRIVATE -Wall -Wextra)

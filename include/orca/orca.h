@@ -34,3 +34,5 @@
 #include <orca/task/GenericTask.h>
 #include <orca/task/JointAccelerationTask.h>
 #include <orca/task/RegularisationTask.h>
+#include <orca/trajectory/MinJerkPoseTrajectory.h>
+#include <orca/trajectory/MinJerkTrajectory.h>
