@@ -4,8 +4,17 @@ execute_process(
   OUTPUT_VARIABLE nanobind_ROOT OUTPUT_STRIP_TRAILING_WHITESPACE)
 find_package(nanobind CONFIG REQUIRED)
 
-nanobind_add_module(_orca NB_STATIC src/module.cc)
+# One binding file per C++ namespace; module.cc creates the submodules.
+nanobind_add_module(_orca NB_STATIC
+  src/module.cc
+  src/bind_math.cc
+  src/bind_robot.cc
+  src/bind_optim.cc
+  src/bind_common.cc
+  src/bind_task.cc
+  src/bind_constraint.cc)
 target_link_libraries(_orca PRIVATE orca)
+target_compile_options(_orca PRIVATE -Wall -Wextra)
 # _orca lives in site-packages/orca, liborca in site-packages/orca/lib.
 set_target_properties(_orca PROPERTIES INSTALL_RPATH "$ORIGIN/lib;$ORIGIN/../cmeel.prefix/lib")
 install(TARGETS _orca LIBRARY DESTINATION .)

@@ -1,59 +1,41 @@
-// First bindings: the robot model. The rest of the API follows the same pattern.
-#include <orca/orca.h>
+// The extension orca._orca: one submodule per C++ namespace, re-exported by
+// the orca Python package (orca.math, orca.robot, ...).
+#include "bindings.h"
 
-#include <nanobind/eigen/dense.h>
-#include <nanobind/nanobind.h>
-#include <nanobind/stl/string.h>
-#include <nanobind/stl/vector.h>
+#include <string>
 
 namespace nb = nanobind;
-using orca::robot::BaseType;
-using orca::robot::RobotModel;
 
 NB_MODULE(_orca, m)
 {
     m.doc() = "ORCA whole-body controller (C++ core)";
     m.attr("__version__") = "0.1.0";
-    // orca::Error is a std::runtime_error: nanobind raises it as RuntimeError with its message.
+    // orca::Error is a std::runtime_error: nanobind raises it as RuntimeError
+    // with its message, which names the object, the key and what was expected.
 
+    auto math = m.def_submodule("math", "Affine functions of the optimisation vector and SE(3) error helpers");
     auto robot = m.def_submodule("robot", "Robot models: URDF loading, state, kinematics and dynamics");
-    nb::enum_<BaseType>(robot, "BaseType")
-        .value("Fixed", BaseType::Fixed)
-        .value("Floating", BaseType::Floating);
+    auto optim = m.def_submodule(
+        "optim", "The optimisation vector's layout, the QP, its solvers and the whole-body Controller");
+    auto common = m.def_submodule("common", "Lifecycle shared by tasks and constraints, PID servo controllers");
+    auto task = m.def_submodule("task", "Tasks: weighted euclidean distances w * ||E x + f||^2 on the QP variables");
+    auto constraint = m.def_submodule("constraint", "Constraints: lb <= C x <= ub on the QP variables");
 
-    nb::class_<RobotModel>(robot, "RobotModel", "A robot's kinematic and dynamic model and its current state")
-        .def(nb::init<std::string>(), nb::arg("name") = "")
-        .def("loadModelFromFile", &RobotModel::loadModelFromFile, nb::arg("urdf_url"),
-             nb::arg("base") = BaseType::Fixed)
-        .def("loadModelFromString", &RobotModel::loadModelFromString, nb::arg("urdf_xml"),
-             nb::arg("base") = BaseType::Fixed)
-        .def("isInitialized", &RobotModel::isInitialized)
-        .def("getName", &RobotModel::getName)
-        .def("setBaseFrame", &RobotModel::setBaseFrame)
-        .def("getBaseFrame", &RobotModel::getBaseFrame)
-        .def("setGravity", &RobotModel::setGravity)
-        .def("getGravity", &RobotModel::getGravity)
-        .def("setRobotState",
-             nb::overload_cast<const Eigen::VectorXd&, const Eigen::VectorXd&>(&RobotModel::setRobotState),
-             nb::arg("joint_pos"), nb::arg("joint_vel"))
-        .def("setRobotState",
-             nb::overload_cast<const Eigen::Matrix4d&, const Eigen::VectorXd&, const orca::math::Vector6d&,
-                               const Eigen::VectorXd&, const Eigen::Vector3d&>(&RobotModel::setRobotState),
-             nb::arg("world_H_base"), nb::arg("joint_pos"), nb::arg("base_vel"), nb::arg("joint_vel"),
-             nb::arg("gravity"))
-        .def("isStateValid", &RobotModel::isStateValid)
-        .def("getNrOfDegreesOfFreedom", &RobotModel::getNrOfDegreesOfFreedom)
-        .def("getJointNames", &RobotModel::getJointNames)
-        .def("getJointPosMin", &RobotModel::getJointPosMin)
-        .def("getJointPosMax", &RobotModel::getJointPosMax)
-        .def("getJointVelMax", &RobotModel::getJointVelMax)
-        .def("getJointTorqueMax", &RobotModel::getJointTorqueMax)
-        .def("getMassMatrix", &RobotModel::getMassMatrix)
-        .def("getGeneralizedBiasForces", &RobotModel::getGeneralizedBiasForces)
-        .def("getGeneralizedGravityTorques", &RobotModel::getGeneralizedGravityTorques)
-        .def("getTransform", nb::overload_cast<const std::string&>(&RobotModel::getTransform, nb::const_))
-        .def("getFrameFreeFloatingJacobian",
-             nb::overload_cast<const std::string&>(&RobotModel::getFrameFreeFloatingJacobian, nb::const_))
-        .def("getFrameBiasAcc", nb::overload_cast<const std::string&>(&RobotModel::getFrameBiasAcc, nb::const_))
-        .def("getCenterOfMassPosition", &RobotModel::getCenterOfMassPosition);
+    // The classes report the public module they are used from
+    // (orca.task.CartesianTask, not orca._orca.task.CartesianTask), in
+    // signatures, help() and pickling, which finds them there too since
+    // python/orca/<module>.py re-exports them.
+    for (auto* sub : {&math, &robot, &optim, &common, &task, &constraint}) {
+        const std::string name = nb::cast<std::string>(sub->attr("__name__"));
+        sub->attr("__name__") = "orca." + name.substr(name.rfind('.') + 1);
+    }
+
+    // Order matters: TaskBase (common) before the tasks and constraints
+    // deriving from it, the optim enums before the defaults that use them.
+    orca::python::bindMath(math);
+    orca::python::bindRobot(robot);
+    orca::python::bindOptim(optim);
+    orca::python::bindCommon(common);
+    orca::python::bindTask(task);
+    orca::python::bindConstraint(constraint);
 }

@@ -1,0 +1,132 @@
+// orca.constraint: GenericConstraint (subclassable from Python) and the concrete constraints.
+#include "bindings.h"
+
+namespace orca::python {
+
+using constraint::DynamicsEquationConstraint;
+using constraint::GenericConstraint;
+using constraint::JointAccelerationLimitConstraint;
+using constraint::JointBoundConstraint;
+using constraint::JointTorqueLimitConstraint;
+using optim::ControlVariable;
+using namespace nb::literals;
+
+namespace {
+
+/// Forwards the hooks to a Python subclass, checking the sizes it left
+/// behind: Problem::build embeds C and the bounds without checking.
+class PyGenericConstraint : public GenericConstraint {
+public:
+    NB_TRAMPOLINE(GenericConstraint);
+
+    void onResize() override
+    {
+        callOnResize();
+        checkSizes("onResize");
+    }
+    void onActivation() override { NB_OVERRIDE(onActivation); }
+    void onUpdateConstraintFunction(double current_time, double dt) override
+    {
+        callOnUpdateConstraintFunction(current_time, dt);
+        checkSizes("onUpdateConstraintFunction");
+    }
+    bool isBound() const override { NB_OVERRIDE(isBound); }
+
+private:
+    void callOnResize() { NB_OVERRIDE_PURE_NAME("onResize", onResize); }
+    void callOnUpdateConstraintFunction(double current_time, double dt)
+    {
+        NB_OVERRIDE_PURE_NAME("onUpdateConstraintFunction", onUpdateConstraintFunction, current_time, dt);
+    }
+
+    void checkSizes(const char* hook) const
+    {
+        const auto& c = getConstraintFunction();
+        const int n = getVariableSize();
+        if (c.cols() != n)
+            throw Error("constraint '" + getName() + "': after " + hook + ", C is " + shapeString(c.rows(), c.cols()) +
+                        ", expected " + std::to_string(n) + " columns (the size of " +
+                        optim::toString(getControlVariable()) +
+                        "); size it in onResize with self.constraintFunction().resize(rows, self.getVariableSize())");
+        // A bound is read as one (lower, upper) pair per column.
+        if (isBound() && c.rows() != n)
+            throw Error("constraint '" + getName() + "': isBound() is True but C is " +
+                        shapeString(c.rows(), c.cols()) + ", expected " + shapeString(n, n) + " (the identity)");
+    }
+};
+
+struct GenericConstraintPublicist : GenericConstraint {
+    using GenericConstraint::constraintFunction;
+    using GenericConstraint::onActivation;
+    using GenericConstraint::onResize;
+    using GenericConstraint::onUpdateConstraintFunction;
+};
+
+} // namespace
+
+void bindConstraint(nb::module_& m)
+{
+    nb::class_<GenericConstraint, common::TaskBase, PyGenericConstraint>(
+        m, "GenericConstraint",
+        "A constraint is the double-bounded linear function lb <= C x <= ub on its control variable x (an "
+        "equality where lb == ub); one whose C is the identity (isBound()) goes to the QP's variable bounds.\n\n"
+        "To write a constraint in Python, subclass it, call super().__init__(name, variable), size C and the "
+        "bounds in onResize(self) with self.constraintFunction().resize(rows, self.getVariableSize()) and fill "
+        "them in onUpdateConstraintFunction(self, current_time, dt), e.g. self.constraintFunction().C()[:] = "
+        "... (or setC / setBounds). A Python constraint is slower than a C++ one: the controller calls into "
+        "Python every cycle. The controller keeps the Python object alive while it holds the constraint.")
+        .def(nb::init<std::string, ControlVariable>(), "name"_a, "variable"_a)
+        .def("getConstraintMatrix", &GenericConstraint::getConstraintMatrix, "C (a copy).")
+        .def("getLowerBound", &GenericConstraint::getLowerBound, "lb (a copy).")
+        .def("getUpperBound", &GenericConstraint::getUpperBound, "ub (a copy).")
+        .def("getConstraintFunction", &GenericConstraint::getConstraintFunction, nb::rv_policy::copy,
+             "A copy of the constraint's function; to write C and the bounds use constraintFunction().")
+        .def("isBound", &GenericConstraint::isBound,
+             "True when C is the identity on the control variable (a Python subclass may override it).")
+        .def("constraintFunction", &GenericConstraintPublicist::constraintFunction, nb::rv_policy::reference_internal,
+             "The constraint's own ConstraintFunction, to size (in onResize) and fill (in "
+             "onUpdateConstraintFunction) from a Python subclass; its C(), lowerBound() and upperBound() are "
+             "writable views.")
+        .def("onResize", &GenericConstraintPublicist::onResize,
+             "Hook, called when the layout of X changes: size C and the bounds. Override it in a Python subclass.")
+        .def("onActivation", &GenericConstraintPublicist::onActivation, "Hook, called on activate(). Optional.")
+        .def("onUpdateConstraintFunction", &GenericConstraintPublicist::onUpdateConstraintFunction,
+             "current_time"_a, "dt"_a,
+             "Hook, called each cycle: fill C and the bounds at the robot's current state. Override it in a "
+             "Python subclass.");
+
+    nb::class_<JointBoundConstraint, GenericConstraint>(
+        m, "JointBoundConstraint",
+        "A constant box min <= x <= max on a per-joint control variable (one entry per degree of freedom); "
+        "until setLimits the limits are the robot's defaults.")
+        .def("setLimits", &JointBoundConstraint::setLimits, "min"_a, "max"_a,
+             "One entry per degree of freedom, min <= max (RuntimeError otherwise).")
+        .def("getMinLimit", &JointBoundConstraint::getMinLimit)
+        .def("getMaxLimit", &JointBoundConstraint::getMaxLimit);
+
+    nb::class_<JointTorqueLimitConstraint, JointBoundConstraint>(
+        m, "JointTorqueLimitConstraint",
+        "-tau_max <= tau_j <= tau_max (N.m or N), tau_max from the URDF's effort limits unless setLimits is "
+        "called.")
+        .def(nb::init<std::string>(), "name"_a);
+
+    nb::class_<JointAccelerationLimitConstraint, JointBoundConstraint>(
+        m, "JointAccelerationLimitConstraint",
+        "min <= dnu_j <= max (rad/s^2 or m/s^2); infinite until setLimits is called (URDF has no acceleration "
+        "limits).")
+        .def(nb::init<std::string>(), "name"_a);
+
+    nb::class_<DynamicsEquationConstraint, GenericConstraint>(
+        m, "DynamicsEquationConstraint",
+        "The equation of motion as an equality on X: [-M  S_tau  J_0' ... J_n'] X = C + G, i.e. M dnu + C + G = "
+        "S_tau tau + sum_i J_i' w_i. Also usable alone: loadRobotModel(urdf), setGravity(g), update().")
+        .def(nb::init<std::string>(), "name"_a = "DynamicsEquation")
+        .def("loadRobotModel", &DynamicsEquationConstraint::loadRobotModel, "urdf_url"_a,
+             "base"_a = robot::BaseType::Fixed,
+             "Standalone use: loads its own robot (and a layout of X without wrenches).")
+        .def("setGravity", &DynamicsEquationConstraint::setGravity, "gravity"_a)
+        .def("update", &DynamicsEquationConstraint::update, "current_time"_a = 0.0, "dt"_a = 0.0,
+             "Recomputes the equation at the robot's current state.");
+}
+
+} // namespace orca::python
