@@ -169,6 +169,30 @@ std::string ConfigurationNode::getString(const std::string& key, const std::stri
     return value.Scalar();
 }
 
+std::vector<std::string> ConfigurationNode::getStringList(const std::string& key) const
+{
+    std::vector<std::string> strings;
+    if (!has(key))
+        return strings;
+    const YAML::Node value = yaml(node_)[key];
+    if (value.IsScalar()) {
+        strings.push_back(value.Scalar());
+        return strings;
+    }
+    if (!value.IsSequence()) {
+        reportError(key, "expected a string or a list of strings, found " + describeNode(value));
+        return strings;
+    }
+    for (std::size_t i = 0; i < value.size(); ++i) {
+        if (!value[i].IsScalar()) {
+            reportError(key + "[" + std::to_string(i) + "]", "expected a string, found " + describeNode(value[i]));
+            continue;
+        }
+        strings.push_back(value[i].Scalar());
+    }
+    return strings;
+}
+
 double ConfigurationNode::getDouble(const std::string& key) const
 {
     if (!has(key)) {

@@ -40,6 +40,8 @@ public:
 
     std::string getString(const std::string& key) const;
     std::string getString(const std::string& key, const std::string& fallback) const;
+    /// A string or a list of strings (empty when the key is absent).
+    std::vector<std::string> getStringList(const std::string& key) const;
     double getDouble(const std::string& key) const;
     double getDouble(const std::string& key, double fallback) const;
     int getInt(const std::string& key, int fallback) const;
