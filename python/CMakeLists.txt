@@ -12,7 +12,9 @@ nanobind_add_module(_orca NB_STATIC
   src/bind_optim.cc
   src/bind_common.cc
   src/bind_task.cc
-  src/bind_constraint.cc)
+  src/bind_constraint.cc
+  src/bind_configuration.cc
+  src/bind_trajectory.cc)
 target_link_libraries(_orca PRIVATE orca)
 target_compile_options(_orca PRIVATE -Wall -Wextra)
 # _orca lives in site-packages/orca, liborca in site-packages/orca/lib.

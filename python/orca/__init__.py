@@ -12,6 +12,6 @@ orca::task::CartesianTask).
 from ._orca import __version__
 # Plain modules re-exporting the extension's submodules, so that both
 # `orca.task.CartesianTask` and `from orca.task import CartesianTask` work.
-from . import common, constraint, math, optim, robot, task
+from . import common, constraint, math, optim, robot, task, trajectory
 
-__all__ = ["__version__", "common", "constraint", "math", "optim", "robot", "task"]
+__all__ = ["__version__", "common", "constraint", "math", "optim", "robot", "task", "trajectory"]

@@ -26,6 +26,7 @@ public:
         checkSizes("onResize");
     }
     void onActivation() override { NB_OVERRIDE(onActivation); }
+    void configure(const common::ConfigurationNode& node) override { NB_OVERRIDE(configure, node); }
     void onUpdateAffineFunction(double current_time, double dt) override
     {
         callOnUpdateAffineFunction(current_time, dt);

@@ -1,0 +1,100 @@
+"""The ``orca`` command line.
+
+    orca sim SCENARIO.yaml [--out DIR] [--video FILE]   run a scenario in MuJoCo
+    orca check CONFIG.yaml                              report every problem of a file
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+
+def _summary(metrics, torque_limit_names):
+    lines = [f"cycles: {metrics['cycles']} ({metrics['duration']:.3f} s), solve failures: {metrics['solve_failures']}"]
+    for name, t in metrics["tracking"].items():
+        lines.append(
+            f"task {name}: position error RMS {1e3 * t['position_error_rms']:.3f} mm, final "
+            f"{1e3 * t['position_error_final']:.3f} mm; orientation error RMS {t['orientation_error_rms']:.4f} rad, "
+            f"final {t['orientation_error_final']:.4f} rad")
+    for wp in metrics["waypoints"]:
+        if "position_error" in wp:
+            lines.append(f"  waypoint {wp['task']}[{wp['index']}] at {wp['time']:.3f} s: "
+                         f"{1e3 * wp['position_error']:.3f} mm, {wp['orientation_error']:.4f} rad")
+        else:
+            lines.append(f"  waypoint {wp['task']}[{wp['index']}] at {wp['time']:.3f} s: "
+                         f"max joint error {wp['joint_error']:.4f}")
+    ratios = metrics["peak_torque_over_limit_per_joint"]
+    worst = max(range(len(ratios)), key=lambda j: ratios[j])
+    lines.append(f"peak torque: {100 * metrics['peak_torque_over_limit']:.1f} % of the limit "
+                 f"(joint {torque_limit_names[worst]})")
+    lines.append(f"joint position limit violation: {metrics['max_joint_position_limit_violation']:.2e}")
+    ct = metrics["controller_time_us"]
+    lines.append(f"controller time per cycle: median {ct['median']:.1f} us, p99 {ct['p99']:.1f} us, "
+                 f"max {ct['max']:.1f} us")
+    return "\n".join(lines)
+
+
+def _sim(args):
+    from .scenario import Scenario
+
+    scenario = Scenario.from_file(args.scenario)
+    recorder = None
+    if args.video:
+        from .video import VideoRecorder
+
+        recorder = VideoRecorder(args.video)
+    result = scenario.run(progress=not args.no_progress, record_frames=recorder)
+    metrics = result.metrics()
+    print(_summary(metrics, scenario.robot.getJointNames()))
+    if args.out:
+        from .plots import write_plots
+
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "metrics.json").write_text(json.dumps(metrics, indent=2))
+        for path in write_plots(result, out):
+            print(f"wrote {path}")
+        print(f"wrote {out / 'metrics.json'}")
+    if recorder is not None:
+        print(f"wrote {recorder.finish()}")
+    return 0 if metrics["solve_failures"] == 0 else 1
+
+
+def _check(args):
+    from .scenario import Scenario
+
+    problems = Scenario.check_file(args.config)
+    if not problems:
+        print(f"{args.config}: valid")
+        return 0
+    print(f"{len(problems)} problem{'s' if len(problems) > 1 else ''} in {args.config}:")
+    for problem in problems:
+        print(f"  {problem}")
+    return 1
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="orca", description="ORCA whole-body controller")
+    commands = parser.add_subparsers(dest="command", required=True)
+    sim = commands.add_parser("sim", help="run a scenario in closed loop in MuJoCo")
+    sim.add_argument("scenario", help="scenario YAML file")
+    sim.add_argument("--out", help="directory for metrics.json and the plots")
+    sim.add_argument("--video", help="render the run offscreen to FILE (.gif or .mp4)")
+    sim.add_argument("--no-progress", action="store_true", help="no progress bar")
+    sim.set_defaults(run=_sim)
+    check = commands.add_parser("check", help="validate a configuration or scenario file, reporting every problem")
+    check.add_argument("config", help="YAML file")
+    check.set_defaults(run=_check)
+    args = parser.parse_args(argv)
+    try:
+        return args.run(args)
+    except RuntimeError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

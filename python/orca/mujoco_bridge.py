@@ -1,0 +1,152 @@
+"""Closed-loop simulation of an ORCA-controlled robot in MuJoCo.
+
+The URDF the controller uses is compiled by MuJoCo (``package://`` paths
+resolved the way ORCA resolves them), with a free joint for a floating base,
+a floor, and one torque actuator per actuated joint. State is read in the
+controller's conventions and torques are applied as they are.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from pathlib import Path
+
+# Offscreen rendering on a machine without a display goes through OSMesa
+# (Debian's libosmesa6); MuJoCo reads this when it creates a GL context.
+if "MUJOCO_GL" not in os.environ and not os.environ.get("DISPLAY"):
+    os.environ["MUJOCO_GL"] = "osmesa"
+
+import mujoco  # noqa: E402
+import numpy as np  # noqa: E402
+
+from . import _orca  # noqa: E402
+
+_PACKAGE_URI = re.compile(r"package://([^/\"'\s]+)")
+
+
+def load_urdf_text(urdf_url: str) -> str:
+    """The URDF text with every ``package://NAME`` replaced by its directory."""
+    path = _orca.robot.resolvePackageUri(urdf_url)
+    text = Path(path).read_text()
+    resolved = {}
+
+    def resolve(match):
+        name = match.group(1)
+        if name not in resolved:
+            resolved[name] = _orca.robot.resolvePackageUri("package://" + name)
+        return resolved[name]
+
+    return _PACKAGE_URI.sub(resolve, text)
+
+
+def _quaternion_to_matrix(q):
+    matrix = np.zeros(9)
+    mujoco.mju_quat2Mat(matrix, np.asarray(q, dtype=float))
+    return matrix.reshape(3, 3)
+
+
+class MujocoSimulation:
+    """A robot in MuJoCo, driven by joint torques.
+
+    joint_names: the controller's degrees of freedom, in its order (each gets a
+    motor). floating_base: adds a free joint to the root link. timestep: MuJoCo's
+    integration step (s); ``step`` advances by whole steps per control period.
+    """
+
+    # Robot geoms touch the floor but not each other (the controller knows no
+    # self-collision, and adjacent meshes of real arms often overlap).
+    _ROBOT_CONTYPE, _ROBOT_CONAFFINITY = 2, 1
+    _FLOOR_CONTYPE, _FLOOR_CONAFFINITY = 1, 2
+
+    def __init__(self, urdf_url, joint_names, floating_base=False, timestep=0.001, floor=True):
+        spec = mujoco.MjSpec.from_string(load_urdf_text(urdf_url))
+        spec.option.timestep = timestep
+        for joint in spec.joints:
+            # Pinocchio's model has no joint damping, friction or armature:
+            # keep the simulated robot the same so tracking tests the controller.
+            for field in ("damping", "frictionloss", "armature"):
+                # (scalars or small arrays, depending on MuJoCo's version)
+                setattr(joint, field, np.zeros_like(np.asarray(getattr(joint, field), dtype=float)))
+        for geom in spec.geoms:
+            geom.contype, geom.conaffinity = self._ROBOT_CONTYPE, self._ROBOT_CONAFFINITY
+        if floating_base:
+            spec.worldbody.first_body().add_freejoint()
+        if floor:
+            spec.worldbody.add_geom(
+                name="floor",
+                type=mujoco.mjtGeom.mjGEOM_PLANE,
+                size=[20.0, 20.0, 0.1],
+                contype=self._FLOOR_CONTYPE,
+                conaffinity=self._FLOOR_CONAFFINITY,
+                rgba=[0.8, 0.8, 0.8, 1.0],
+            )
+            spec.worldbody.add_light(pos=[0, 0, 4], dir=[0, 0, -1], diffuse=[0.7, 0.7, 0.7])
+        for name in joint_names:
+            spec.add_actuator(name=name + "_motor", target=name, trntype=mujoco.mjtTrn.mjTRN_JOINT)
+        self.model = spec.compile()
+        self.data = mujoco.MjData(self.model)
+        self.floating_base = floating_base
+        self.joint_names = list(joint_names)
+        self._qpos = np.array([self.model.joint(n).qposadr[0] for n in joint_names], dtype=int)
+        self._qvel = np.array([self.model.joint(n).dofadr[0] for n in joint_names], dtype=int)
+        self._root_body = self.model.body(1).id if self.model.nbody > 1 else 0
+
+    @property
+    def time(self):
+        return self.data.time
+
+    def set_state(self, joint_pos, joint_vel=None, world_H_base=None):
+        """Places the robot (joint positions in rad or m, base pose 4x4) and runs the kinematics."""
+        self.data.qpos[self._qpos] = joint_pos
+        self.data.qvel[self._qvel] = 0.0 if joint_vel is None else joint_vel
+        if self.floating_base:
+            pose = np.eye(4) if world_H_base is None else np.asarray(world_H_base)
+            quaternion = np.zeros(4)
+            mujoco.mju_mat2Quat(quaternion, pose[:3, :3].flatten())
+            self.data.qpos[0:3] = pose[:3, 3]
+            self.data.qpos[3:7] = quaternion
+            self.data.qvel[0:6] = 0.0
+        mujoco.mj_forward(self.model, self.data)
+
+    def joint_state(self):
+        """(joint positions, joint velocities) in the controller's order."""
+        return self.data.qpos[self._qpos].copy(), self.data.qvel[self._qvel].copy()
+
+    def base_state(self):
+        """(world_H_base 4x4, base velocity [linear; angular] at its origin in world axes).
+
+        MuJoCo's free joint gives the linear velocity in world axes but the
+        angular velocity in the body frame: rotate it to the world.
+        """
+        pose = np.eye(4)
+        rotation = _quaternion_to_matrix(self.data.qpos[3:7])
+        pose[:3, :3] = rotation
+        pose[:3, 3] = self.data.qpos[0:3]
+        velocity = np.concatenate([self.data.qvel[0:3], rotation @ self.data.qvel[3:6]])
+        return pose, velocity
+
+    def send_state_to(self, robot):
+        """robot.setRobotState from the simulated state, in the controller's conventions."""
+        q, qd = self.joint_state()
+        if self.floating_base:
+            pose, velocity = self.base_state()
+            robot.setRobotState(pose, q, velocity, qd, np.asarray(self.model.opt.gravity, dtype=float))
+        else:
+            robot.setRobotState(q, qd)
+
+    def apply_external_force(self, body, force, torque=(0.0, 0.0, 0.0)):
+        """A force (N) and torque (N.m) in world axes at the body's origin, until cleared."""
+        body_id = self.model.body(body).id
+        self.data.xfrc_applied[body_id, :3] = force
+        self.data.xfrc_applied[body_id, 3:] = torque
+
+    def clear_external_forces(self):
+        self.data.xfrc_applied[:] = 0.0
+
+    def step(self, torque, duration):
+        """Applies the joint torques for `duration` seconds (whole MuJoCo steps)."""
+        self.data.ctrl[:] = torque
+        steps = max(1, int(round(duration / self.model.opt.timestep)))
+        for _ in range(steps):
+            mujoco.mj_step(self.model, self.data)

@@ -1,0 +1,389 @@
+"""Scenarios: a controller (robot + tasks + constraints, the C++ YAML format)
+plus what the simulation does with it, run in closed loop in MuJoCo.
+
+    robot: ...                  # as for orca.common.ControllerConfiguration
+    controller: ...
+    scenario:
+      duration: 8.0             # s
+      controller_period: 0.001  # s (1 kHz)
+      simulation_timestep: 0.001
+      initial_posture: [...]    # default: robot.home_posture
+      trajectories:             # references through min-jerk segments
+        - task: reach           # a CartesianTask: poses in its servo's base frame
+          waypoints:
+            - {position: [0.5, 0.2, 0.4], orientation: [0, 1, 0, 0], duration: 1.5, hold: 0.5}
+        - task: posture         # a JointAccelerationTask: joint positions
+          waypoints:
+            - {joint_positions: [...], duration: 2.0}
+      events:
+        - {time: 2.0, activate: [name, ...]}
+        - {time: 4.0, deactivate: [name, ...]}
+        - {time: 3.0, push: {body: panda_link7, force: [0, 20, 0], duration: 0.1}}
+
+Every key is checked: a mistake anywhere is reported with its YAML path.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import sys
+import time as _time
+
+import numpy as np
+
+from . import _orca
+from .mujoco_bridge import MujocoSimulation
+
+common = _orca.common
+trajectory = _orca.trajectory
+
+
+@dataclasses.dataclass
+class Waypoint:
+    target: np.ndarray  # 4x4 pose in the base frame, or joint positions
+    duration: float
+    hold: float
+
+
+@dataclasses.dataclass
+class TaskTrajectory:
+    task: str
+    cartesian: bool
+    waypoints: list
+
+
+@dataclasses.dataclass
+class Event:
+    time: float
+    activate: list
+    deactivate: list
+    push_body: str | None = None
+    push_force: np.ndarray | None = None
+    push_duration: float = 0.0
+
+
+class Scenario:
+    """A controller and the simulation it runs in (see the module's doc for the format)."""
+
+    def __init__(self, document, configuration):
+        self.document = document
+        self.configuration = configuration
+        self.robot = configuration.robot
+        self.controller = configuration.controller
+
+    @classmethod
+    def from_file(cls, path):
+        """Loads and checks a scenario; raises RuntimeError listing every problem."""
+        scenario, problems = cls._load(common.ConfigurationDocument.fromFile(str(path)))
+        if problems:
+            scenario.document.throwIfProblems()
+        return scenario
+
+    @classmethod
+    def check_file(cls, path):
+        """Every problem of a scenario or controller file ([] when valid)."""
+        return cls._load(common.ConfigurationDocument.fromFile(str(path)))[1]
+
+    @classmethod
+    def _load(cls, document):
+        root = document.root()
+        configuration = common.ControllerConfiguration.fromNode(root)
+        scenario = cls(document, configuration)
+        if root.has("scenario"):
+            scenario._read(root.child("scenario"))
+        else:
+            scenario._read(None)
+        document.checkUnknownKeys()
+        return scenario, list(document.problems())
+
+    def _read(self, node):
+        robot = self.robot
+        ndof = robot.getNrOfDegreesOfFreedom() if robot is not None else -1
+        self.duration = node.getDouble("duration", 5.0) if node else 5.0
+        self.controller_period = node.getDouble("controller_period", 0.001) if node else 0.001
+        self.simulation_timestep = node.getDouble("simulation_timestep", 0.001) if node else 0.001
+        home = self.configuration.home_posture
+        self.initial_posture = node.getVector("initial_posture", ndof, False, home) if node else home
+        self.trajectories = []
+        self.events = []
+        if node is None or self.controller is None:
+            return
+        for traj_node in node.sequence("trajectories"):
+            self._read_trajectory(traj_node, ndof)
+        for event_node in node.sequence("events"):
+            self._read_event(event_node)
+
+    def _read_trajectory(self, node, ndof):
+        name = node.getString("task")
+        try:
+            task = self.controller.getTask(name)
+        except RuntimeError as error:
+            node.reportError("task", str(error))
+            return
+        cartesian = isinstance(task, _orca.task.CartesianTask)
+        if not cartesian and not isinstance(task, _orca.task.JointAccelerationTask):
+            node.reportError("task", f"'{name}' is a {type(task).__name__}; trajectories drive a CartesianTask "
+                             "or a JointAccelerationTask")
+            return
+        waypoints = []
+        for wp in node.sequence("waypoints"):
+            duration = wp.getDouble("duration")
+            if not duration > 0.0:
+                wp.reportError("duration", f"expected a duration > 0 s, found {duration}")
+                continue
+            hold = wp.getDouble("hold", 0.0)
+            if cartesian:
+                target = np.eye(4)
+                target[:3, 3] = wp.getVector("position", 3, False, np.zeros(3))
+                if wp.has("orientation"):
+                    q = wp.getVector("orientation", 4, False, np.array([1.0, 0, 0, 0]))
+                    target[:3, :3] = _quaternion_matrix(q)
+                else:
+                    target[:3, :3] = np.full((3, 3), np.nan)  # keep the orientation it has
+            else:
+                target = wp.getVector("joint_positions", ndof)
+            waypoints.append(Waypoint(np.asarray(target), duration, hold))
+        self.trajectories.append(TaskTrajectory(name, cartesian, waypoints))
+
+    def _read_event(self, node):
+        event = Event(node.getDouble("time"), node.getStringList("activate"), node.getStringList("deactivate"))
+        for name in event.activate + event.deactivate:
+            if not self._has_object(name):
+                node.reportError("activate" if name in event.activate else "deactivate",
+                                 f"no task or constraint named '{name}'")
+        if node.has("push"):
+            push = node.child("push")
+            event.push_body = push.getString("body")
+            event.push_force = push.getVector("force", 3)
+            event.push_duration = push.getDouble("duration", 0.1)
+        self.events.append(event)
+
+    def _has_object(self, name):
+        for getter in (self.controller.getTask, self.controller.getConstraint):
+            try:
+                getter(name)
+                return True
+            except RuntimeError:
+                pass
+        return False
+
+    # ------------------------------------------------------------------ run
+
+    def run(self, progress=False, record_frames=None):
+        """Runs the scenario; returns a Result. record_frames(sim) is called at its .fps (30 Hz by default)."""
+        robot, controller = self.robot, self.controller
+        ndof = robot.getNrOfDegreesOfFreedom()
+        sim = MujocoSimulation(robot.getUrdfUrl(), robot.getJointNames(), robot.isFloatingBase(),
+                               self.simulation_timestep)
+        sim.set_state(self.initial_posture)
+        sim.send_state_to(robot)
+        controller.activateTasksAndConstraints()
+        references = [_Reference(self, t) for t in self.trajectories]
+        cartesian_tasks = [t for t in controller.getTasks() if isinstance(t, _orca.task.CartesianTask)]
+        steps = int(round(self.duration / self.controller_period))
+        result = Result.allocate(steps, ndof, [t.getName() for t in cartesian_tasks])
+        tau_max = robot.getJointTorqueMax()
+        events = sorted(self.events, key=lambda e: e.time)
+        push_until = -1.0
+        next_frame = 0.0
+        for k in range(steps):
+            t = k * self.controller_period
+            while events and events[0].time <= t + 1e-12:
+                event = events.pop(0)
+                for name in event.activate:
+                    self._object(name).activate()
+                for name in event.deactivate:
+                    self._object(name).deactivate()
+                if event.push_body:
+                    sim.apply_external_force(event.push_body, event.push_force)
+                    push_until = t + event.push_duration
+            if push_until >= 0 and t >= push_until:
+                sim.clear_external_forces()
+                push_until = -1.0
+            for reference in references:
+                reference.update(t)
+
+            begin = _time.perf_counter()
+            sim.send_state_to(robot)
+            ok = controller.update(t, self.controller_period)
+            torque = controller.getJointTorqueCommand()
+            result.controller_time[k] = _time.perf_counter() - begin
+
+            result.time[k] = t
+            result.failures[k] = not ok
+            result.torque[k] = torque
+            result.joint_position[k] = robot.getJointPos()
+            for i, task in enumerate(cartesian_tasks):
+                error = task.servoController().getPoseError()
+                result.position_error[k, i] = np.linalg.norm(error[:3])
+                result.orientation_error[k, i] = np.linalg.norm(error[3:])
+            for reference in references:
+                reference.check_waypoint(t, result)
+            if record_frames is not None and t >= next_frame:
+                record_frames(sim)
+                next_frame += 1.0 / getattr(record_frames, "fps", 30.0)
+            sim.step(torque, self.controller_period)
+            if progress and (k % max(1, steps // 50) == 0 or k == steps - 1):
+                _progress_bar(k + 1, steps)
+        if progress:
+            sys.stderr.write("\n")
+        result.torque_limit = np.asarray(tau_max)
+        result.position_min = np.asarray(robot.getJointPosMin())
+        result.position_max = np.asarray(robot.getJointPosMax())
+        return result
+
+    def _object(self, name):
+        try:
+            return self.controller.getTask(name)
+        except RuntimeError:
+            return self.controller.getConstraint(name)
+
+
+def _quaternion_matrix(q):
+    w, x, y, z = np.asarray(q, dtype=float) / np.linalg.norm(q)
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+class _Reference:
+    """Feeds a task's servo the min-jerk segments through its waypoints."""
+
+    def __init__(self, scenario, traj):
+        self.traj = traj
+        self.task = scenario.controller.getTask(traj.task)
+        self.robot = scenario.robot
+        self.segment = -1
+        self.segment_start = 0.0
+        self.generator = None
+        self.checked = set()
+        self.ends = []
+        start = 0.0
+        for wp in traj.waypoints:
+            start += wp.duration + wp.hold
+            self.ends.append(start)
+
+    def _current_target(self):
+        if self.traj.cartesian:
+            servo = self.task.servoController()
+            base = np.eye(4) if not servo.getBaseFrame() else self.robot.getTransform(servo.getBaseFrame())
+            return np.linalg.inv(base) @ self.robot.getTransform(servo.getControlFrame())
+        return np.asarray(self.robot.getJointPos())
+
+    def _start_segment(self, index, t):
+        wp = self.traj.waypoints[index]
+        start = self.previous if self.segment >= 0 else self._current_target()
+        end = wp.target.copy()
+        if self.traj.cartesian:
+            if np.isnan(end[:3, :3]).any():
+                end[:3, :3] = start[:3, :3]
+            self.generator = trajectory.MinJerkPoseTrajectory(start, end, wp.duration)
+        else:
+            self.generator = trajectory.MinJerkTrajectory(start, end, wp.duration)
+        self.segment, self.segment_start, self.previous = index, t, end
+
+    def update(self, t):
+        waypoints = self.traj.waypoints
+        index = int(np.searchsorted(self.ends, t, side="right"))
+        if index >= len(waypoints):
+            index = len(waypoints) - 1
+        if index != self.segment and index > self.segment:
+            self._start_segment(index, t)
+        if self.generator is None:
+            return
+        position, velocity, acceleration = self.generator.evaluate(t - self.segment_start)
+        if self.traj.cartesian:
+            self.task.servoController().setDesired(position, velocity, acceleration)
+        else:
+            self.task.setDesired(position, velocity, acceleration)
+
+    def check_waypoint(self, t, result):
+        """At the end of each waypoint's hold, records how far the task is from it."""
+        for index, end in enumerate(self.ends):
+            if index in self.checked or t + 1e-9 < end - 1e-3:
+                continue
+            self.checked.add(index)
+            target = self.previous if index == self.segment else self.traj.waypoints[index].target
+            if self.traj.cartesian:
+                servo = self.task.servoController()
+                base = np.eye(4) if not servo.getBaseFrame() else self.robot.getTransform(servo.getBaseFrame())
+                target_world = base @ _fill_orientation(target, self.previous)
+                error = _orca.math.poseError(target_world, self.robot.getTransform(servo.getControlFrame()))
+                result.waypoints.append({"task": self.traj.task, "index": index, "time": t,
+                                         "position_error": float(np.linalg.norm(error[:3])),
+                                         "orientation_error": float(np.linalg.norm(error[3:]))})
+            else:
+                error = np.asarray(target) - np.asarray(self.robot.getJointPos())
+                result.waypoints.append({"task": self.traj.task, "index": index, "time": t,
+                                         "joint_error": float(np.max(np.abs(error)))})
+
+
+def _fill_orientation(target, fallback):
+    if np.isnan(target[:3, :3]).any():
+        filled = target.copy()
+        filled[:3, :3] = fallback[:3, :3]
+        return filled
+    return target
+
+
+@dataclasses.dataclass
+class Result:
+    """What a run recorded, one row per control cycle."""
+
+    time: np.ndarray
+    failures: np.ndarray
+    torque: np.ndarray
+    joint_position: np.ndarray
+    controller_time: np.ndarray
+    task_names: list
+    position_error: np.ndarray
+    orientation_error: np.ndarray
+    waypoints: list
+    torque_limit: np.ndarray | None = None
+    position_min: np.ndarray | None = None
+    position_max: np.ndarray | None = None
+
+    @classmethod
+    def allocate(cls, steps, ndof, task_names):
+        n = len(task_names)
+        return cls(np.zeros(steps), np.zeros(steps, dtype=bool), np.zeros((steps, ndof)), np.zeros((steps, ndof)),
+                   np.zeros(steps), task_names, np.zeros((steps, n)), np.zeros((steps, n)), [])
+
+    def metrics(self):
+        """The summary: tracking, limits, failures and controller time."""
+        limit = np.where(np.isfinite(self.torque_limit), self.torque_limit, np.inf)
+        torque_ratio = np.max(np.abs(self.torque), axis=0) / limit
+        below = np.maximum(self.position_min - self.joint_position, 0.0)
+        above = np.maximum(self.joint_position - self.position_max, 0.0)
+        times_us = 1e6 * self.controller_time
+        tracking = {}
+        for i, name in enumerate(self.task_names):
+            tracking[name] = {
+                "position_error_rms": float(np.sqrt(np.mean(self.position_error[:, i] ** 2))),
+                "position_error_final": float(self.position_error[-1, i]),
+                "orientation_error_rms": float(np.sqrt(np.mean(self.orientation_error[:, i] ** 2))),
+                "orientation_error_final": float(self.orientation_error[-1, i]),
+            }
+        return {
+            "cycles": int(len(self.time)),
+            "duration": float(self.time[-1] + (self.time[1] - self.time[0] if len(self.time) > 1 else 0.0)),
+            "solve_failures": int(np.count_nonzero(self.failures)),
+            "tracking": tracking,
+            "waypoints": self.waypoints,
+            "peak_torque_over_limit": float(np.max(torque_ratio)),
+            "peak_torque_over_limit_per_joint": [float(r) for r in torque_ratio],
+            "max_joint_position_limit_violation": float(max(np.max(below), np.max(above))),
+            "controller_time_us": {
+                "median": float(np.median(times_us)),
+                "p99": float(np.percentile(times_us, 99)),
+                "max": float(np.max(times_us)),
+            },
+        }
+
+
+def _progress_bar(done, total, width=40):
+    filled = int(width * done / total)
+    sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {100 * done // total:3d}%")
+    sys.stderr.flush()
