@@ -1,5 +1,5 @@
 # The two set-up commands of the README:
-#   make demo   installs orca and runs the C++ Panda example
+#   make demo   installs orca and runs the Panda scenario in MuJoCo (orca sim examples/panda_reach.yaml)
 #   make test   installs orca with its test dependencies and runs every test
 PYTHON ?= python3
 BUILD ?= build
@@ -9,15 +9,22 @@ PREFIX_PATH = $$($(PYTHON) -m orca --cmake-prefix-path)
 # use the orca (and dependencies) of the current Python environment.
 CONFIGURE = cmake -U "*_DIR" -DCMAKE_PREFIX_PATH="$(PREFIX_PATH)"
 
-.PHONY: install install-test demo test test-cpp test-python bench clean
+.PHONY: system-packages install install-test demo demo-cpp test test-cpp test-python bench clean
 
-install:
-	$(PYTHON) -m pip install ".[demo]"
+system-packages:
+	bash scripts/install-system-packages.sh
 
-install-test:
+install: system-packages
+	$(PYTHON) -m pip install .
+
+install-test: system-packages
 	$(PYTHON) -m pip install ".[test]"
 
 demo: install
+	$(PYTHON) -m orca sim examples/panda_reach.yaml --out $(BUILD)/panda_reach --video $(BUILD)/panda_reach/panda_reach.gif
+
+# The C++ example: a project linking orca::orca, simulated with Pinocchio.
+demo-cpp: install
 	$(CONFIGURE) -S examples/cpp -B $(BUILD)/examples
 	cmake --build $(BUILD)/examples -j $(JOBS)
 	$(BUILD)/examples/panda_reach --duration 3

@@ -1,7 +1,8 @@
-"""The ``orca`` command line.
+"""The ``orca`` command line (also ``python -m orca``).
 
     orca sim SCENARIO.yaml [--out DIR] [--video FILE]   run a scenario in MuJoCo
     orca check CONFIG.yaml                              report every problem of a file
+    orca --cmake-prefix-path                            what CMake needs to find_package(orca)
 """
 
 from __future__ import annotations
@@ -78,7 +79,9 @@ def _check(args):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="orca", description="ORCA whole-body controller")
-    commands = parser.add_subparsers(dest="command", required=True)
+    parser.add_argument("--cmake-prefix-path", action="store_true",
+                        help="print what a C++ project puts on CMAKE_PREFIX_PATH to find_package(orca)")
+    commands = parser.add_subparsers(dest="command")
     sim = commands.add_parser("sim", help="run a scenario in closed loop in MuJoCo")
     sim.add_argument("scenario", help="scenario YAML file")
     sim.add_argument("--out", help="directory for metrics.json and the plots")
@@ -89,6 +92,14 @@ def main(argv=None):
     check.add_argument("config", help="YAML file")
     check.set_defaults(run=_check)
     args = parser.parse_args(argv)
+    if args.cmake_prefix_path:
+        from . import _paths
+
+        print(";".join(_paths.cmake_prefix_path()))
+        return 0
+    if args.command is None:
+        parser.print_help()
+        return 2
     try:
         return args.run(args)
     except RuntimeError as error:
