@@ -15,6 +15,7 @@
 
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 namespace orca::robot {
@@ -40,7 +41,9 @@ std::string sizeMismatch(const std::string& robot, const char* what, Eigen::Inde
 
 struct RobotModel::Impl {
     pinocchio::Model model;
-    pinocchio::Data data;
+    // Built in place from the model: copying a fresh Data reads members Eigen
+    // leaves uninitialised (an LLT's status), which sanitizers rightly flag.
+    std::optional<pinocchio::Data> data;
     BaseType base = BaseType::Fixed;
     std::string urdf_url;
     std::string base_frame;
@@ -65,12 +68,12 @@ struct RobotModel::Impl {
 
     void compute()
     {
-        pinocchio::computeAllTerms(model, data, q, v);
-        pinocchio::updateFramePlacements(model, data);
-        M = data.M;
+        pinocchio::computeAllTerms(model, *data, q, v);
+        pinocchio::updateFramePlacements(model, *data);
+        M = data->M;
         M.triangularView<Eigen::StrictlyLower>() = M.transpose().triangularView<Eigen::StrictlyLower>();
-        bias = data.nle;
-        gravity_torques = data.g;
+        bias = data->nle;
+        gravity_torques = data->g;
         dirty = false;
     }
 };
@@ -146,7 +149,7 @@ void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseT
     impl->vel_max = infiniteWhereUnset(model.velocityLimit.tail(ndof));
     impl->torque_max = infiniteWhereUnset(model.effortLimit.tail(ndof));
 
-    impl->data = pinocchio::Data(model);
+    impl->data.emplace(model);
     impl->q = pinocchio::neutral(model);
     impl->v.setZero(model.nv);
     impl->joint_pos.setZero(ndof);
@@ -290,8 +293,8 @@ const Eigen::VectorXd& RobotModel::getJointTorqueMax() const { return loaded("ge
 const Eigen::MatrixXd& RobotModel::getMassMatrix() const { return computed().M; }
 const Eigen::VectorXd& RobotModel::getGeneralizedBiasForces() const { return computed().bias; }
 const Eigen::VectorXd& RobotModel::getGeneralizedGravityTorques() const { return computed().gravity_torques; }
-double RobotModel::getTotalMass() const { return computed().data.mass[0]; }
-Eigen::Vector3d RobotModel::getCenterOfMassPosition() const { return computed().data.com[0]; }
+double RobotModel::getTotalMass() const { return computed().data->mass[0]; }
+Eigen::Vector3d RobotModel::getCenterOfMassPosition() const { return computed().data->com[0]; }
 
 bool RobotModel::hasFrame(const std::string& frame) const
 {
@@ -316,14 +319,14 @@ int RobotModel::getFrameIndex(const std::string& frame) const
 
 Eigen::Matrix4d RobotModel::getTransform(int frame_index) const
 {
-    return computed().data.oMf[frame_index].toHomogeneousMatrix();
+    return computed().data->oMf[frame_index].toHomogeneousMatrix();
 }
 
 void RobotModel::getFrameFreeFloatingJacobian(int frame_index, Eigen::Ref<Eigen::MatrixXd> J) const
 {
     auto& impl = const_cast<Impl&>(computed());
     impl.J.setZero();
-    pinocchio::getFrameJacobian(impl.model, impl.data, frame_index, pinocchio::LOCAL_WORLD_ALIGNED, impl.J);
+    pinocchio::getFrameJacobian(impl.model, *impl.data, frame_index, pinocchio::LOCAL_WORLD_ALIGNED, impl.J);
     J = impl.J;
 }
 
@@ -331,7 +334,7 @@ math::Vector6d RobotModel::getFrameBiasAcc(int frame_index) const
 {
     const auto& impl = computed();
     // computeAllTerms ran with dnu = 0, so this is dJ nu (classical, not spatial).
-    return pinocchio::getFrameClassicalAcceleration(impl.model, impl.data, frame_index,
+    return pinocchio::getFrameClassicalAcceleration(impl.model, *impl.data, frame_index,
                                                     pinocchio::LOCAL_WORLD_ALIGNED)
         .toVector();
 }
@@ -339,7 +342,7 @@ math::Vector6d RobotModel::getFrameBiasAcc(int frame_index) const
 math::Vector6d RobotModel::getFrameVelocity(int frame_index) const
 {
     const auto& impl = computed();
-    return pinocchio::getFrameVelocity(impl.model, impl.data, frame_index, pinocchio::LOCAL_WORLD_ALIGNED)
+    return pinocchio::getFrameVelocity(impl.model, *impl.data, frame_index, pinocchio::LOCAL_WORLD_ALIGNED)
         .toVector();
 }
 
