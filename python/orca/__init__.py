@@ -9,9 +9,17 @@ orca.task, orca.constraint, orca.common (e.g. orca.task.CartesianTask is
 orca::task::CartesianTask).
 """
 
-from ._orca import __version__
+import os as _os
+
+# Offscreen rendering (orca sim --video) on a machine without a display goes
+# through OSMesa (Debian's libosmesa6). MuJoCo chooses its GL backend when it
+# is first imported, so this must be set before: import orca before mujoco.
+if "MUJOCO_GL" not in _os.environ and not _os.environ.get("DISPLAY"):
+    _os.environ["MUJOCO_GL"] = "osmesa"
+
+from ._orca import __version__  # noqa: E402
 # Plain modules re-exporting the extension's submodules, so that both
 # `orca.task.CartesianTask` and `from orca.task import CartesianTask` work.
-from . import common, constraint, math, optim, robot, task, trajectory
+from . import common, constraint, math, optim, robot, task, trajectory  # noqa: E402
 
 __all__ = ["__version__", "common", "constraint", "math", "optim", "robot", "task", "trajectory"]

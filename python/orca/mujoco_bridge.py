@@ -8,19 +8,13 @@ controller's conventions and torques are applied as they are.
 
 from __future__ import annotations
 
-import os
 import re
 from pathlib import Path
 
-# Offscreen rendering on a machine without a display goes through OSMesa
-# (Debian's libosmesa6); MuJoCo reads this when it creates a GL context.
-if "MUJOCO_GL" not in os.environ and not os.environ.get("DISPLAY"):
-    os.environ["MUJOCO_GL"] = "osmesa"
+import mujoco
+import numpy as np
 
-import mujoco  # noqa: E402
-import numpy as np  # noqa: E402
-
-from . import _orca  # noqa: E402
+from . import _orca
 
 _PACKAGE_URI = re.compile(r"package://([^/\"'\s]+)")
 
