@@ -44,6 +44,23 @@ std::shared_ptr<task::GenericTask> createRegularisationTask(const std::string& n
     }
 }
 
+/// Calls the creator registered for `type` (outside the lock: it may be a
+/// user's, even a Python one), or returns nullptr for an unknown type.
+template <class Map>
+auto create(const Map& creators, std::mutex& mutex, const std::string& type, const std::string& name,
+            const ConfigurationNode& node) -> decltype(creators.begin()->second(name, node))
+{
+    typename Map::mapped_type creator;
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        const auto it = creators.find(type);
+        if (it == creators.end())
+            return nullptr;
+        creator = it->second;
+    }
+    return creator(name, node);
+}
+
 template <class Map>
 std::vector<std::string> keysOf(const Map& map, std::mutex& mutex)
 {
@@ -87,30 +104,14 @@ void Factory::registerConstraint(const std::string& type, ConstraintCreator crea
 std::shared_ptr<task::GenericTask> Factory::createTask(const std::string& type, const std::string& name,
                                                        const ConfigurationNode& node) const
 {
-    TaskCreator creator;
-    {
-        std::lock_guard<std::mutex> lock(registry_->mutex);
-        const auto it = registry_->tasks.find(type);
-        if (it == registry_->tasks.end())
-            return nullptr;
-        creator = it->second;
-    }
-    return creator(name, node);
+    return create(registry_->tasks, registry_->mutex, type, name, node);
 }
 
 std::shared_ptr<constraint::GenericConstraint> Factory::createConstraint(const std::string& type,
                                                                          const std::string& name,
                                                                          const ConfigurationNode& node) const
 {
-    ConstraintCreator creator;
-    {
-        std::lock_guard<std::mutex> lock(registry_->mutex);
-        const auto it = registry_->constraints.find(type);
-        if (it == registry_->constraints.end())
-            return nullptr;
-        creator = it->second;
-    }
-    return creator(name, node);
+    return create(registry_->constraints, registry_->mutex, type, name, node);
 }
 
 std::vector<std::string> Factory::getTaskTypes() const { return keysOf(registry_->tasks, registry_->mutex); }

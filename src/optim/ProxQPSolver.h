@@ -19,14 +19,10 @@ public:
 
     QPSolverImplType getImplType() const override { return QPSolverImplType::proxqp; }
     ReturnCode solve(const Problem& problem) override;
-    const Eigen::VectorXd& getPrimalSolution() const override { return solution_; }
-    int getIterations() const override { return iterations_; }
 
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
-    Eigen::VectorXd solution_;
-    int iterations_ = 0;
 };
 
 } // namespace orca::optim

@@ -25,9 +25,9 @@ public:
     virtual QPSolverImplType getImplType() const = 0;
     virtual ReturnCode solve(const Problem& problem) = 0;
     /// The minimiser of the last successful solve.
-    virtual const Eigen::VectorXd& getPrimalSolution() const = 0;
+    const Eigen::VectorXd& getPrimalSolution() const { return solution_; }
     /// Iterations the last solve took.
-    virtual int getIterations() const = 0;
+    int getIterations() const { return iterations_; }
 
     /// Convergence tolerance (primal and dual residuals, absolute).
     void setTolerance(double tolerance) { tolerance_ = tolerance; }
@@ -35,6 +35,8 @@ public:
 
 protected:
     double tolerance_ = 1e-9;
+    Eigen::VectorXd solution_;
+    int iterations_ = 0;
 };
 
 } // namespace orca::optim
