@@ -50,6 +50,7 @@ set(ORCA_SOURCES
   src/common/TaskBase.cc
   src/common/TaskState.cc
   src/constraint/DynamicsEquationConstraint.cc
+  src/constraint/FloatingBaseNotActuatedConstraint.cc
   src/constraint/GenericConstraint.cc
   src/constraint/JointAccelerationLimitConstraint.cc
   src/constraint/JointBoundConstraint.cc

@@ -11,6 +11,7 @@
 #include <orca/common/TaskBase.h>
 #include <orca/common/TaskState.h>
 #include <orca/constraint/DynamicsEquationConstraint.h>
+#include <orca/constraint/FloatingBaseNotActuatedConstraint.h>
 #include <orca/constraint/GenericConstraint.h>
 #include <orca/constraint/JointAccelerationLimitConstraint.h>
 #include <orca/constraint/JointBoundConstraint.h>

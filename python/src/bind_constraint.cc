@@ -116,6 +116,12 @@ void bindConstraint(nb::module_& m)
         "limits).")
         .def(nb::init<std::string>(), "name"_a);
 
+    nb::class_<constraint::FloatingBaseNotActuatedConstraint, GenericConstraint>(
+        m, "FloatingBaseNotActuatedConstraint",
+        "tau_fb = 0: the floating base has no actuator (6 equality rows on a floating base, none on a fixed one); "
+        "every controller holds one.")
+        .def(nb::init<std::string>(), "name"_a = "FloatingBaseNotActuated");
+
     nb::class_<DynamicsEquationConstraint, GenericConstraint>(
         m, "DynamicsEquationConstraint",
         "The equation of motion as an equality on X: [-M  S_tau  J_0' ... J_n'] X = C + G, i.e. M dnu + C + G = "

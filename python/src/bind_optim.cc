@@ -86,6 +86,8 @@ void bindOptim(nb::module_& m)
         .value("InvalidInput", ReturnCode::InvalidInput, "the robot state held a NaN or an infinity")
         .value("NumericalFailure", ReturnCode::NumericalFailure,
                "the solver returned a non-finite or unusable result")
+        .value("TaskFailure", ReturnCode::TaskFailure,
+               "a task or constraint raised while updating (e.g. one written in Python); see getErrorMessage()")
         .def("__str__", [](ReturnCode v) { return toString(v); });
 
     m.def("toString", nb::overload_cast<ControlVariable>(&toString), "value"_a);
@@ -199,9 +201,11 @@ void bindOptim(nb::module_& m)
         .def("tasksAndConstraintsDeactivated", &Controller::tasksAndConstraintsDeactivated)
         .def("setGlobalRegularisationWeight", &Controller::setGlobalRegularisationWeight, "weight"_a)
         .def("update", &Controller::update, "current_time"_a, "dt"_a,
-             "One control cycle at the robot's current state. Returns False on failure (getReturnCode() says "
-             "why; the previous torque command is kept). An exception raised by a task or constraint written "
-             "in Python propagates.")
+             "One control cycle at the robot's current state. Never raises: returns False on failure "
+             "(getReturnCode() says why, getErrorMessage() what a failing task raised; the previous torque "
+             "command is kept).")
+        .def("getErrorMessage", &Controller::getErrorMessage,
+             "What the task or constraint that failed the last update raised (empty otherwise).")
         .def("solutionFound", &Controller::solutionFound)
         .def("getReturnCode", &Controller::getReturnCode)
         .def("getSolution", &Controller::getSolution, "The full X of the last successful solve (a copy).")

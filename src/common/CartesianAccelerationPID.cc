@@ -26,18 +26,23 @@ CartesianAccelerationPID::CartesianAccelerationPID(std::string name)
 void CartesianAccelerationPID::setRobotModel(std::shared_ptr<robot::RobotModel> robot)
 {
     robot_ = std::move(robot);
+    control_index_ = -1;
+    base_index_ = -1;
 }
 
 void CartesianAccelerationPID::setControlFrame(const std::string& frame)
 {
+    // Checked now (orca::Error), so that the control loop never looks a name up.
+    const int index = robot_ ? robot_->getFrameIndex(frame) : -1;
     control_frame_ = frame;
-    control_index_ = -1;
+    control_index_ = index;
 }
 
 void CartesianAccelerationPID::setBaseFrame(const std::string& frame)
 {
+    const int index = robot_ && !frame.empty() ? robot_->getFrameIndex(frame) : -1;
     base_frame_ = frame;
-    base_index_ = -1;
+    base_index_ = index;
 }
 
 void CartesianAccelerationPID::setDesired(const Eigen::Matrix4d& pose, const math::Vector6d& velocity,
@@ -98,8 +103,12 @@ void CartesianAccelerationPID::setDesiredToCurrentPose()
 
 const math::Vector6d& CartesianAccelerationPID::computeCommand(double dt)
 {
-    if (control_index_ < 0)
-        resolveFrames();
+    // Frames are resolved when the task is activated; without them there is
+    // nothing to servo (and nothing may throw here).
+    if (control_index_ < 0) {
+        command_.setZero();
+        return command_;
+    }
     if (!has_desired_)
         setDesiredToCurrentPose();
 

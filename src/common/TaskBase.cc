@@ -121,8 +121,10 @@ bool TaskBase::deactivate()
 {
     if (state_ != TaskState::Activating && state_ != TaskState::Activated)
         return false;
-    // Ramp down from wherever the activation ramp had reached.
-    ramp_elapsed_ = ramp_duration_ > 0.0 ? ramp_duration_ * (1.0 - ramp_factor_) : 0.0;
+    // Ramp down from wherever the activation ramp had reached: smoothstep is
+    // symmetric (1 - s(u) = s(1 - u)), so mirroring the elapsed time keeps the
+    // weight continuous.
+    ramp_elapsed_ = state_ == TaskState::Activating ? ramp_duration_ - ramp_elapsed_ : 0.0;
     if (ramp_duration_ > 0.0) {
         state_ = TaskState::Deactivating;
     } else {

@@ -1,5 +1,6 @@
 #include <orca/common/Error.h>
 #include <orca/constraint/DynamicsEquationConstraint.h>
+#include <orca/constraint/FloatingBaseNotActuatedConstraint.h>
 #include <orca/optim/Controller.h>
 #include <orca/robot/RobotModel.h>
 #include <orca/task/RegularisationTask.h>
@@ -43,6 +44,10 @@ Controller::Controller(std::string name, std::shared_ptr<robot::RobotModel> robo
 
     dynamics_ = std::make_shared<constraint::DynamicsEquationConstraint>("DynamicsEquation");
     addConstraint(dynamics_);
+    if (robot_->isFloatingBase()) {
+        floating_base_ = std::make_shared<constraint::FloatingBaseNotActuatedConstraint>();
+        addConstraint(floating_base_);
+    }
     global_regularisation_ = std::make_shared<task::RegularisationTask<ControlVariable::X>>("GlobalRegularisation");
     global_regularisation_->setWeight(kDefaultGlobalRegularisation);
     addTask(global_regularisation_);
@@ -54,6 +59,11 @@ Controller::Controller(std::string name, std::shared_ptr<robot::RobotModel> robo
 }
 
 Controller::~Controller() = default;
+
+bool Controller::isBuiltIn(const common::TaskBase& object) const
+{
+    return &object == global_regularisation_.get() || &object == dynamics_.get() || &object == floating_base_.get();
+}
 
 void Controller::attach(common::TaskBase& object)
 {
@@ -112,8 +122,8 @@ void Controller::removeTask(const std::string& name)
 void Controller::removeConstraint(const std::string& name)
 {
     const auto constraint = getConstraint(name);
-    if (constraint == dynamics_)
-        throw Error("Controller '" + name_ + "': the dynamics equation cannot be removed");
+    if (isBuiltIn(*constraint))
+        throw Error("Controller '" + name_ + "': '" + name + "' is part of every controller and cannot be removed");
     constraints_.erase(findByName(constraints_, name));
 }
 
@@ -127,15 +137,19 @@ void Controller::activateTasksAndConstraints()
 
 void Controller::deactivateTasksAndConstraints()
 {
+    // The built-in objects have no ramp: switching them off would leave the
+    // ramping tasks without the equation of motion.
     for (auto& task : tasks_)
-        task->deactivate();
+        if (!isBuiltIn(*task))
+            task->deactivate();
     for (auto& constraint : constraints_)
-        constraint->deactivate();
+        if (!isBuiltIn(*constraint))
+            constraint->deactivate();
 }
 
 bool Controller::tasksAndConstraintsDeactivated() const
 {
-    const auto inactive = [](const auto& o) { return !o->isActive(); };
+    const auto inactive = [&](const auto& o) { return !o->isActive() || isBuiltIn(*o); };
     return std::all_of(tasks_.begin(), tasks_.end(), inactive) &&
            std::all_of(constraints_.begin(), constraints_.end(), inactive);
 }
@@ -151,7 +165,19 @@ bool Controller::update(double current_time, double dt)
         return_code_ = ReturnCode::InvalidInput;
         return false;
     }
+    // Nothing escapes the control loop: a task that raises (a Python one, or
+    // a user's C++ one) fails the cycle and the last command is kept.
+    try {
+        return updateTasksAndSolve(current_time, dt);
+    } catch (const std::exception& e) {
+        return_code_ = ReturnCode::TaskFailure;
+        error_message_ = e.what();
+        return false;
+    }
+}
 
+bool Controller::updateTasksAndSolve(double current_time, double dt)
+{
     active_tasks_.clear();
     for (auto& task : tasks_) {
         if (!task->isActive())

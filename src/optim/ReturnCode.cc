@@ -12,6 +12,7 @@ const char* toString(ReturnCode code)
     case ReturnCode::MaxIterationsReached: return "MaxIterationsReached";
     case ReturnCode::InvalidInput: return "InvalidInput";
     case ReturnCode::NumericalFailure: return "NumericalFailure";
+    case ReturnCode::TaskFailure: return "TaskFailure";
     }
     return "unknown";
 }

@@ -47,6 +47,7 @@ struct RobotModel::Impl {
     BaseType base = BaseType::Fixed;
     std::string urdf_url;
     std::string base_frame;
+    std::size_t root_link_frame = 0;
     pinocchio::SE3 root_H_base = pinocchio::SE3::Identity();
     std::vector<std::string> joint_names;
     std::vector<std::string> frame_names;
@@ -104,6 +105,11 @@ void RobotModel::loadModelFromString(const std::string& urdf_xml, BaseType base)
 
 void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseType base)
 {
+    // Tasks, constraints and controllers size themselves on the model once:
+    // a new description needs a new RobotModel.
+    if (impl_)
+        throw Error("RobotModel '" + name_ + "' already holds '" + impl_->urdf_url +
+                    "'; create a new RobotModel for another description");
     auto impl = std::make_unique<Impl>();
     const std::string source = url.empty() ? "the URDF string" : "'" + url + "'";
     try {
@@ -160,9 +166,10 @@ void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseT
     impl->J.setZero(6, model.nv);
     // The root link's frame: the first body frame (attached to the free
     // flyer on a floating base, to the universe on a fixed one).
-    for (const auto& frame : model.frames) {
-        if (frame.type == pinocchio::BODY) {
-            impl->base_frame = frame.name;
+    for (std::size_t f = 0; f < model.frames.size(); ++f) {
+        if (model.frames[f].type == pinocchio::BODY) {
+            impl->base_frame = model.frames[f].name;
+            impl->root_link_frame = f;
             break;
         }
     }
@@ -201,7 +208,7 @@ void RobotModel::setBaseFrame(const std::string& frame)
     if (impl.base == BaseType::Floating) {
         if (f.parentJoint != 1)
             throw Error("RobotModel '" + name_ + "': base frame '" + frame +
-                        "' must be rigidly attached to the root link '" + impl.model.frames[1].name + "'");
+                        "' must be rigidly attached to the root link '" + impl.model.frames[impl.root_link_frame].name + "'");
         impl.root_H_base = f.placement;
     }
     impl.base_frame = frame;

@@ -15,10 +15,17 @@ void CartesianTask::setServoController(std::shared_ptr<common::CartesianAccelera
     if (!servo)
         throw Error("CartesianTask '" + getName() + "': the servo controller is null");
     servo_ = std::move(servo);
-    if (hasRobotModel()) {
-        servo_->setRobotModel(getRobotModel());
+    if (hasRobotModel())
+        attachServo();
+}
+
+void CartesianTask::attachServo()
+{
+    servo_->setRobotModel(getRobotModel());
+    // A servo may get its frames after the task is added (from a
+    // configuration): then they are checked when they are set.
+    if (!servo_->getControlFrame().empty())
         servo_->resolveFrames();
-    }
 }
 
 void CartesianTask::configure(const common::ConfigurationNode& node)
@@ -27,17 +34,14 @@ void CartesianTask::configure(const common::ConfigurationNode& node)
     // Frames are checked by the servo's configure, which reports them with their YAML path.
     if (!servo_)
         servo_ = std::make_shared<common::CartesianAccelerationPID>(getName() + "_servo");
-    servo_->setRobotModel(getRobotModel());
+    attachServo();
     servo_->configure(node.child("servo"));
 }
 
 void CartesianTask::onResize()
 {
-    // The servo may come after the task is added; frames are then checked at activation.
-    if (servo_) {
-        servo_->setRobotModel(getRobotModel());
-        servo_->resolveFrames();
-    }
+    if (servo_)
+        attachServo();
     euclidianNorm().resize(6, getVariableSize());
 }
 
@@ -46,8 +50,8 @@ void CartesianTask::onActivation()
     if (!servo_)
         throw Error("CartesianTask '" + getName() +
                     "' has no servo controller: call setServoController(CartesianAccelerationPID) before activating");
-    servo_->setRobotModel(getRobotModel());
-    servo_->resolveFrames();
+    attachServo();
+    servo_->resolveFrames(); // throws if the servo still has no control frame
     servo_->pid()->reset();
 }
 

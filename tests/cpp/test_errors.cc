@@ -120,3 +120,53 @@ TEST(Errors, FloatingBaseStateRejectsANonRigidPose)
     EXPECT_FALSE(robot->isStateValid());
     expectError([&] { robot->setRobotState(Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)); }, {"floating base"});
 }
+
+namespace {
+/// A user's task that fails while updating.
+class ThrowingTask : public task::GenericTask {
+public:
+    explicit ThrowingTask(std::string name) : GenericTask(std::move(name), optim::ControlVariable::JointTorque) {}
+
+protected:
+    void onResize() override { euclidianNorm().resize(getVariableSize(), getVariableSize()); }
+    void onUpdateAffineFunction(double, double) override { throw Error("sensor unavailable"); }
+};
+} // namespace
+
+TEST(Errors, ATaskThatThrowsFailsTheCycleInsteadOfEscaping)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    optim::Controller controller("c", robot);
+    controller.addTask<task::JointAccelerationTask>("posture");
+    controller.activateTasksAndConstraints();
+    ASSERT_TRUE(controller.update(0.0, 0.001));
+    const Eigen::VectorXd last_good = controller.getJointTorqueCommand();
+    controller.addTask<ThrowingTask>("throwing")->activate();
+    bool ok = true;
+    EXPECT_NO_THROW(ok = controller.update(0.001, 0.001));
+    EXPECT_FALSE(ok);
+    EXPECT_EQ(controller.getReturnCode(), optim::ReturnCode::TaskFailure);
+    EXPECT_NE(controller.getErrorMessage().find("sensor unavailable"), std::string::npos);
+    EXPECT_EQ(controller.getJointTorqueCommand(), last_good);
+}
+
+TEST(Errors, ARobotModelIsLoadedOnce)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    expectError([&] { robot->loadModelFromFile(test::kTalosUrdf); }, {"already holds", "panda.urdf", "new RobotModel"});
+    EXPECT_EQ(robot->getNrOfDegreesOfFreedom(), 9);
+}
+
+TEST(Errors, AServoFrameIsCheckedWhenItIsSet)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    optim::Controller controller("c", robot);
+    auto servo = std::make_shared<common::CartesianAccelerationPID>("servo");
+    servo->setControlFrame("panda_hand");
+    controller.addTask<task::CartesianTask>("hand")->setServoController(servo);
+    controller.activateTasksAndConstraints();
+    ASSERT_TRUE(controller.update(0.0, 0.001));
+    expectError([&] { servo->setControlFrame("panda_handd"); }, {"unknown frame 'panda_handd'"});
+    EXPECT_TRUE(controller.update(0.001, 0.001)); // still servoing the hand
+    EXPECT_EQ(servo->getControlFrame(), "panda_hand");
+}

@@ -142,3 +142,57 @@ TEST(TaskLifecycle, WeightRampsMonotonicallyOverTheRampDuration)
     EXPECT_EQ(task.getState(), common::TaskState::Deactivated);
     EXPECT_EQ(task.getEffectiveWeight(), 0.0);
 }
+
+TEST(TaskLifecycle, DeactivatingMidRampKeepsTheWeightContinuous)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    task::RegularisationTask<optim::ControlVariable::JointTorque> task("reg");
+    attach(task, robot, layoutOf(*robot));
+    task.setRampDuration(1.0);
+    task.activate();
+    for (int k = 0; k < 250; ++k)
+        task.update(0.0, 0.001);
+    const double before = task.getEffectiveWeight();
+    ASSERT_TRUE(task.deactivate());
+    task.update(0.0, 0.001);
+    // No more than one cycle of the steepest ramp (smoothstep's slope is at most 1.5 / T).
+    EXPECT_NEAR(task.getEffectiveWeight(), before, 1.5 * 0.001 / 1.0) << "the weight jumped";
+    EXPECT_LT(task.getEffectiveWeight(), before);
+}
+
+TEST(ControllerLifecycle, DeactivatingKeepsTheDynamicsWhileTasksRampDown)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    std::mt19937 rng(13);
+    test::setRandomState(*robot, rng);
+    optim::Controller controller("c", robot);
+    auto posture = controller.addTask<task::JointAccelerationTask>("posture");
+    posture->pid()->setProportionalGain(10.0);
+    posture->setRampDuration(0.05);
+    controller.activateTasksAndConstraints();
+    for (int k = 0; k < 60; ++k)
+        ASSERT_TRUE(controller.update(k * 0.001, 0.001));
+    controller.deactivateTasksAndConstraints();
+    const auto& dynamics = *controller.getConstraint("DynamicsEquation");
+    for (int k = 0; k < 60; ++k) {
+        ASSERT_TRUE(controller.update(0.06 + k * 0.001, 0.001));
+        EXPECT_TRUE(dynamics.isActive());
+        const Eigen::VectorXd residual = dynamics.getConstraintMatrix() * controller.getSolution() - dynamics.getLowerBound();
+        EXPECT_LT(residual.norm(), 1e-6);
+    }
+    EXPECT_TRUE(controller.tasksAndConstraintsDeactivated());
+}
+
+TEST(ControllerLifecycle, TheFloatingBaseIsNotActuated)
+{
+    auto robot = test::loadRobot(test::kTalosUrdf, robot::BaseType::Floating);
+    std::mt19937 rng(14);
+    test::setRandomState(*robot, rng);
+    optim::Controller controller("c", robot);
+    auto torques = controller.addTask<task::RegularisationTask<optim::ControlVariable::GeneralisedTorque>>("pull");
+    torques->setWeight(1.0); // a task that would gladly use tau_fb
+    controller.activateTasksAndConstraints();
+    ASSERT_TRUE(controller.update(0.0, 0.001)) << optim::toString(controller.getReturnCode());
+    const auto fb = controller.getControlVariableMapping().getSegment(optim::ControlVariable::FloatingBaseWrench);
+    EXPECT_LT(controller.getSolution().segment(fb.start, fb.size).norm(), 1e-8);
+}

@@ -164,7 +164,7 @@ def test_enums_have_the_cpp_value_names():
         orca.robot.BaseType: ["Fixed", "Floating"],
         orca.optim.ReturnCode: [
             "Success", "NotSolvedYet", "PrimalInfeasible", "DualInfeasible", "MaxIterationsReached",
-            "InvalidInput", "NumericalFailure",
+            "InvalidInput", "NumericalFailure", "TaskFailure",
         ],
         orca.optim.QPSolverImplType: ["proxqp", "eiquadprog", "qpOASES"],
         orca.optim.ResolutionStrategy: ["OneLevelWeighted", "MultiLevelWeighted", "Generalized"],
@@ -628,11 +628,13 @@ def test_python_task_errors_surface_with_their_message():
         def onResize(self):
             self.euclidianNorm().resize(1, self.getVariableSize())
 
-    with pytest.raises(RuntimeError, match="pure virtual"):
-        task = NoUpdate("no_update", CV.X)
-        controller.addTask(task)
-        task.activate()
-        controller.update(0.0, 1e-3)
+    # Nothing raises out of update: a task that fails makes it return False.
+    task = NoUpdate("no_update", CV.X)
+    controller.addTask(task)
+    task.activate()
+    assert not controller.update(0.0, 1e-3)
+    assert controller.getReturnCode() == orca.optim.ReturnCode.TaskFailure
+    assert "pure virtual" in controller.getErrorMessage()
 
     class Failing(GenericTask):
         def onResize(self):
@@ -645,8 +647,10 @@ def test_python_task_errors_surface_with_their_message():
     failing = Failing("failing", CV.X)
     controller.addTask(failing)
     failing.activate()
-    with pytest.raises(ValueError, match="failing on purpose"):
-        controller.update(0.0, 1e-3)
+    assert not controller.update(0.0, 1e-3)
+    assert controller.getReturnCode() == orca.optim.ReturnCode.TaskFailure
+    assert "failing on purpose" in controller.getErrorMessage()
+    assert np.all(np.isfinite(controller.getJointTorqueCommand()))
 
     class WrongBound(GenericConstraint):
         def isBound(self):

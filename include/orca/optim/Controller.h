@@ -33,7 +33,8 @@ namespace orca::optim {
 /// torques when removeGravityTorquesFromSolution(true), for robots whose
 /// drives already compensate gravity).
 ///
-/// The dynamics equation (constraint "DynamicsEquation") and a global
+/// The dynamics equation (constraint "DynamicsEquation"), on a floating base
+/// tau_fb = 0 (constraint "FloatingBaseNotActuated"), and a global
 /// regularisation (task "GlobalRegularisation", weight 1e-8 on X, so the QP
 /// is strictly convex) are always present.
 class Controller {
@@ -77,6 +78,8 @@ public:
     }
 
     void activateTasksAndConstraints();
+    /// Deactivates the user's tasks and constraints (with their ramps); the
+    /// dynamics equation and the global regularisation stay.
     void deactivateTasksAndConstraints();
     bool tasksAndConstraintsDeactivated() const;
 
@@ -88,6 +91,8 @@ public:
     bool update(double current_time, double dt);
     bool solutionFound() const { return return_code_ == ReturnCode::Success; }
     ReturnCode getReturnCode() const { return return_code_; }
+    /// With ReturnCode::TaskFailure, what the failing task or constraint raised.
+    const std::string& getErrorMessage() const { return error_message_; }
 
     const Eigen::VectorXd& getSolution() const { return solution_; }
     const Eigen::VectorXd& getJointTorqueCommand() const { return joint_torque_command_; }
@@ -99,6 +104,8 @@ public:
 
 private:
     void attach(common::TaskBase& object);
+    /// The objects every controller holds (dynamics, tau_fb = 0, regularisation).
+    bool isBuiltIn(const common::TaskBase& object) const;
 
     std::string name_;
     std::shared_ptr<robot::RobotModel> robot_;
@@ -110,10 +117,14 @@ private:
     std::vector<std::shared_ptr<constraint::GenericConstraint>> constraints_;
     std::shared_ptr<task::GenericTask> global_regularisation_;
     std::shared_ptr<constraint::DynamicsEquationConstraint> dynamics_;
+    std::shared_ptr<constraint::GenericConstraint> floating_base_; ///< tau_fb = 0, on a floating base
     std::vector<task::GenericTask*> active_tasks_;
     std::vector<constraint::GenericConstraint*> active_constraints_;
 
+    bool updateTasksAndSolve(double current_time, double dt);
+
     ReturnCode return_code_ = ReturnCode::NotSolvedYet;
+    std::string error_message_;
     bool remove_gravity_ = false;
     Eigen::VectorXd solution_;
     Eigen::VectorXd joint_torque_command_;

@@ -10,7 +10,8 @@ enum class ReturnCode {
     DualInfeasible,       ///< the cost is unbounded below
     MaxIterationsReached, ///< the solver stopped before converging
     InvalidInput,         ///< the robot state held a NaN or an infinity
-    NumericalFailure      ///< the solver returned a non-finite or unusable result
+    NumericalFailure,     ///< the solver returned a non-finite or unusable result
+    TaskFailure           ///< a task or constraint raised while updating (e.g. one written in Python)
 };
 
 const char* toString(ReturnCode code);

@@ -19,8 +19,8 @@ namespace orca::robot {
 /// task and constraint of the cycle.
 ///
 /// Conventions. The generalised velocity is nu = [nu_fb (6) ; qdot (ndof)]
-/// where nu_fb is the base twist expressed in the base frame (zero-size on a
-/// fixed base), and M dnu + C + G = S tau + sum J' w. Frames are reported at
+/// where nu_fb is the root link's twist expressed in the root link's frame
+/// (Pinocchio's free flyer; zero-size on a fixed base), and M dnu + C + G = S tau + sum J' w. Frames are reported at
 /// their origin with world-aligned axes: Jacobians map nu to the frame's
 /// [linear; angular] velocity in world axes, and getFrameBiasAcc is the
 /// classical acceleration of the frame origin when dnu = 0 (dJ nu). SI units.
@@ -34,7 +34,8 @@ public:
     /// Loads a URDF from a path or a package:// URI. package:// resolves
     /// through ROS_PACKAGE_PATH, AMENT_PREFIX_PATH and the robot descriptions
     /// installed beside orca's dependencies (example-robot-data).
-    /// Throws orca::Error when the file is missing or not a valid URDF.
+    /// Throws orca::Error when the file is missing or not a valid URDF, or when
+    /// a model is already loaded (objects sized on it would be left invalid).
     void loadModelFromFile(const std::string& urdf_url, BaseType base = BaseType::Fixed);
     /// Same, from the URDF text itself.
     void loadModelFromString(const std::string& urdf_xml, BaseType base = BaseType::Fixed);

@@ -27,6 +27,8 @@ protected:
     void onUpdateAffineFunction(double current_time, double dt) override;
 
 private:
+    void attachServo();
+
     std::shared_ptr<common::CartesianAccelerationPID> servo_;
 };
 
