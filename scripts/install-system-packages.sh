@@ -2,7 +2,7 @@
 # Debian packages the build, the tests and the offscreen renderer need, installed
 # where missing (everything else comes from PyPI through pyproject.toml).
 set -euo pipefail
-packages=(cmake g++ make libgtest-dev libosmesa6)
+packages=(cmake g++ libgtest-dev libosmesa6)
 missing=()
 for pkg in "${packages[@]}"; do
   dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")

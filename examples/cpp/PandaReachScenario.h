@@ -12,6 +12,7 @@
 #include <pinocchio/parsers/urdf.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace orca::examples {
@@ -27,7 +28,7 @@ public:
         robot->loadModelFromFile(kUrdf);
         const int ndof = robot->getNrOfDegreesOfFreedom();
         pinocchio::urdf::buildModel(robot::resolvePackageUri(kUrdf), sim_model_);
-        sim_data_ = pinocchio::Data(sim_model_);
+        sim_data_.emplace(sim_model_); // built in place: a copied fresh Data reads uninitialised members
         q.resize(ndof);
         q << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02;
         v.setZero(ndof);
@@ -59,7 +60,7 @@ public:
     /// Applies tau to the simulated robot for dt.
     void simulate(const Eigen::VectorXd& tau, double dt)
     {
-        const Eigen::VectorXd& ddq = pinocchio::aba(sim_model_, sim_data_, q, v, tau);
+        const Eigen::VectorXd& ddq = pinocchio::aba(sim_model_, *sim_data_, q, v, tau);
         v += dt * ddq;
         q += dt * v;
     }
@@ -72,7 +73,7 @@ public:
 
 private:
     pinocchio::Model sim_model_;
-    pinocchio::Data sim_data_;
+    std::optional<pinocchio::Data> sim_data_;
 };
 
 } // namespace orca::examples

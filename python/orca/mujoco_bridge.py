@@ -121,16 +121,23 @@ class MujocoSimulation:
         return pose, velocity
 
     def send_state_to(self, robot):
-        """robot.setRobotState from the simulated state, in the controller's conventions."""
+        """robot.setRobotState from the simulated state, in the controller's conventions.
+
+        The free joint moves the root link, so the robot's base frame must be it.
+        """
         q, qd = self.joint_state()
         if self.floating_base:
+            if robot.getBaseFrame() != self.model.body(self._root_body).name:
+                raise RuntimeError(f"the MuJoCo bridge gives the state of the root link "
+                                   f"'{self.model.body(self._root_body).name}', but the robot's base frame is "
+                                   f"'{robot.getBaseFrame()}'")
             pose, velocity = self.base_state()
             robot.setRobotState(pose, q, velocity, qd, np.asarray(self.model.opt.gravity, dtype=float))
         else:
             robot.setRobotState(q, qd)
 
     def apply_external_force(self, body, force, torque=(0.0, 0.0, 0.0)):
-        """A force (N) and torque (N.m) in world axes at the body's origin, until cleared."""
+        """A force (N) and torque (N.m) in world axes at the body's centre of mass, until cleared."""
         body_id = self.model.body(body).id
         self.data.xfrc_applied[body_id, :3] = force
         self.data.xfrc_applied[body_id, 3:] = torque

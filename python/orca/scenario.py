@@ -15,7 +15,7 @@ plus what the simulation does with it, run in closed loop in MuJoCo.
         - task: posture         # a JointAccelerationTask: joint positions
           waypoints:
             - {joint_positions: [...], duration: 2.0}
-      events:
+      events:                   # what an event activates starts inactive
         - {time: 2.0, activate: [name, ...]}
         - {time: 4.0, deactivate: [name, ...]}
         - {time: 3.0, push: {body: panda_link7, force: [0, 20, 0], duration: 0.1}}
@@ -89,10 +89,10 @@ class Scenario:
         root = document.root()
         configuration = common.ControllerConfiguration.fromNode(root)
         scenario = cls(document, configuration)
-        if root.has("scenario"):
-            scenario._read(root.child("scenario"))
-        else:
-            scenario._read(None)
+        node = root.child("scenario") if root.has("scenario") else None
+        scenario._read(node)
+        if node is not None and configuration.controller is None:
+            node.skipUnknownKeyCheck()  # nothing to check it against without a controller
         document.checkUnknownKeys()
         return scenario, list(document.problems())
 
@@ -102,6 +102,8 @@ class Scenario:
         self.duration = node.getDouble("duration", 5.0) if node else 5.0
         self.controller_period = node.getDouble("controller_period", 0.001) if node else 0.001
         self.simulation_timestep = node.getDouble("simulation_timestep", 0.001) if node else 0.001
+        if node is not None:
+            self._check_times(node)
         home = self.configuration.home_posture
         self.initial_posture = node.getVector("initial_posture", ndof, False, home) if node else home
         self.trajectories = []
@@ -113,23 +115,40 @@ class Scenario:
         for event_node in node.sequence("events"):
             self._read_event(event_node)
 
+    def _check_times(self, node):
+        if not self.duration > 0.0:
+            node.reportError("duration", f"expected a duration > 0 s, found {self.duration}")
+            self.duration = 1.0
+        if not self.controller_period > 0.0:
+            node.reportError("controller_period", f"expected a period > 0 s, found {self.controller_period}")
+            self.controller_period = 0.001
+        # MuJoCo advances by whole steps per control period.
+        ratio = self.controller_period / self.simulation_timestep if self.simulation_timestep > 0 else 0.0
+        if not (ratio >= 1.0 - 1e-9 and abs(ratio - round(ratio)) < 1e-9):
+            node.reportError("simulation_timestep", f"expected a timestep > 0 dividing controller_period "
+                             f"({self.controller_period} s), found {self.simulation_timestep}")
+            self.simulation_timestep = self.controller_period
+
     def _read_trajectory(self, node, ndof):
         name = node.getString("task")
         try:
             task = self.controller.getTask(name)
         except RuntimeError as error:
             node.reportError("task", str(error))
+            node.skipUnknownKeyCheck()
             return
         cartesian = isinstance(task, _orca.task.CartesianTask)
         if not cartesian and not isinstance(task, _orca.task.JointAccelerationTask):
             node.reportError("task", f"'{name}' is a {type(task).__name__}; trajectories drive a CartesianTask "
                              "or a JointAccelerationTask")
+            node.skipUnknownKeyCheck()
             return
         waypoints = []
         for wp in node.sequence("waypoints"):
             duration = wp.getDouble("duration")
             if not duration > 0.0:
                 wp.reportError("duration", f"expected a duration > 0 s, found {duration}")
+                wp.skipUnknownKeyCheck()
                 continue
             hold = wp.getDouble("hold", 0.0)
             if cartesian:
@@ -177,7 +196,11 @@ class Scenario:
                                self.simulation_timestep)
         sim.set_state(self.initial_posture)
         sim.send_state_to(robot)
-        controller.activateTasksAndConstraints()
+        # Everything starts active but what an event activates later.
+        later = {name for e in self.events if e.time > 0.0 for name in e.activate}
+        for obj in list(controller.getTasks()) + list(controller.getConstraints()):
+            if obj.getName() not in later:
+                obj.activate()
         references = [_Reference(self, t) for t in self.trajectories]
         cartesian_tasks = [t for t in controller.getTasks() if isinstance(t, _orca.task.CartesianTask)]
         steps = int(round(self.duration / self.controller_period))
@@ -259,6 +282,7 @@ class _Reference:
         self.segment_start = 0.0
         self.generator = None
         self.checked = set()
+        self.resolved = {}  # waypoint index -> its target, orientation filled in
         self.ends = []
         start = 0.0
         for wp in traj.waypoints:
@@ -283,6 +307,7 @@ class _Reference:
         else:
             self.generator = trajectory.MinJerkTrajectory(start, end, wp.duration)
         self.segment, self.segment_start, self.previous = index, t, end
+        self.resolved[index] = end
 
     def update(self, t):
         waypoints = self.traj.waypoints
@@ -304,12 +329,14 @@ class _Reference:
         for index, end in enumerate(self.ends):
             if index in self.checked or t + 1e-9 < end - 1e-3:
                 continue
+            if index not in self.resolved:
+                continue  # (its segment has not started: a waypoint shorter than a control period)
             self.checked.add(index)
-            target = self.previous if index == self.segment else self.traj.waypoints[index].target
+            target = self.resolved[index]
             if self.traj.cartesian:
                 servo = self.task.servoController()
                 base = np.eye(4) if not servo.getBaseFrame() else self.robot.getTransform(servo.getBaseFrame())
-                target_world = base @ _fill_orientation(target, self.previous)
+                target_world = base @ target
                 error = _orca.math.poseError(target_world, self.robot.getTransform(servo.getControlFrame()))
                 result.waypoints.append({"task": self.traj.task, "index": index, "time": t,
                                          "position_error": float(np.linalg.norm(error[:3])),
@@ -318,14 +345,6 @@ class _Reference:
                 error = np.asarray(target) - np.asarray(self.robot.getJointPos())
                 result.waypoints.append({"task": self.traj.task, "index": index, "time": t,
                                          "joint_error": float(np.max(np.abs(error)))})
-
-
-def _fill_orientation(target, fallback):
-    if np.isnan(target[:3, :3]).any():
-        filled = target.copy()
-        filled[:3, :3] = fallback[:3, :3]
-        return filled
-    return target
 
 
 @dataclasses.dataclass

@@ -24,12 +24,15 @@ std::shared_ptr<robot::RobotModel> loadRobot(const ConfigurationNode& node, Eige
     auto robot = std::make_shared<robot::RobotModel>(node.getString("name", ""));
     const std::string url = node.getString("urdf_url");
     const int base = node.getChoice("base_type", {"fixed", "floating"}, 0);
-    if (url.empty())
+    if (url.empty()) {
+        node.skipUnknownKeyCheck();
         return nullptr;
+    }
     try {
         robot->loadModelFromFile(url, base == 1 ? robot::BaseType::Floating : robot::BaseType::Fixed);
     } catch (const Error& e) {
         node.reportError("urdf_url", e.what());
+        node.skipUnknownKeyCheck(); // the rest cannot be judged without the model
         return nullptr;
     }
     if (node.has("base_frame")) {
@@ -64,6 +67,7 @@ void loadObjects(const ConfigurationNode& controller_node, const char* key, cons
             add(object);
         } catch (const Error& e) {
             node.reportError("name", e.what());
+            node.skipUnknownKeyCheck();
             continue;
         }
         node.guard("", [&] { object->configure(node); });
@@ -82,14 +86,17 @@ ControllerConfiguration ControllerConfiguration::fromNode(const ConfigurationNod
     const int solver = node.getChoice("qp_solver", {"proxqp", "eiquadprog", "qpOASES"}, 0);
     const bool remove_gravity = node.getBool("remove_gravity_torques", false);
     // Without a robot nothing below can be checked; its problem is already recorded.
-    if (!config.robot)
+    if (!config.robot) {
+        node.skipUnknownKeyCheck();
         return config;
+    }
     try {
         config.controller = std::make_shared<optim::Controller>(name, config.robot,
                                                                 static_cast<optim::ResolutionStrategy>(strategy),
                                                                 static_cast<optim::QPSolverImplType>(solver));
     } catch (const Error& e) {
         node.reportError("resolution_strategy", e.what());
+        node.skipUnknownKeyCheck();
         return config;
     }
     config.controller->removeGravityTorquesFromSolution(remove_gravity);

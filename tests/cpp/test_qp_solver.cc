@@ -163,8 +163,9 @@ TEST_P(QPSolver, WarmStartKeepsTheSameSolution)
     EXPECT_LT((controller.getSolution() - first).norm(), 1e-6 * first.norm());
     // eiquadprog has no warm start: each solve starts from the unconstrained
     // minimiser, so only the solution is compared.
+    // The same problem again: a warm start must need fewer iterations.
     if (GetParam() != optim::QPSolverImplType::eiquadprog) {
-        EXPECT_LE(controller.getSolver().getIterations(), cold_iterations);
+        EXPECT_LT(controller.getSolver().getIterations(), cold_iterations);
     }
 }
 

@@ -66,10 +66,13 @@ def test_ur5_scenario_reaches_its_waypoints_and_recovers_from_the_push():
     result = Scenario.from_file(EXAMPLES / "ur5_pick.yaml").run()
     metrics = result.metrics()
     assert metrics["solve_failures"] == 0
+    assert len(metrics["waypoints"]) == 3
     for waypoint in metrics["waypoints"]:
         assert waypoint["position_error"] < 2e-3 and waypoint["orientation_error"] < 0.01, waypoint
     push = (result.time > 5.5) & (result.time < 6.0)
+    after = result.time > 7.0
     assert result.position_error[push, 0].max() > 1e-3  # the push was felt ...
+    assert result.position_error[after, 0].max() < 1e-3  # ... and recovered from
     assert np.all(np.abs(result.torque) <= result.torque_limit + 1e-9)
 
 
@@ -154,3 +157,29 @@ def test_python_examples_run():
     assert done.returncode == 0, done.stderr
     final = float(done.stdout.strip().splitlines()[-1].split()[-2])
     assert final < 1.0  # mm
+
+
+def test_an_object_activated_by_an_event_starts_inactive(tmp_path):
+    text = (EXAMPLES / "ur5_pick.yaml").read_text().replace(
+        "  events:\n", "  events:\n    - {time: 1.0, activate: small_torques}\n")
+    path = tmp_path / "late.yaml"
+    path.write_text(text)
+    for duration, state in ((0.5, orca.common.TaskState.Init), (1.5, orca.common.TaskState.Activated)):
+        scenario = Scenario.from_file(path)
+        scenario.duration = duration
+        scenario.run()
+        assert scenario.controller.getTask("small_torques").getState() == state
+
+
+def test_simulation_timestep_must_divide_the_controller_period(tmp_path):
+    text = (EXAMPLES / "ur5_pick.yaml").read_text().replace("  duration: 8.0\n",
+                                                            "  duration: 8.0\n  simulation_timestep: 0.0007\n")
+    problems = problems_of(tmp_path, text)
+    assert any("scenario.simulation_timestep: expected a timestep > 0 dividing controller_period" in p
+               for p in problems), problems
+
+
+def test_a_bad_urdf_is_the_only_problem_reported(tmp_path):
+    text = (EXAMPLES / "panda_reach.yaml").read_text().replace("urdf/panda.urdf", "urdf/missing.urdf")
+    problems = problems_of(tmp_path, text)
+    assert len(problems) == 1 and problems[0].startswith("robot.urdf_url: "), problems
