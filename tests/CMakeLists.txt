@@ -49,3 +49,8 @@ gtest_discover_tests(orca_pinocchio_tests DISCOVERY_TIMEOUT 60)
 # The closed-loop example is a test too: the Panda must reach its target.
 add_subdirectory(../examples/cpp examples)
 add_test(NAME example_panda_reach COMMAND panda_reach --duration 3.0 --max-final-error 0.001)
+
+# Counts heap allocations with a malloc hook: a binary of its own.
+add_executable(orca_allocation_tests cpp/test_allocations.cc)
+target_link_libraries(orca_allocation_tests PRIVATE orca::orca GTest::gtest_main)
+gtest_discover_tests(orca_allocation_tests DISCOVERY_TIMEOUT 60)
