@@ -14,5 +14,6 @@ set(Boost_NO_WARN_NEW_VERSIONS ON)
 find_package(pinocchio REQUIRED)
 
 add_executable(bench_controller bench_controller.cc)
-target_include_directories(bench_controller PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../examples/cpp)
+target_include_directories(bench_controller PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../examples/cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../tests/cpp)
 target_link_libraries(bench_controller PRIVATE orca::orca pinocchio::pinocchio_default pinocchio::pinocchio_parsers)

@@ -3,39 +3,16 @@
 // integrates the torques at 1 kHz (so the state is never frozen).
 //
 //   bench_controller [--cycles N] [--warmup N]
+#include "HeapAllocationCounter.h"
 #include "PandaReachScenario.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
-
-// Counts every heap allocation of the process: malloc, calloc and realloc
-// (Eigen and Pinocchio allocate through them) and operator new, which the
-// C++ library implements with malloc. glibc's own entry points do the work.
-extern "C" void* __libc_malloc(std::size_t);
-extern "C" void* __libc_calloc(std::size_t, std::size_t);
-extern "C" void* __libc_realloc(void*, std::size_t);
-static std::atomic<long> g_allocations{0};
-extern "C" void* malloc(std::size_t size)
-{
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-    return __libc_malloc(size);
-}
-extern "C" void* calloc(std::size_t count, std::size_t size)
-{
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-    return __libc_calloc(count, size);
-}
-extern "C" void* realloc(void* p, std::size_t size)
-{
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-    return __libc_realloc(p, size);
-}
 
 using namespace orca;
 
@@ -58,7 +35,7 @@ void benchPandaReach(optim::QPSolverImplType solver, int cycles, int warmup)
         target.topRightCorner<3, 1>() += 0.1 * Eigen::Vector3d(std::cos(t) - 1.0, std::sin(t), 0.0);
         scenario.servo->setDesiredPose(target);
 
-        const long allocations_before = g_allocations.load();
+        const long allocations_before = test::heap_allocations.load();
         const auto begin = std::chrono::steady_clock::now();
         scenario.robot->setRobotState(scenario.q, scenario.v);
         failures += controller.update(t, dt) ? 0 : 1;
@@ -66,7 +43,7 @@ void benchPandaReach(optim::QPSolverImplType solver, int cycles, int warmup)
         const auto end = std::chrono::steady_clock::now();
         if (k >= warmup) {
             times.push_back(std::chrono::duration<double, std::micro>(end - begin).count());
-            allocations += g_allocations.load() - allocations_before;
+            allocations += test::heap_allocations.load() - allocations_before;
         }
         scenario.simulate(tau, dt);
     }

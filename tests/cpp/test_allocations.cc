@@ -2,33 +2,12 @@
 // part of Controller::update makes no heap allocation. Counted with a
 // malloc/calloc/realloc hook (Eigen and Pinocchio allocate through them), in a
 // test binary of its own so that the hook sees nothing else.
+#include "HeapAllocationCounter.h"
 #include "TestRobots.h"
 
 #include <orca/orca.h>
 
 #include <gtest/gtest.h>
-
-#include <atomic>
-
-extern "C" void* __libc_malloc(std::size_t);
-extern "C" void* __libc_calloc(std::size_t, std::size_t);
-extern "C" void* __libc_realloc(void*, std::size_t);
-static std::atomic<long> g_allocations{0};
-extern "C" void* malloc(std::size_t size)
-{
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-    return __libc_malloc(size);
-}
-extern "C" void* calloc(std::size_t count, std::size_t size)
-{
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-    return __libc_calloc(count, size);
-}
-extern "C" void* realloc(void* p, std::size_t size)
-{
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-    return __libc_realloc(p, size);
-}
 
 using namespace orca;
 
@@ -68,10 +47,10 @@ TEST(Allocations, NonePerCycleAfterTheFirst)
         q = q0 + 0.05 * std::sin(0.01 * k) * Eigen::VectorXd::Ones(n);
         qd.setConstant(0.5 * std::cos(0.01 * k));
         base(2, 3) = 0.01 * k;
-        const long before = g_allocations.load();
+        const long before = test::heap_allocations.load();
         robot->setRobotState(base, q, base_velocity, qd, gravity);
         successes += controller.update(k * 0.001, 0.001) ? 1 : 0;
-        allocations += g_allocations.load() - before;
+        allocations += test::heap_allocations.load() - before;
     }
     EXPECT_EQ(successes, 200);
     EXPECT_EQ(allocations, 0) << "heap allocations in 200 cycles";
