@@ -50,7 +50,11 @@ gtest_discover_tests(orca_pinocchio_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(../examples/cpp examples)
 add_test(NAME example_panda_reach COMMAND panda_reach --duration 3.0 --max-final-error 0.001)
 
-# Counts heap allocations with a malloc hook: a binary of its own.
-add_executable(orca_allocation_tests cpp/test_allocations.cc)
-target_link_libraries(orca_allocation_tests PRIVATE orca::orca GTest::gtest_main)
-gtest_discover_tests(orca_allocation_tests DISCOVERY_TIMEOUT 60)
+# Counts heap allocations with a malloc hook: a binary of its own, and not
+# against a sanitized orca (the sanitizers own malloc there).
+get_target_property(orca_options orca::orca INTERFACE_COMPILE_OPTIONS)
+if(NOT "${orca_options}" MATCHES "sanitize")
+  add_executable(orca_allocation_tests cpp/test_allocations.cc)
+  target_link_libraries(orca_allocation_tests PRIVATE orca::orca GTest::gtest_main)
+  gtest_discover_tests(orca_allocation_tests DISCOVERY_TIMEOUT 60)
+endif()
