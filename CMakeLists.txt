@@ -72,8 +72,10 @@ set(ORCA_SOURCES
   src/robot/PackagePaths.cc
   src/robot/RobotModel.cc
   src/task/CartesianTask.cc
+  src/task/CoMTask.cc
   src/task/GenericTask.cc
   src/task/JointAccelerationTask.cc
+  src/task/JointTorqueTask.cc
   src/task/RegularisationTask.cc
   src/trajectory/MinJerkPoseTrajectory.cc
   src/trajectory/MinJerkTrajectory.cc

@@ -32,8 +32,10 @@
 #include <orca/robot/PackagePaths.h>
 #include <orca/robot/RobotModel.h>
 #include <orca/task/CartesianTask.h>
+#include <orca/task/CoMTask.h>
 #include <orca/task/GenericTask.h>
 #include <orca/task/JointAccelerationTask.h>
+#include <orca/task/JointTorqueTask.h>
 #include <orca/task/RegularisationTask.h>
 #include <orca/trajectory/MinJerkPoseTrajectory.h>
 #include <orca/trajectory/MinJerkTrajectory.h>

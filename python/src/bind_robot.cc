@@ -119,7 +119,10 @@ void bindRobot(nb::module_& m)
         .def(
             "getFrameVelocity", [](const RobotModel& r, int i) { return r.getFrameVelocity(checkedFrame(r, i)); },
             "frame_index"_a)
-        .def("getCenterOfMassPosition", &RobotModel::getCenterOfMassPosition);
+        .def("getCenterOfMassPosition", &RobotModel::getCenterOfMassPosition)
+        .def("getCenterOfMassVelocity", &RobotModel::getCenterOfMassVelocity)
+        .def("getCenterOfMassJacobian", &RobotModel::getCenterOfMassJacobian, "3 x nv: the CoM velocity is J nu.")
+        .def("getCenterOfMassBiasAcc", &RobotModel::getCenterOfMassBiasAcc, "dJcom nu (m/s^2).");
 }
 
 } // namespace orca::python

@@ -145,6 +145,23 @@ void bindTask(nb::module_& m)
         .def("getDesiredAcceleration", &JointAccelerationTask::getDesiredAcceleration,
              "a_des of the last update (a copy).");
 
+    nb::class_<task::CoMTask, GenericTask>(
+        m, "CoMTask",
+        "Centre of mass: min ||Jcom dnu + dJcom nu - a_des||^2, a_des = a_ff + Kp (c_des - c) + Kd (v_des - v) "
+        "(world axes). Until setDesired, the CoM at activation is held.")
+        .def(nb::init<std::string>(), "name"_a)
+        .def("pid", &task::CoMTask::pid, "The 3-D PID (shared: setting its gains changes the task).")
+        .def("setDesired", &task::CoMTask::setDesired, "position"_a, "velocity"_a, "acceleration"_a)
+        .def("getDesiredPosition", &task::CoMTask::getDesiredPosition)
+        .def("getDesiredAcceleration", &task::CoMTask::getDesiredAcceleration, "a_des of the last update.")
+        .def("getPositionError", &task::CoMTask::getPositionError, "c_des - c at the last update.");
+
+    nb::class_<task::JointTorqueTask, GenericTask>(
+        m, "JointTorqueTask", "min ||tau_j - tau_des||^2 (E = I, f = -tau_des on the joint torques).")
+        .def(nb::init<std::string>(), "name"_a)
+        .def("setDesired", &task::JointTorqueTask::setDesired, "torque"_a, "One entry per degree of freedom.")
+        .def("getDesired", &task::JointTorqueTask::getDesired);
+
     // RegularisationTask<V> is a template: each instantiation is a hidden
     // class (so getTasks() returns objects of their real type), built through
     // the function RegularisationTask(name, variable).

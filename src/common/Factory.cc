@@ -3,7 +3,9 @@
 #include <orca/constraint/JointAccelerationLimitConstraint.h>
 #include <orca/constraint/JointTorqueLimitConstraint.h>
 #include <orca/task/CartesianTask.h>
+#include <orca/task/CoMTask.h>
 #include <orca/task/JointAccelerationTask.h>
+#include <orca/task/JointTorqueTask.h>
 #include <orca/task/RegularisationTask.h>
 
 #include <map>
@@ -77,7 +79,9 @@ Factory::Factory()
     : registry_(std::make_shared<Registry>())
 {
     registerTask<task::CartesianTask>("CartesianTask");
+    registerTask<task::CoMTask>("CoMTask");
     registerTask<task::JointAccelerationTask>("JointAccelerationTask");
+    registerTask<task::JointTorqueTask>("JointTorqueTask");
     registerTask("RegularisationTask", createRegularisationTask);
     registerConstraint<constraint::JointTorqueLimitConstraint>("JointTorqueLimitConstraint");
     registerConstraint<constraint::JointAccelerationLimitConstraint>("JointAccelerationLimitConstraint");

@@ -4,6 +4,7 @@
 #include <orca/common/Error.h>
 #include <orca/robot/RobotModel.h>
 
+#include <pinocchio/algorithm/center-of-mass.hpp>
 #include <pinocchio/algorithm/compute-all-terms.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
@@ -63,6 +64,7 @@ struct RobotModel::Impl {
     Eigen::VectorXd pos_min, pos_max, vel_max, torque_max;
     Eigen::MatrixXd M;
     Eigen::VectorXd bias, gravity_torques;
+    Eigen::MatrixXd com_jacobian;
     pinocchio::Data::Matrix6x J;
     bool dirty = true;
     bool valid = true;
@@ -75,6 +77,10 @@ struct RobotModel::Impl {
         M.triangularView<Eigen::StrictlyLower>() = M.transpose().triangularView<Eigen::StrictlyLower>();
         bias = data->nle;
         gravity_torques = data->g;
+        // computeAllTerms left the accelerations at dnu = 0 in data: the CoM's
+        // acceleration from them is its bias (dJcom nu).
+        pinocchio::centerOfMass(model, *data, pinocchio::ACCELERATION, false);
+        com_jacobian = data->Jcom;
         dirty = false;
     }
 };
@@ -302,6 +308,9 @@ const Eigen::VectorXd& RobotModel::getGeneralizedBiasForces() const { return com
 const Eigen::VectorXd& RobotModel::getGeneralizedGravityTorques() const { return computed().gravity_torques; }
 double RobotModel::getTotalMass() const { return computed().data->mass[0]; }
 Eigen::Vector3d RobotModel::getCenterOfMassPosition() const { return computed().data->com[0]; }
+Eigen::Vector3d RobotModel::getCenterOfMassVelocity() const { return computed().data->vcom[0]; }
+const Eigen::MatrixXd& RobotModel::getCenterOfMassJacobian() const { return computed().com_jacobian; }
+Eigen::Vector3d RobotModel::getCenterOfMassBiasAcc() const { return computed().data->acom[0]; }
 
 bool RobotModel::hasFrame(const std::string& frame) const
 {

@@ -104,3 +104,29 @@ INSTANTIATE_TEST_SUITE_P(PandaAndTalos, FiniteDifferences,
                          ::testing::Values(std::make_pair(test::kPandaUrdf, robot::BaseType::Fixed),
                                            std::make_pair(test::kTalosUrdf, robot::BaseType::Floating)),
                          test::robotName);
+
+TEST_P(FiniteDifferences, CentreOfMassJacobianAndBiasAccelerationMatchTheMotion)
+{
+    const auto [url, base] = GetParam();
+    auto robot = test::loadRobot(url, base);
+    std::mt19937 rng(43);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    const double h = 1e-6;
+    for (int trial = 0; trial < 5; ++trial) {
+        ConstantVelocityMotion motion{test::randomPose(rng), test::randomVector(3, rng), test::randomVector(3, rng),
+                                      test::randomWithin(robot->getJointPosMin(), robot->getJointPosMax(), rng),
+                                      test::randomVector(n, rng)};
+        motion.setState(*robot, 0.0);
+        const Eigen::Vector3d velocity = robot->getCenterOfMassJacobian() * robot->getGeneralisedVelocity();
+        EXPECT_LT((velocity - robot->getCenterOfMassVelocity()).norm(), 1e-10);
+        const Eigen::Vector3d bias = robot->getCenterOfMassBiasAcc();
+        motion.setState(*robot, h);
+        const Eigen::Vector3d c_plus = robot->getCenterOfMassPosition();
+        const Eigen::Vector3d v_plus = robot->getCenterOfMassJacobian() * robot->getGeneralisedVelocity();
+        motion.setState(*robot, -h);
+        const Eigen::Vector3d c_minus = robot->getCenterOfMassPosition();
+        const Eigen::Vector3d v_minus = robot->getCenterOfMassJacobian() * robot->getGeneralisedVelocity();
+        EXPECT_LT((velocity - (c_plus - c_minus) / (2 * h)).norm(), 1e-6 * (1.0 + velocity.norm()));
+        EXPECT_LT((bias - (v_plus - v_minus) / (2 * h)).norm(), 1e-5 * (1.0 + bias.norm()));
+    }
+}

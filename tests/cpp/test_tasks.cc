@@ -196,3 +196,49 @@ TEST(ControllerLifecycle, TheFloatingBaseIsNotActuated)
     const auto fb = controller.getControlVariableMapping().getSegment(optim::ControlVariable::FloatingBaseWrench);
     EXPECT_LT(controller.getSolution().segment(fb.start, fb.size).norm(), 1e-8);
 }
+
+TEST(CoMTask, AffineFunctionAndTheAccelerationItRealises)
+{
+    auto robot = test::loadRobot(test::kTalosUrdf, robot::BaseType::Floating);
+    std::mt19937 rng(21);
+    test::setRandomState(*robot, rng);
+    optim::Controller controller("c", robot);
+    auto com = controller.addTask<task::CoMTask>("com");
+    com->pid()->setProportionalGain(Eigen::Vector3d(30, 40, 50));
+    com->pid()->setDerivativeGain(10.0);
+    const Eigen::Vector3d c_des = robot->getCenterOfMassPosition() + Eigen::Vector3d(0.02, -0.01, 0.03);
+    const Eigen::Vector3d v_des(0.1, 0.0, -0.1), a_ff(0.5, 0.2, 0.0);
+    com->setDesired(c_des, v_des, a_ff);
+    controller.activateTasksAndConstraints();
+    ASSERT_TRUE(controller.update(0.0, 0.001)) << optim::toString(controller.getReturnCode());
+
+    const Eigen::Vector3d a_des = a_ff +
+                                  Eigen::Vector3d(30, 40, 50).cwiseProduct(c_des - robot->getCenterOfMassPosition()) +
+                                  10.0 * (v_des - robot->getCenterOfMassVelocity());
+    EXPECT_LT((com->getE() - robot->getCenterOfMassJacobian()).norm(), 1e-12);
+    EXPECT_LT((com->getf() - (robot->getCenterOfMassBiasAcc() - a_des)).norm(), 1e-9);
+    // With no external force the CoM of a floating robot falls freely: the
+    // dynamics (and tau_fb = 0) leave gravity as its only acceleration,
+    // whatever the task asks.
+    const Eigen::VectorXd dnu = controller.getSolution().head(robot->getGeneralisedVelocitySize());
+    const Eigen::Vector3d achieved = robot->getCenterOfMassJacobian() * dnu + robot->getCenterOfMassBiasAcc();
+    EXPECT_LT((achieved - robot->getGravity()).norm(), 1e-6);
+}
+
+TEST(JointTorqueTask, TheTorqueFollowsItsReference)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    std::mt19937 rng(22);
+    test::setRandomState(*robot, rng);
+    optim::Controller controller("c", robot);
+    auto torque = controller.addTask<task::JointTorqueTask>("torque");
+    const Eigen::VectorXd tau_des = test::randomVector(robot->getNrOfDegreesOfFreedom(), rng, 5.0);
+    torque->setDesired(tau_des);
+    // The global regularisation (1e-8 on the accelerations too) would pull the
+    // light fingers' torques by ~1e-3 N.m: make it negligible here.
+    controller.setGlobalRegularisationWeight(1e-12);
+    controller.activateTasksAndConstraints();
+    ASSERT_TRUE(controller.update(0.0, 0.001));
+    EXPECT_EQ(torque->getE(), Eigen::MatrixXd::Identity(tau_des.size(), tau_des.size()));
+    EXPECT_LT((controller.getJointTorqueCommand() - tau_des).norm(), 1e-5 * tau_des.norm());
+}

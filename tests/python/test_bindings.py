@@ -664,3 +664,24 @@ def test_python_task_errors_surface_with_their_message():
 
     with pytest.raises(RuntimeError, match=r"isBound\(\) is True but C is 1x9, expected 9x9"):
         controller.addConstraint(WrongBound("wrong_bound", CV.JointTorque))
+
+
+def test_com_and_joint_torque_tasks_from_python_match_their_equations():
+    robot = orca.robot.RobotModel("talos")
+    robot.loadModelFromFile("package://example-robot-data/robots/talos_data/robots/talos_reduced.urdf",
+                            orca.robot.BaseType.Floating)
+    controller = orca.optim.Controller("c", robot)
+    com = orca.task.CoMTask("com")
+    controller.addTask(com)
+    com.pid().setProportionalGain(20.0)
+    target = robot.getCenterOfMassPosition() + np.array([0.0, 0.0, 0.05])
+    com.setDesired(target, np.zeros(3), np.zeros(3))
+    torque = orca.task.JointTorqueTask("torque")
+    controller.addTask(torque)
+    torque.setWeight(1e-3)
+    controller.activateTasksAndConstraints()
+    assert controller.update(0.0, 1e-3)
+    np.testing.assert_allclose(com.getE(), robot.getCenterOfMassJacobian(), atol=1e-12)
+    np.testing.assert_allclose(com.getf(), robot.getCenterOfMassBiasAcc() - 20.0 * (target - robot.getCenterOfMassPosition()),
+                               atol=1e-9)
+    np.testing.assert_allclose(torque.getf(), np.zeros(robot.getNrOfDegreesOfFreedom()))

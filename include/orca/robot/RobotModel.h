@@ -99,7 +99,12 @@ public:
     math::Vector6d getFrameBiasAcc(int frame_index) const;
     math::Vector6d getFrameVelocity(int frame_index) const;
 
+    /// Centre of mass, in world axes (m, m/s, m/s^2): position, velocity,
+    /// Jacobian (3 x nv, velocity = J nu) and bias acceleration (dJ nu).
     Eigen::Vector3d getCenterOfMassPosition() const;
+    Eigen::Vector3d getCenterOfMassVelocity() const;
+    const Eigen::MatrixXd& getCenterOfMassJacobian() const;
+    Eigen::Vector3d getCenterOfMassBiasAcc() const;
 
 private:
     struct Impl;
