@@ -49,6 +49,7 @@ set(ORCA_SOURCES
   src/common/PIDController.cc
   src/common/TaskBase.cc
   src/common/TaskState.cc
+  src/constraint/Contact.cc
   src/constraint/DynamicsEquationConstraint.cc
   src/constraint/FloatingBaseNotActuatedConstraint.cc
   src/constraint/GenericConstraint.cc

@@ -10,6 +10,7 @@
 #include <orca/common/PIDController.h>
 #include <orca/common/TaskBase.h>
 #include <orca/common/TaskState.h>
+#include <orca/constraint/Contact.h>
 #include <orca/constraint/DynamicsEquationConstraint.h>
 #include <orca/constraint/FloatingBaseNotActuatedConstraint.h>
 #include <orca/constraint/GenericConstraint.h>

@@ -116,6 +116,24 @@ void bindConstraint(nb::module_& m)
         "limits).")
         .def(nb::init<std::string>(), "name"_a);
 
+    nb::class_<constraint::Contact, GenericConstraint>(
+        m, "Contact",
+        "A surface contact at a frame: one external wrench w = [f; tau] (world axes, frame origin) in X, the "
+        "frame not accelerating (J dnu + dJ nu = -Kd J nu), a linearised friction pyramid, centre-of-pressure "
+        "limits in the sole rectangle and normal force bounds, ramped on activation and deactivation.")
+        .def(nb::init<std::string>(), "name"_a)
+        .def("setContactFrame", &constraint::Contact::setContactFrame, "frame"_a)
+        .def("getContactFrame", &constraint::Contact::getContactFrame)
+        .def("setFrictionCoeff", &constraint::Contact::setFrictionCoeff, "mu"_a)
+        .def("setNumberOfFaces", &constraint::Contact::setNumberOfFaces, "faces"_a)
+        .def("setMargin", &constraint::Contact::setMargin, "margin"_a)
+        .def("setConeOrientation", &constraint::Contact::setConeOrientation, "rotation"_a)
+        .def("setContactRectangle", &constraint::Contact::setContactRectangle, "x_min"_a, "x_max"_a, "y_min"_a,
+             "y_max"_a)
+        .def("setNormalForceLimits", &constraint::Contact::setNormalForceLimits, "f_min"_a, "f_max"_a)
+        .def("setExistenceDamping", &constraint::Contact::setExistenceDamping, "kd"_a)
+        .def("getWrench", &constraint::Contact::getWrench, "The wrench of the last solution (a copy).");
+
     nb::class_<constraint::FloatingBaseNotActuatedConstraint, GenericConstraint>(
         m, "FloatingBaseNotActuatedConstraint",
         "tau_fb = 0: the floating base has no actuator (6 equality rows on a floating base, none on a fixed one); "

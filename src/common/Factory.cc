@@ -1,5 +1,6 @@
 #include <orca/common/ConfigurationNode.h>
 #include <orca/common/Factory.h>
+#include <orca/constraint/Contact.h>
 #include <orca/constraint/JointAccelerationLimitConstraint.h>
 #include <orca/constraint/JointTorqueLimitConstraint.h>
 #include <orca/task/CartesianTask.h>
@@ -84,6 +85,7 @@ Factory::Factory()
     registerTask<task::JointTorqueTask>("JointTorqueTask");
     registerTask("RegularisationTask", createRegularisationTask);
     registerConstraint<constraint::JointTorqueLimitConstraint>("JointTorqueLimitConstraint");
+    registerConstraint<constraint::Contact>("Contact");
     registerConstraint<constraint::JointAccelerationLimitConstraint>("JointAccelerationLimitConstraint");
 }
 

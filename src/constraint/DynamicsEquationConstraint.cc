@@ -25,14 +25,22 @@ void DynamicsEquationConstraint::setGravity(const Eigen::Vector3d& gravity)
     robot().setGravity(gravity);
 }
 
+void DynamicsEquationConstraint::setExternalWrenchOwners(std::vector<const common::TaskBase*> owners)
+{
+    owners_ = std::move(owners);
+}
+
 void DynamicsEquationConstraint::onResize()
 {
     const auto& layout = mapping();
     const int nv = robot().getGeneralisedVelocitySize();
     constraintFunction().resize(nv, getVariableSize());
     wrench_frames_.clear();
-    for (const auto& frame : layout.getExternalWrenchFrames())
-        wrench_frames_.push_back(robot().getFrameIndex(frame));
+    if (owners_.empty())
+        for (const auto& frame : layout.getExternalWrenchFrames())
+            wrench_frames_.push_back(robot().getFrameIndex(frame));
+    else
+        wrench_frames_.assign(owners_.size(), -1);
     wrench_jacobian_.setZero(6, nv);
 }
 
@@ -50,8 +58,14 @@ void DynamicsEquationConstraint::onUpdateConstraintFunction(double, double)
     C.middleCols(joint_torque.start, joint_torque.size).setZero();
     C.block(floating_base_wrench.size, joint_torque.start, joint_torque.size, joint_torque.size).setIdentity();
     for (std::size_t i = 0; i < wrench_frames_.size(); ++i) {
-        robot().getFrameFreeFloatingJacobian(wrench_frames_[i], wrench_jacobian_);
         const auto wrench = layout.getSegment(ControlVariable::ExternalWrench, static_cast<int>(i));
+        const bool owned = !owners_.empty();
+        const int frame = owned ? owners_[i]->getExternalWrenchFrameIndex() : wrench_frames_[i];
+        if (frame < 0 || (owned && !owners_[i]->isActive())) {
+            C.middleCols(wrench.start, wrench.size).setZero(); // an inactive contact exerts nothing
+            continue;
+        }
+        robot().getFrameFreeFloatingJacobian(frame, wrench_jacobian_);
         C.middleCols(wrench.start, wrench.size) = wrench_jacobian_.transpose();
     }
     constraintFunction().lowerBound() = robot().getGeneralizedBiasForces();

@@ -69,7 +69,42 @@ void Controller::attach(common::TaskBase& object)
 {
     object.setRobotModel(robot_);
     object.setControlVariableMapping(mapping_);
-    object.resize();
+    if (!object.ownsExternalWrench()) {
+        object.resize();
+        return;
+    }
+    // X grows by one wrench: every object re-reads its columns.
+    object.setExternalWrenchIndex(mapping_->addExternalWrench(object.getName()));
+    try {
+        object.resize();
+    } catch (...) {
+        mapping_->removeExternalWrench(object.getExternalWrenchIndex());
+        throw;
+    }
+    wrench_owners_.push_back(&object);
+    layoutChanged();
+}
+
+void Controller::detach(common::TaskBase& object)
+{
+    if (!object.ownsExternalWrench())
+        return;
+    const int index = object.getExternalWrenchIndex();
+    mapping_->removeExternalWrench(index);
+    wrench_owners_.erase(wrench_owners_.begin() + index);
+    for (std::size_t i = index; i < wrench_owners_.size(); ++i)
+        wrench_owners_[i]->setExternalWrenchIndex(static_cast<int>(i));
+    layoutChanged();
+}
+
+void Controller::layoutChanged()
+{
+    dynamics_->setExternalWrenchOwners({wrench_owners_.begin(), wrench_owners_.end()});
+    for (auto& task : tasks_)
+        task->resize();
+    for (auto& constraint : constraints_)
+        constraint->resize();
+    solution_.setZero(mapping_->getTotalSize());
 }
 
 void Controller::addTask(std::shared_ptr<task::GenericTask> task)
@@ -117,6 +152,7 @@ void Controller::removeTask(const std::string& name)
         throw Error("Controller '" + name_ + "': the global regularisation cannot be removed; "
                     "set its weight with setGlobalRegularisationWeight");
     tasks_.erase(findByName(tasks_, name));
+    detach(*task);
 }
 
 void Controller::removeConstraint(const std::string& name)
@@ -125,6 +161,7 @@ void Controller::removeConstraint(const std::string& name)
     if (isBuiltIn(*constraint))
         throw Error("Controller '" + name_ + "': '" + name + "' is part of every controller and cannot be removed");
     constraints_.erase(findByName(constraints_, name));
+    detach(*constraint);
 }
 
 void Controller::activateTasksAndConstraints()
@@ -202,6 +239,9 @@ bool Controller::updateTasksAndSolve(double current_time, double dt)
     const auto torque = mapping_->getSegment(ControlVariable::JointTorque);
     const auto acceleration = mapping_->getSegment(ControlVariable::JointAcceleration);
     solution_ = x;
+    for (auto* owner : wrench_owners_)
+        owner->setExternalWrenchSolution(
+            x.segment(mapping_->getIndex(ControlVariable::ExternalWrench, owner->getExternalWrenchIndex()), 6));
     joint_torque_command_ = x.segment(torque.start, torque.size);
     joint_acceleration_command_ = x.segment(acceleration.start, acceleration.size);
     if (remove_gravity_)

@@ -60,6 +60,11 @@ ReturnCode ProxQPSolver::solve(const Problem& problem)
     d.qp->settings.eps_abs = tolerance_;
     d.qp->settings.eps_rel = 0.0;
     d.qp->settings.verbose = false;
+    // Warm start from the previous primal solution and equality multipliers,
+    // but not the inequality ones: ProxQP stops on primal and dual residuals,
+    // and a multiplier left on a bound that has since moved away keeps the
+    // dual residual at zero, so the previous point would be returned as
+    // optimal after 0 iterations (seen with contact forces ramping).
     d.qp->settings.initial_guess = InitialGuessStatus::WARM_START_WITH_PREVIOUS_RESULT;
 
     for (int i = 0, ie = 0, ii = 0; i < m; ++i) {
@@ -87,6 +92,7 @@ ReturnCode ProxQPSolver::solve(const Problem& problem)
             d.qp->update(problem.getHessian(), problem.getGradient(), d.A_eq, d.b, d.C_in, d.l, d.u, d.l_box,
                          d.u_box, true);
         }
+        d.qp->results.z.setZero();
         d.qp->solve();
     } catch (const std::exception&) {
         d.qp.reset();

@@ -4,6 +4,8 @@
 #include <orca/optim/ControlVariable.h>
 #include <orca/optim/ControlVariableMapping.h>
 
+#include <Eigen/Core>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -52,6 +54,14 @@ public:
     /// The wrench of X used by ControlVariable::ExternalWrench.
     void setExternalWrenchIndex(int index);
     int getExternalWrenchIndex() const { return wrench_index_; }
+
+    /// An object that owns an external wrench (a contact) gets one added to X
+    /// when it joins a controller; the wrench acts at the origin of its frame
+    /// (-1 until known) and enters the dynamics only while the object is active.
+    virtual bool ownsExternalWrench() const { return false; }
+    virtual int getExternalWrenchFrameIndex() const { return -1; }
+    /// The owned wrench [force; torque] (world axes) of the last solution.
+    virtual void setExternalWrenchSolution(const Eigen::Ref<const Eigen::VectorXd>&) {}
 
     bool activate();
     bool deactivate();

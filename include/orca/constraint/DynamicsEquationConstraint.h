@@ -30,12 +30,18 @@ public:
     /// Recomputes the equation at the robot's current state.
     void update(double current_time = 0.0, double dt = 0.0) { TaskBase::update(current_time, dt); }
 
+    /// The objects owning the wrenches of X, in their order (given by the
+    /// controller). A wrench enters the equation at its owner's frame while
+    /// the owner is active; without owners the layout's wrench frames are used.
+    void setExternalWrenchOwners(std::vector<const common::TaskBase*> owners);
+
 protected:
     void onResize() override;
     void onUpdateConstraintFunction(double current_time, double dt) override;
 
 private:
     std::vector<int> wrench_frames_;
+    std::vector<const common::TaskBase*> owners_;
     Eigen::MatrixXd wrench_jacobian_;
 };
 

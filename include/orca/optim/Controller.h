@@ -104,6 +104,9 @@ public:
 
 private:
     void attach(common::TaskBase& object);
+    void detach(common::TaskBase& object);
+    /// X gained or lost a wrench: every object re-reads its columns (allocates).
+    void layoutChanged();
     /// The objects every controller holds (dynamics, tau_fb = 0, regularisation).
     bool isBuiltIn(const common::TaskBase& object) const;
 
@@ -118,6 +121,7 @@ private:
     std::shared_ptr<task::GenericTask> global_regularisation_;
     std::shared_ptr<constraint::DynamicsEquationConstraint> dynamics_;
     std::shared_ptr<constraint::GenericConstraint> floating_base_; ///< tau_fb = 0, on a floating base
+    std::vector<common::TaskBase*> wrench_owners_; ///< in the order of their wrenches in X
     std::vector<task::GenericTask*> active_tasks_;
     std::vector<constraint::GenericConstraint*> active_constraints_;
 
