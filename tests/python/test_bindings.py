@@ -685,3 +685,34 @@ def test_com_and_joint_torque_tasks_from_python_match_their_equations():
     np.testing.assert_allclose(com.getf(), robot.getCenterOfMassBiasAcc() - 20.0 * (target - robot.getCenterOfMassPosition()),
                                atol=1e-9)
     np.testing.assert_allclose(torque.getf(), np.zeros(robot.getNrOfDegreesOfFreedom()))
+
+
+def test_contacts_from_yaml_carry_the_weight():
+    config = orca.common.ControllerConfiguration.fromString("""
+robot:
+  urdf_url: package://example-robot-data/robots/talos_data/robots/talos_reduced.urdf
+  base_type: floating
+controller:
+  tasks:
+    - {name: com, type: CoMTask, kp: 10}
+    - {name: posture, type: JointAccelerationTask, weight: 1.0e-3}
+    - {name: wrenches, type: RegularisationTask, control_variable: ExternalWrenches, weight: 1.0e-5}
+  constraints:
+    - {name: left_foot, type: Contact, contact_frame: left_sole_link, friction_coeff: 0.6,
+       contact_rectangle: [-0.08, 0.12, -0.05, 0.05], normal_force_limits: [20, 1500]}
+    - {name: right_foot, type: Contact, contact_frame: right_sole_link, friction_coeff: 0.6,
+       contact_rectangle: [-0.08, 0.12, -0.05, 0.05], normal_force_limits: [20, 1500]}
+""")
+    robot, controller = config.robot, config.controller
+    n = robot.getNrOfDegreesOfFreedom()
+    robot.setRobotState(np.eye(4), np.zeros(n), np.zeros(6), np.zeros(n), np.array([0.0, 0.0, -9.81]))
+    controller.activateTasksAndConstraints()
+    assert controller.update(0.0, 1e-3), controller.getReturnCode()
+    left, right = controller.getConstraint("left_foot"), controller.getConstraint("right_foot")
+    assert isinstance(left, orca.constraint.Contact)
+    weight = robot.getTotalMass() * 9.81
+    # The CoM task asks for no acceleration (the posture task slightly pulls):
+    # the feet carry the weight.
+    np.testing.assert_allclose(left.getWrench()[2] + right.getWrench()[2], weight, rtol=1e-2)
+    # The regularised split of a symmetric robot is symmetric.
+    np.testing.assert_allclose(left.getWrench()[2], right.getWrench()[2], rtol=1e-3)
