@@ -16,6 +16,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kExistenceRows = 6;
 constexpr int kCopRows = 4;
+constexpr double kPi = 3.14159265358979323846;
 } // namespace
 
 Contact::Contact(std::string name)
@@ -157,9 +158,9 @@ void Contact::onUpdateConstraintFunction(double, double)
     const Eigen::Matrix3d cone = R * cone_orientation_;
     const Eigen::Vector3d normal = cone.col(2);
     int row = kExistenceRows;
-    const double mu = (mu_ - margin_) * std::cos(M_PI / faces_);
+    const double mu = (mu_ - margin_) * std::cos(kPi / faces_);
     for (int k = 0; k < faces_; ++k, ++row) {
-        const double angle = 2.0 * M_PI * k / faces_;
+        const double angle = 2.0 * kPi * k / faces_;
         const Eigen::Vector3d tangent = cone * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
         C.block<1, 3>(row, nv) = (tangent - mu * normal).transpose();
         lb[row] = -kInf;
