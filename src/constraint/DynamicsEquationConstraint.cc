@@ -35,12 +35,17 @@ void DynamicsEquationConstraint::onResize()
     const auto& layout = mapping();
     const int nv = robot().getGeneralisedVelocitySize();
     constraintFunction().resize(nv, getVariableSize());
+    // S_tau is constant: the joint torques enter their own rows, the floating
+    // base (not actuated) has zero columns.
+    const auto floating_base_wrench = layout.getSegment(ControlVariable::FloatingBaseWrench);
+    const auto joint_torque = layout.getSegment(ControlVariable::JointTorque);
+    constraintFunction().C().block(floating_base_wrench.size, joint_torque.start, joint_torque.size, joint_torque.size)
+        .setIdentity();
+    // Without owners (standalone use) the wrenches act at the layout's frames.
     wrench_frames_.clear();
     if (owners_.empty())
         for (const auto& frame : layout.getExternalWrenchFrames())
             wrench_frames_.push_back(robot().getFrameIndex(frame));
-    else
-        wrench_frames_.assign(owners_.size(), -1);
     wrench_jacobian_.setZero(6, nv);
 }
 
@@ -49,16 +54,9 @@ void DynamicsEquationConstraint::onUpdateConstraintFunction(double, double)
     const auto& layout = mapping();
     auto& C = constraintFunction().C();
     const auto acceleration = layout.getSegment(ControlVariable::GeneralisedAcceleration);
-    const auto floating_base_wrench = layout.getSegment(ControlVariable::FloatingBaseWrench);
-    const auto joint_torque = layout.getSegment(ControlVariable::JointTorque);
-
     C.middleCols(acceleration.start, acceleration.size) = -robot().getMassMatrix();
-    // S_tau: the floating base is not actuated, so its wrench columns stay zero.
-    C.middleCols(floating_base_wrench.start, floating_base_wrench.size).setZero();
-    C.middleCols(joint_torque.start, joint_torque.size).setZero();
-    C.block(floating_base_wrench.size, joint_torque.start, joint_torque.size, joint_torque.size).setIdentity();
-    for (std::size_t i = 0; i < wrench_frames_.size(); ++i) {
-        const auto wrench = layout.getSegment(ControlVariable::ExternalWrench, static_cast<int>(i));
+    for (int i = 0; i < layout.getNumberOfExternalWrenches(); ++i) {
+        const auto wrench = layout.getSegment(ControlVariable::ExternalWrench, i);
         const bool owned = !owners_.empty();
         const int frame = owned ? owners_[i]->getExternalWrenchFrameIndex() : wrench_frames_[i];
         if (frame < 0 || (owned && !owners_[i]->isActive())) {
