@@ -50,12 +50,17 @@ set(ORCA_SOURCES
   src/common/TaskBase.cc
   src/common/TaskState.cc
   src/constraint/Contact.cc
+  src/constraint/ContactExistenceConditionConstraint.cc
   src/constraint/DynamicsEquationConstraint.cc
   src/constraint/FloatingBaseNotActuatedConstraint.cc
   src/constraint/GenericConstraint.cc
   src/constraint/JointAccelerationLimitConstraint.cc
   src/constraint/JointBoundConstraint.cc
+  src/constraint/JointPositionLimitConstraint.cc
   src/constraint/JointTorqueLimitConstraint.cc
+  src/constraint/JointVelocityLimitConstraint.cc
+  src/constraint/LinearizedCoulombConstraint.cc
+  src/constraint/ViableJointLimitConstraint.cc
   src/math/ConstraintFunction.cc
   src/math/SE3Error.cc
   src/math/WeightedEuclidianNormFunction.cc
@@ -72,12 +77,14 @@ set(ORCA_SOURCES
   src/optim/ReturnCode.cc
   src/robot/PackagePaths.cc
   src/robot/RobotModel.cc
+  src/task/AngularMomentumTask.cc
   src/task/CartesianTask.cc
   src/task/CoMTask.cc
   src/task/GenericTask.cc
   src/task/JointAccelerationTask.cc
   src/task/JointTorqueTask.cc
   src/task/RegularisationTask.cc
+  src/task/WrenchTask.cc
   src/trajectory/MinJerkPoseTrajectory.cc
   src/trajectory/MinJerkTrajectory.cc
 )

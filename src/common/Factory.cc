@@ -2,12 +2,16 @@
 #include <orca/common/Factory.h>
 #include <orca/constraint/Contact.h>
 #include <orca/constraint/JointAccelerationLimitConstraint.h>
+#include <orca/constraint/JointPositionLimitConstraint.h>
+#include <orca/constraint/JointVelocityLimitConstraint.h>
 #include <orca/constraint/JointTorqueLimitConstraint.h>
+#include <orca/task/AngularMomentumTask.h>
 #include <orca/task/CartesianTask.h>
 #include <orca/task/CoMTask.h>
 #include <orca/task/JointAccelerationTask.h>
 #include <orca/task/JointTorqueTask.h>
 #include <orca/task/RegularisationTask.h>
+#include <orca/task/WrenchTask.h>
 
 #include <map>
 #include <mutex>
@@ -79,14 +83,20 @@ std::vector<std::string> keysOf(const Map& map, std::mutex& mutex)
 Factory::Factory()
     : registry_(std::make_shared<Registry>())
 {
+    registerTask<task::AngularMomentumTask>("AngularMomentumTask");
     registerTask<task::CartesianTask>("CartesianTask");
     registerTask<task::CoMTask>("CoMTask");
     registerTask<task::JointAccelerationTask>("JointAccelerationTask");
     registerTask<task::JointTorqueTask>("JointTorqueTask");
     registerTask("RegularisationTask", createRegularisationTask);
+    registerTask<task::WrenchTask>("WrenchTask");
     registerConstraint<constraint::JointTorqueLimitConstraint>("JointTorqueLimitConstraint");
     registerConstraint<constraint::Contact>("Contact");
     registerConstraint<constraint::JointAccelerationLimitConstraint>("JointAccelerationLimitConstraint");
+    registerConstraint<constraint::JointPositionLimitConstraint>("JointPositionLimitConstraint");
+    registerConstraint<constraint::JointVelocityLimitConstraint>("JointVelocityLimitConstraint");
+    registerConstraint<constraint::ContactExistenceConditionConstraint>("ContactExistenceConditionConstraint");
+    registerConstraint<constraint::LinearizedCoulombConstraint>("LinearizedCoulombConstraint");
 }
 
 Factory& Factory::instance()

@@ -101,19 +101,22 @@ bool TaskBase::isActive() const
 
 bool TaskBase::activate()
 {
-    if (state_ != TaskState::Init && state_ != TaskState::Deactivated)
+    if (state_ != TaskState::Init && state_ != TaskState::Deactivated && state_ != TaskState::Error)
         return false;
-    if (segments_.empty())
-        resize();
-    onActivation();
-    ramp_elapsed_ = 0.0;
-    if (ramp_duration_ > 0.0) {
-        state_ = TaskState::Activating;
+    try {
+        if (segments_.empty())
+            resize();
+        onActivation();
+    } catch (...) {
+        state_ = TaskState::Error;
         ramp_factor_ = 0.0;
-    } else {
-        state_ = TaskState::Activated;
-        ramp_factor_ = 1.0;
+        throw;
     }
+    ramp_elapsed_ = 0.0;
+    ramp_factor_ = ramp_duration_ > 0.0 ? 0.0 : 1.0;
+    enter(TaskState::Activating);
+    if (ramp_duration_ <= 0.0)
+        enter(TaskState::Activated);
     return true;
 }
 
@@ -125,13 +128,27 @@ bool TaskBase::deactivate()
     // symmetric (1 - s(u) = s(1 - u)), so mirroring the elapsed time keeps the
     // weight continuous.
     ramp_elapsed_ = state_ == TaskState::Activating ? ramp_duration_ - ramp_elapsed_ : 0.0;
-    if (ramp_duration_ > 0.0) {
-        state_ = TaskState::Deactivating;
-    } else {
-        state_ = TaskState::Deactivated;
+    enter(TaskState::Deactivating);
+    if (ramp_duration_ <= 0.0) {
         ramp_factor_ = 0.0;
+        enter(TaskState::Deactivated);
     }
     return true;
+}
+
+void TaskBase::enter(TaskState state)
+{
+    state_ = state;
+    const Callback* callback = nullptr;
+    switch (state) {
+    case TaskState::Activating: callback = &on_activation_; break;
+    case TaskState::Activated: callback = &on_activated_; break;
+    case TaskState::Deactivating: callback = &on_deactivation_; break;
+    case TaskState::Deactivated: callback = &on_deactivated_; break;
+    default: break;
+    }
+    if (callback && *callback)
+        (*callback)();
 }
 
 void TaskBase::setRampDuration(double seconds)
@@ -153,11 +170,11 @@ void TaskBase::advanceRamp(double dt)
     if (state_ == TaskState::Activating) {
         ramp_factor_ = smooth;
         if (s >= 1.0)
-            state_ = TaskState::Activated;
+            enter(TaskState::Activated);
     } else {
         ramp_factor_ = 1.0 - smooth;
         if (s >= 1.0)
-            state_ = TaskState::Deactivated;
+            enter(TaskState::Deactivated);
     }
 }
 
@@ -166,7 +183,11 @@ void TaskBase::update(double current_time, double dt)
     if (segments_.empty())
         resize();
     advanceRamp(dt);
+    if (on_compute_begin_)
+        on_compute_begin_(current_time, dt);
     onUpdate(current_time, dt);
+    if (on_compute_end_)
+        on_compute_end_(current_time, dt);
 }
 
 } // namespace orca::common

@@ -7,7 +7,10 @@ void WeightedEuclidianNormFunction::resize(int rows, int cols)
 {
     E_.setZero(rows, cols);
     f_.setZero(rows);
-    W_.setOnes(rows);
+    // The layout of X changes when a wrench joins it: the norm weights the
+    // user gave per row survive as long as the rows do.
+    if (W_.size() != rows)
+        W_.setOnes(rows);
     WE_.setZero(rows, cols);
     hessian_.setZero(cols, cols);
     gradient_.setZero(cols);

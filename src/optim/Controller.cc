@@ -151,8 +151,7 @@ void Controller::removeTask(const std::string& name)
     if (task == global_regularisation_)
         throw Error("Controller '" + name_ + "': the global regularisation cannot be removed; "
                     "set its weight with setGlobalRegularisationWeight");
-    tasks_.erase(findByName(tasks_, name));
-    detach(*task);
+    remove(tasks_, name);
 }
 
 void Controller::removeConstraint(const std::string& name)
@@ -160,8 +159,41 @@ void Controller::removeConstraint(const std::string& name)
     const auto constraint = getConstraint(name);
     if (isBuiltIn(*constraint))
         throw Error("Controller '" + name_ + "': '" + name + "' is part of every controller and cannot be removed");
-    constraints_.erase(findByName(constraints_, name));
-    detach(*constraint);
+    remove(constraints_, name);
+}
+
+template <class Objects>
+void Controller::remove(Objects& objects, const std::string& name)
+{
+    const auto it = findByName(objects, name);
+    common::TaskBase* object = it->get();
+    if (std::find(pending_removal_.begin(), pending_removal_.end(), object) != pending_removal_.end())
+        return; // already on its way out
+    if (object->isActive() && object->getRampDuration() > 0.0) {
+        object->deactivate();
+        pending_removal_.push_back(object);
+        return;
+    }
+    const auto keep_alive = *it; // detach may still read it
+    objects.erase(it);
+    detach(*keep_alive);
+}
+
+void Controller::removeDeactivated()
+{
+    for (std::size_t i = 0; i < pending_removal_.size();) {
+        common::TaskBase* object = pending_removal_[i];
+        if (object->isActive()) {
+            ++i;
+            continue;
+        }
+        pending_removal_.erase(pending_removal_.begin() + i);
+        const auto same = [&](const auto& o) { return o.get() == object; };
+        if (auto t = std::find_if(tasks_.begin(), tasks_.end(), same); t != tasks_.end())
+            remove(tasks_, object->getName());
+        else if (auto c = std::find_if(constraints_.begin(), constraints_.end(), same); c != constraints_.end())
+            remove(constraints_, object->getName());
+    }
 }
 
 void Controller::activateTasksAndConstraints()
@@ -215,6 +247,10 @@ bool Controller::update(double current_time, double dt)
 
 bool Controller::updateTasksAndSolve(double current_time, double dt)
 {
+    if (!pending_removal_.empty())
+        removeDeactivated();
+    if (on_update_begin_)
+        on_update_begin_(current_time, dt);
     active_tasks_.clear();
     for (auto& task : tasks_) {
         if (!task->isActive())
@@ -246,6 +282,8 @@ bool Controller::updateTasksAndSolve(double current_time, double dt)
     joint_acceleration_command_ = x.segment(acceleration.start, acceleration.size);
     if (remove_gravity_)
         joint_torque_command_ -= robot_->getGeneralizedGravityTorques().tail(torque.size);
+    if (on_update_end_)
+        on_update_end_(current_time, dt);
     return true;
 }
 

@@ -5,6 +5,7 @@
 #include <orca/robot/RobotModel.h>
 
 #include <pinocchio/algorithm/center-of-mass.hpp>
+#include <pinocchio/algorithm/centroidal.hpp>
 #include <pinocchio/algorithm/compute-all-terms.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
@@ -68,6 +69,22 @@ struct RobotModel::Impl {
     pinocchio::Data::Matrix6x J;
     bool dirty = true;
     bool valid = true;
+
+    // The centroidal map has its own Data: its algorithm rewrites the
+    // kinematics, and it is computed only when a task asks for it.
+    std::optional<pinocchio::Data> centroidal_data;
+    Eigen::MatrixXd Ag;
+    math::Vector6d momentum, momentum_bias_rate;
+    bool centroidal_dirty = true;
+
+    void computeCentroidal()
+    {
+        pinocchio::computeCentroidalMapTimeVariation(model, *centroidal_data, q, v);
+        Ag = centroidal_data->Ag;
+        momentum = centroidal_data->hg.toVector();
+        momentum_bias_rate.noalias() = centroidal_data->dAg * v;
+        centroidal_dirty = false;
+    }
 
     void compute()
     {
@@ -162,6 +179,7 @@ void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseT
     impl->torque_max = infiniteWhereUnset(model.effortLimit.tail(ndof));
 
     impl->data.emplace(model);
+    impl->centroidal_data.emplace(model);
     impl->q = pinocchio::neutral(model);
     impl->v.setZero(model.nv);
     impl->joint_pos.setZero(ndof);
@@ -227,6 +245,7 @@ void RobotModel::setGravity(const Eigen::Vector3d& gravity)
         throw Error("RobotModel '" + name_ + "': gravity must be finite");
     impl.model.gravity.linear(gravity);
     impl.dirty = true;
+    impl.centroidal_dirty = true;
 }
 
 Eigen::Vector3d RobotModel::getGravity() const
@@ -289,6 +308,7 @@ void RobotModel::setRobotState(const Eigen::Matrix4d& world_H_base, const Eigen:
     impl.joint_pos = joint_pos;
     impl.joint_vel = joint_vel;
     impl.dirty = true;
+    impl.centroidal_dirty = true;
 }
 
 bool RobotModel::isStateValid() const { return loaded("isStateValid").valid; }
@@ -311,6 +331,18 @@ Eigen::Vector3d RobotModel::getCenterOfMassPosition() const { return computed().
 Eigen::Vector3d RobotModel::getCenterOfMassVelocity() const { return computed().data->vcom[0]; }
 const Eigen::MatrixXd& RobotModel::getCenterOfMassJacobian() const { return computed().com_jacobian; }
 Eigen::Vector3d RobotModel::getCenterOfMassBiasAcc() const { return computed().data->acom[0]; }
+
+const RobotModel::Impl& RobotModel::centroidal() const
+{
+    auto& impl = const_cast<Impl&>(loaded("a centroidal query"));
+    if (impl.centroidal_dirty)
+        impl.computeCentroidal();
+    return impl;
+}
+
+const Eigen::MatrixXd& RobotModel::getCentroidalMomentumMatrix() const { return centroidal().Ag; }
+const math::Vector6d& RobotModel::getCentroidalMomentum() const { return centroidal().momentum; }
+const math::Vector6d& RobotModel::getCentroidalMomentumBiasRate() const { return centroidal().momentum_bias_rate; }
 
 bool RobotModel::hasFrame(const std::string& frame) const
 {

@@ -19,6 +19,24 @@ void CartesianTask::setServoController(std::shared_ptr<common::CartesianAccelera
         attachServo();
 }
 
+void CartesianTask::setSelection(const math::Vector6d& selection)
+{
+    std::vector<int> rows;
+    for (int i = 0; i < 6; ++i) {
+        if (selection[i] != 0.0 && selection[i] != 1.0)
+            throw Error("CartesianTask '" + getName() + "': selection entries must be 0 or 1, found " +
+                        std::to_string(selection[i]));
+        if (selection[i] == 1.0)
+            rows.push_back(i);
+    }
+    if (rows.empty())
+        throw Error("CartesianTask '" + getName() + "': the selection keeps no axis");
+    selection_ = selection;
+    selected_rows_ = rows;
+    if (hasRobotModel() && !getSegments().empty())
+        resize();
+}
+
 void CartesianTask::attachServo()
 {
     servo_->setRobotModel(getRobotModel());
@@ -31,6 +49,10 @@ void CartesianTask::attachServo()
 void CartesianTask::configure(const common::ConfigurationNode& node)
 {
     GenericTask::configure(node);
+    if (node.has("selection")) {
+        const Eigen::VectorXd selection = node.getVector("selection", 6);
+        node.guard("selection", [&] { setSelection(selection); });
+    }
     // Frames are checked by the servo's configure, which reports them with their YAML path.
     if (!servo_)
         servo_ = std::make_shared<common::CartesianAccelerationPID>(getName() + "_servo");
@@ -42,7 +64,8 @@ void CartesianTask::onResize()
 {
     if (servo_)
         attachServo();
-    euclidianNorm().resize(6, getVariableSize());
+    euclidianNorm().resize(static_cast<int>(selected_rows_.size()), getVariableSize());
+    J_.setZero(6, getVariableSize());
 }
 
 void CartesianTask::onActivation()
@@ -59,8 +82,17 @@ void CartesianTask::onUpdateAffineFunction(double, double dt)
 {
     const auto& a_des = servo_->computeCommand(dt);
     const int frame = servo_->getControlFrameIndex();
-    robot().getFrameFreeFloatingJacobian(frame, euclidianNorm().E());
-    euclidianNorm().f() = robot().getFrameBiasAcc(frame) - a_des;
+    if (selected_rows_.size() == 6) {
+        robot().getFrameFreeFloatingJacobian(frame, euclidianNorm().E());
+        euclidianNorm().f() = robot().getFrameBiasAcc(frame) - a_des;
+        return;
+    }
+    robot().getFrameFreeFloatingJacobian(frame, J_);
+    const math::Vector6d f = robot().getFrameBiasAcc(frame) - a_des;
+    for (std::size_t r = 0; r < selected_rows_.size(); ++r) {
+        euclidianNorm().E().row(r) = J_.row(selected_rows_[r]);
+        euclidianNorm().f()[r] = f[selected_rows_[r]];
+    }
 }
 
 } // namespace orca::task

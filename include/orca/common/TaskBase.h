@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,7 +26,14 @@ class ConfigurationNode;
 /// Lifecycle: activate() moves Init/Deactivated to Activating, and the ramp
 /// factor rises monotonically from 0 to 1 over the ramp duration (smoothstep,
 /// so its rate is continuous too); deactivate() ramps it back to 0, then the
-/// state becomes Deactivated. A ramp duration of 0 switches at once.
+/// state becomes Deactivated. A ramp duration of 0 switches at once. An
+/// activation that fails (an unknown frame, a missing servo) leaves the
+/// object in Error, from which it can be activated again once mended.
+///
+/// Callbacks (none by default) run on the caller's thread: on activation
+/// (activate() accepted), activated (the ramp reached 1), deactivation,
+/// deactivated (the ramp reached 0), and around each cycle's computation
+/// (compute begin and end, given the time and the period).
 class TaskBase {
 public:
     TaskBase(std::string name, optim::ControlVariable variable);
@@ -73,6 +81,15 @@ public:
     /// 0 when inactive, 1 when activated, in between while ramping.
     double getRampFactor() const { return ramp_factor_; }
 
+    using Callback = std::function<void()>;
+    using ComputeCallback = std::function<void(double current_time, double dt)>;
+    void onActivationCallback(Callback callback) { on_activation_ = std::move(callback); }
+    void onActivatedCallback(Callback callback) { on_activated_ = std::move(callback); }
+    void onDeactivationCallback(Callback callback) { on_deactivation_ = std::move(callback); }
+    void onDeactivatedCallback(Callback callback) { on_deactivated_ = std::move(callback); }
+    void onComputeBeginCallback(ComputeCallback callback) { on_compute_begin_ = std::move(callback); }
+    void onComputeEndCallback(ComputeCallback callback) { on_compute_end_ = std::move(callback); }
+
     /// One control cycle: advances the ramp by dt and recomputes the
     /// object's function at the robot's current state. No allocation.
     void update(double current_time, double dt);
@@ -98,6 +115,7 @@ protected:
 private:
     void computeSegments();
     void advanceRamp(double dt);
+    void enter(TaskState state);
 
     std::string name_;
     optim::ControlVariable variable_;
@@ -112,6 +130,9 @@ private:
     double ramp_duration_ = 0.0;
     double ramp_elapsed_ = 0.0;
     double ramp_factor_ = 0.0;
+
+    Callback on_activation_, on_activated_, on_deactivation_, on_deactivated_;
+    ComputeCallback on_compute_begin_, on_compute_end_;
 };
 
 } // namespace orca::common

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -69,6 +70,9 @@ public:
     void addConstraint(std::shared_ptr<constraint::GenericConstraint> constraint);
     std::shared_ptr<task::GenericTask> getTask(const std::string& name) const;
     std::shared_ptr<constraint::GenericConstraint> getConstraint(const std::string& name) const;
+    /// An active object is first deactivated: it leaves the controller at the
+    /// end of its ramp (within update), so the command stays continuous.
+    /// Until then getTask / getConstraint still find it.
     void removeTask(const std::string& name);
     void removeConstraint(const std::string& name);
     const std::vector<std::shared_ptr<task::GenericTask>>& getTasks() const { return tasks_; }
@@ -84,6 +88,12 @@ public:
     bool tasksAndConstraintsDeactivated() const;
 
     void setGlobalRegularisationWeight(double weight);
+
+    /// Called by update with (current_time, dt): at its start, before any task
+    /// is computed (the place to set references), and after the solve.
+    using UpdateCallback = std::function<void(double current_time, double dt)>;
+    void onUpdateBeginCallback(UpdateCallback callback) { on_update_begin_ = std::move(callback); }
+    void onUpdateEndCallback(UpdateCallback callback) { on_update_end_ = std::move(callback); }
 
     /// One control cycle at the robot's current state. Never throws: on
     /// failure it returns false, getReturnCode() says why and the previous
@@ -126,6 +136,13 @@ private:
     std::vector<constraint::GenericConstraint*> active_constraints_;
 
     bool updateTasksAndSolve(double current_time, double dt);
+    /// Removes the objects whose removal waited for their ramp to end.
+    void removeDeactivated();
+    template <class Objects>
+    void remove(Objects& objects, const std::string& name);
+
+    std::vector<common::TaskBase*> pending_removal_;
+    UpdateCallback on_update_begin_, on_update_end_;
 
     ReturnCode return_code_ = ReturnCode::NotSolvedYet;
     std::string error_message_;

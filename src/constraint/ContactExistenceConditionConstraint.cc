@@ -1,0 +1,74 @@
+#include <orca/common/ConfigurationNode.h>
+#include <orca/common/Error.h>
+#include <orca/constraint/ContactExistenceConditionConstraint.h>
+#include <orca/robot/RobotModel.h>
+
+#include <cmath>
+
+namespace orca::constraint {
+
+ContactExistenceConditionConstraint::ContactExistenceConditionConstraint(std::string name)
+    : GenericConstraint(std::move(name), optim::ControlVariable::GeneralisedAcceleration)
+{
+}
+
+void ContactExistenceConditionConstraint::setContactFrame(const std::string& frame)
+{
+    const int index = hasRobotModel() ? robot().getFrameIndex(frame) : -1;
+    frame_ = frame;
+    frame_index_ = index;
+}
+
+void ContactExistenceConditionConstraint::setExistenceDamping(double kd)
+{
+    if (!(kd >= 0.0) || !std::isfinite(kd))
+        throw Error("'" + getName() + "': existence damping " + std::to_string(kd) + ", expected >= 0");
+    kd_ = kd;
+}
+
+void ContactExistenceConditionConstraint::configure(const common::ConfigurationNode& node)
+{
+    GenericConstraint::configure(node);
+    const std::string frame = node.getString("contact_frame");
+    if (!frame.empty())
+        node.guard("contact_frame", [&] { setContactFrame(frame); });
+    if (node.has("existence_damping")) {
+        const double kd = node.getDouble("existence_damping", kd_);
+        node.guard("existence_damping", [&] { setExistenceDamping(kd); });
+    }
+}
+
+void ContactExistenceConditionConstraint::resolveFrame()
+{
+    if (frame_.empty())
+        throw Error("'" + getName() + "' has no frame: call setContactFrame(frame) before activating");
+    frame_index_ = robot().getFrameIndex(frame_);
+}
+
+void ContactExistenceConditionConstraint::onResize()
+{
+    if (!frame_.empty())
+        frame_index_ = robot().getFrameIndex(frame_);
+    constraintFunction().resize(6, getVariableSize());
+}
+
+void ContactExistenceConditionConstraint::onActivation()
+{
+    resolveFrame();
+}
+
+void ContactExistenceConditionConstraint::computeRows(Eigen::Ref<Eigen::MatrixXd> C, Eigen::Ref<Eigen::VectorXd> lb,
+                                                      Eigen::Ref<Eigen::VectorXd> ub)
+{
+    robot().getFrameFreeFloatingJacobian(frame_index_, C);
+    lb.noalias() = -robot().getFrameBiasAcc(frame_index_);
+    lb.noalias() -= kd_ * (C * robot().getGeneralisedVelocity());
+    ub = lb;
+}
+
+void ContactExistenceConditionConstraint::onUpdateConstraintFunction(double, double)
+{
+    computeRows(constraintFunction().C(), constraintFunction().lowerBound(), constraintFunction().upperBound());
+}
+
+} // namespace orca::constraint
