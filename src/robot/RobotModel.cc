@@ -81,7 +81,7 @@ struct RobotModel::Impl {
     {
         pinocchio::computeCentroidalMapTimeVariation(model, *centroidal_data, q, v);
         Ag = centroidal_data->Ag;
-        momentum = centroidal_data->hg.toVector();
+        momentum.noalias() = Ag * v;
         momentum_bias_rate.noalias() = centroidal_data->dAg * v;
         centroidal_dirty = false;
     }

@@ -148,3 +148,61 @@ TEST(Contacts, AnInactiveContactExertsNothingAndForcesRampOnActivation)
     EXPECT_LT(std::abs(vertical_newton_residual()), 1e-6 * weight);
     EXPECT_GT(right->getWrench()[2], kFMin);
 }
+
+TEST(Contacts, AContactIsItsPartsUsedAlone)
+{
+    // The same two feet, once as Contacts and once as a wrench owner (a
+    // WrenchTask of weight 0) with a ContactExistenceConditionConstraint and
+    // a LinearizedCoulombConstraint each: the same solution.
+    auto robot = test::loadRobot(test::kTalosUrdf, robot::BaseType::Floating);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    std::mt19937 rng(32);
+    robot->setRobotState(test::randomPose(rng), test::randomVector(n, rng, 0.05), test::randomVector(6, rng, 0.1),
+                         test::randomVector(n, rng, 0.1), Eigen::Vector3d(0, 0, -9.81));
+    const auto common_tasks = [](optim::Controller& controller) {
+        controller.addTask<task::CoMTask>("com")->pid()->setProportionalGain(10.0);
+        controller.addTask<task::JointAccelerationTask>("posture")->setWeight(1e-3);
+        controller.addTask<task::RegularisationTask<optim::ControlVariable::ExternalWrenches>>("wrenches")
+            ->setWeight(1e-5);
+    };
+    optim::Controller whole("whole", robot, optim::ResolutionStrategy::OneLevelWeighted,
+                            optim::QPSolverImplType::eiquadprog);
+    common_tasks(whole);
+    optim::Controller parts("parts", robot, optim::ResolutionStrategy::OneLevelWeighted,
+                            optim::QPSolverImplType::eiquadprog);
+    common_tasks(parts);
+    for (const std::string frame : {"left_sole_link", "right_sole_link"}) {
+        auto contact = whole.addConstraint<constraint::Contact>(frame + "_contact");
+        contact->setContactFrame(frame);
+        contact->setFrictionCoeff(kMu);
+        contact->setNumberOfFaces(6);
+        contact->setNormalForceLimits(kFMin, kFMax);
+        contact->setExistenceDamping(2.0);
+
+        auto owner = parts.addTask<task::WrenchTask>(frame + "_wrench");
+        owner->setFrame(frame);
+        owner->setWeight(0.0);
+        auto existence = parts.addConstraint<constraint::ContactExistenceConditionConstraint>(frame + "_existence");
+        existence->setContactFrame(frame);
+        existence->setExistenceDamping(2.0);
+        auto friction = std::make_shared<constraint::LinearizedCoulombConstraint>(frame + "_friction");
+        friction->setExternalWrenchIndex(owner->getExternalWrenchIndex());
+        friction->setContactFrame(frame);
+        friction->setFrictionCoeff(kMu);
+        friction->setNumberOfFaces(6);
+        friction->setNormalForceLimits(kFMin, kFMax);
+        parts.addConstraint(friction);
+    }
+    whole.activateTasksAndConstraints();
+    parts.activateTasksAndConstraints();
+    ASSERT_TRUE(whole.update(0.0, 0.001));
+    ASSERT_TRUE(parts.update(0.0, 0.001));
+    ASSERT_EQ(whole.getSolution().size(), parts.getSolution().size());
+    EXPECT_LT((whole.getSolution() - parts.getSolution()).norm(), 1e-6 * (1.0 + whole.getSolution().norm()));
+    // And the parts alone respect what they stand for.
+    const auto& wrench = std::dynamic_pointer_cast<task::WrenchTask>(parts.getTask("left_sole_link_wrench"))->getWrench();
+    const Eigen::Matrix3d R = robot->getTransform("left_sole_link").topLeftCorner<3, 3>();
+    const Eigen::Vector3d f = R.transpose() * wrench.head<3>();
+    EXPECT_GE(f.z(), kFMin - 1e-6);
+    EXPECT_LE(f.head<2>().norm(), kMu * f.z() + 1e-6);
+}

@@ -130,3 +130,30 @@ TEST_P(FiniteDifferences, CentreOfMassJacobianAndBiasAccelerationMatchTheMotion)
         EXPECT_LT((bias - (v_plus - v_minus) / (2 * h)).norm(), 1e-5 * (1.0 + bias.norm()));
     }
 }
+
+TEST_P(FiniteDifferences, CentroidalMomentumRateMatchesTheMotion)
+{
+    const auto [url, base] = GetParam();
+    auto robot = test::loadRobot(url, base);
+    std::mt19937 rng(44);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    const double h = 1e-6;
+    for (int trial = 0; trial < 5; ++trial) {
+        ConstantVelocityMotion motion{test::randomPose(rng), test::randomVector(3, rng), test::randomVector(3, rng),
+                                      test::randomWithin(robot->getJointPosMin(), robot->getJointPosMax(), rng),
+                                      test::randomVector(n, rng)};
+        motion.setState(*robot, 0.0);
+        const math::Vector6d momentum = robot->getCentroidalMomentum();
+        // h = Ag nu, and its linear part is m times the CoM velocity.
+        EXPECT_LT((robot->getCentroidalMomentumMatrix() * robot->getGeneralisedVelocity() - momentum).norm(), 1e-10);
+        EXPECT_LT((momentum.head<3>() - robot->getTotalMass() * robot->getCenterOfMassVelocity()).norm(),
+                  1e-9 * (1.0 + momentum.norm()));
+        const math::Vector6d bias_rate = robot->getCentroidalMomentumBiasRate();
+        motion.setState(*robot, h);
+        const math::Vector6d plus = robot->getCentroidalMomentum();
+        motion.setState(*robot, -h);
+        const math::Vector6d minus = robot->getCentroidalMomentum();
+        // dnu = 0 along the motion, so h_dot = dAg nu.
+        EXPECT_LT((bias_rate - (plus - minus) / (2 * h)).norm(), 1e-5 * (1.0 + bias_rate.norm()));
+    }
+}

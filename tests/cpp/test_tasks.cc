@@ -242,3 +242,91 @@ TEST(JointTorqueTask, TheTorqueFollowsItsReference)
     EXPECT_EQ(torque->getE(), Eigen::MatrixXd::Identity(tau_des.size(), tau_des.size()));
     EXPECT_LT((controller.getJointTorqueCommand() - tau_des).norm(), 1e-5 * tau_des.norm());
 }
+
+TEST(CartesianTask, SelectionKeepsTheChosenRowsOnly)
+{
+    auto robot = test::loadRobot(test::kTalosUrdf, robot::BaseType::Floating);
+    std::mt19937 rng(12);
+    test::setRandomState(*robot, rng);
+    auto layout = layoutOf(*robot);
+    const Eigen::Matrix4d pose = test::randomPose(rng);
+    const math::Vector6d velocity = test::randomVector(6, rng), acceleration = test::randomVector(6, rng);
+    const auto make = [&](const std::string& name) {
+        auto task = std::make_shared<task::CartesianTask>(name);
+        auto servo = std::make_shared<common::CartesianAccelerationPID>(name + "_servo");
+        servo->setControlFrame("torso_2_link");
+        servo->pid()->setProportionalGain(30.0);
+        servo->pid()->setDerivativeGain(11.0);
+        servo->setDesired(pose, velocity, acceleration);
+        task->setServoController(servo);
+        attach(*task, robot, layout);
+        return task;
+    };
+    auto full = make("full");
+    auto orientation = make("orientation");
+    orientation->setSelection((math::Vector6d() << 0, 0, 0, 1, 1, 1).finished());
+    full->activate();
+    orientation->activate();
+    full->update(0.0, 0.001);
+    orientation->update(0.0, 0.001);
+    ASSERT_EQ(orientation->getE().rows(), 3);
+    EXPECT_LT((orientation->getE() - full->getE().bottomRows(3)).norm(), 1e-12);
+    EXPECT_LT((orientation->getf() - full->getf().tail(3)).norm(), 1e-12);
+    EXPECT_THROW(orientation->setSelection(math::Vector6d::Zero()), Error);
+    EXPECT_THROW(orientation->setSelection(math::Vector6d::Constant(0.5)), Error);
+}
+
+TEST(WrenchTask, TheWrenchFollowsItsReferenceAndEntersTheDynamics)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    std::mt19937 rng(13);
+    test::setRandomState(*robot, rng);
+    optim::Controller controller("c", robot);
+    controller.addTask<task::JointAccelerationTask>("posture")->setWeight(1e-4);
+    auto push = controller.addTask<task::WrenchTask>("push");
+    push->setFrame("panda_hand");
+    const math::Vector6d desired = (math::Vector6d() << 0.0, 0.0, -15.0, 0.5, 0.0, 0.0).finished();
+    push->setDesired(desired);
+    controller.activateTasksAndConstraints();
+    ASSERT_TRUE(controller.update(0.0, 0.001));
+    EXPECT_LT((push->getWrench() - desired).norm(), 1e-5);
+    // M dnu + C + G = tau + J' w, at the solution.
+    const Eigen::VectorXd& x = controller.getSolution();
+    const Eigen::VectorXd dnu = x.head(n), tau = x.segment(n, n), w = x.segment(2 * n, 6);
+    const Eigen::MatrixXd J = robot->getFrameFreeFloatingJacobian("panda_hand");
+    const Eigen::VectorXd residual =
+        robot->getMassMatrix() * dnu + robot->getGeneralizedBiasForces() - tau - J.transpose() * w;
+    EXPECT_LT(residual.norm(), 1e-6 * (1.0 + tau.norm()));
+    // With a measurement the PID corrects: w_cmd = w_des + Kp (w_des - w_measured).
+    push->pid()->setProportionalGain(0.5);
+    math::Vector6d measured = desired;
+    measured[2] = -10.0;
+    push->setCurrentWrench(measured);
+    ASSERT_TRUE(controller.update(0.001, 0.001));
+    EXPECT_NEAR(push->getCommand()[2], -15.0 + 0.5 * (-15.0 + 10.0), 1e-12);
+    EXPECT_NEAR(push->getWrench()[2], push->getCommand()[2], 1e-5);
+}
+
+TEST(AngularMomentumTask, AffineFunctionIsTheCentroidalMomentumRate)
+{
+    auto robot = test::loadRobot(test::kTalosUrdf, robot::BaseType::Floating);
+    std::mt19937 rng(14);
+    test::setRandomState(*robot, rng);
+    auto layout = layoutOf(*robot);
+    task::AngularMomentumTask task("momentum");
+    attach(task, robot, layout);
+    task.pid()->setProportionalGain(4.0);
+    const Eigen::Vector3d L_ref(0.1, -0.2, 0.3), rate_ref(1.0, 0.0, -1.0);
+    task.setDesired(L_ref, rate_ref);
+    task.activate();
+    task.update(0.0, 0.001);
+    const Eigen::Vector3d L = robot->getCentroidalMomentum().tail<3>();
+    const Eigen::Vector3d rate_des = rate_ref + 4.0 * (L_ref - L);
+    EXPECT_LT((task.getDesiredRate() - rate_des).norm(), 1e-12);
+    // Any dnu: E dnu + f is the momentum rate it produces minus the one asked for.
+    const Eigen::VectorXd dnu = test::randomVector(robot->getGeneralisedVelocitySize(), rng);
+    const Eigen::Vector3d rate = (robot->getCentroidalMomentumMatrix() * dnu).tail<3>() +
+                                 robot->getCentroidalMomentumBiasRate().tail<3>();
+    EXPECT_LT((task.getE() * dnu + task.getf() - (rate - rate_des)).norm(), 1e-9);
+}
