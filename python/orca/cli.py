@@ -21,9 +21,12 @@ def _summary(metrics, torque_limit_names):
             f"{1e3 * t['position_error_final']:.3f} mm; orientation error RMS {t['orientation_error_rms']:.4f} rad, "
             f"final {t['orientation_error_final']:.4f} rad")
     for wp in metrics["waypoints"]:
-        if "position_error" in wp:
+        if "orientation_error" in wp:
             lines.append(f"  waypoint {wp['task']}[{wp['index']}] at {wp['time']:.3f} s: "
                          f"{1e3 * wp['position_error']:.3f} mm, {wp['orientation_error']:.4f} rad")
+        elif "position_error" in wp:
+            lines.append(f"  waypoint {wp['task']}[{wp['index']}] at {wp['time']:.3f} s: "
+                         f"{1e3 * wp['position_error']:.3f} mm")
         else:
             lines.append(f"  waypoint {wp['task']}[{wp['index']}] at {wp['time']:.3f} s: "
                          f"max joint error {wp['joint_error']:.4f}")
@@ -32,6 +35,18 @@ def _summary(metrics, torque_limit_names):
     lines.append(f"peak torque: {100 * metrics['peak_torque_over_limit']:.1f} % of the limit "
                  f"(joint {torque_limit_names[worst]})")
     lines.append(f"joint position limit violation: {metrics['max_joint_position_limit_violation']:.2e}")
+    lines.append(f"largest torque change in one cycle: {metrics['max_torque_step']:.2f} N.m")
+    if "com_error_max_outside_pushes" in metrics:
+        lines.append(f"CoM error: max {1e3 * metrics['com_error_max_outside_pushes']:.2f} mm outside pushes "
+                     f"(and {metrics['push_recovery_s']:.1f} s after them), {1e3 * metrics['com_error_max']:.2f} mm overall; "
+                     f"lowest CoM height {metrics['min_com_height']:.3f} m")
+    for name, drift in metrics.get("contact_drift_max", {}).items():
+        lines.append(f"contact {name}: largest drift while established {1e3 * drift:.3f} mm")
+    for switch in metrics.get("contact_switches", []):
+        lines.append(f"contact {switch['contact']} {'made' if switch['activate'] else 'released'} at "
+                     f"{switch['time']:.2f} s: largest torque change in one cycle {switch['max_torque_step']:.2f} N.m")
+    for push in metrics.get("pushes", []):
+        lines.append(f"push at {push['time']:.2f} s on {push['body']}: {push['force']} N for {push['duration']} s")
     ct = metrics["controller_time_us"]
     lines.append(f"controller time per cycle: median {ct['median']:.1f} us, p99 {ct['p99']:.1f} us, "
                  f"max {ct['max']:.1f} us")

@@ -46,14 +46,22 @@ class MujocoSimulation:
     joint_names: the controller's degrees of freedom, in its order (each gets a
     motor). floating_base: adds a free joint to the root link. timestep: MuJoCo's
     integration step (s); ``step`` advances by whole steps per control period.
+    joint_limits=False removes MuJoCo's end stops, so that a test sees what
+    the controller alone does at the limits.
     """
 
     # Robot geoms touch the floor but not each other (the controller knows no
     # self-collision, and adjacent meshes of real arms often overlap).
     _ROBOT_CONTYPE, _ROBOT_CONAFFINITY = 2, 1
     _FLOOR_CONTYPE, _FLOOR_CONAFFINITY = 1, 2
+    # A stiffer contact than MuJoCo's default (time constant 0.02 s): the
+    # controller models rigid contacts, and under a humanoid's weight the
+    # default lets a foot sink by most of a millimetre. 5 ms stays above the
+    # 2 timesteps MuJoCo needs at 1 kHz.
+    _CONTACT_SOLREF = [0.005, 1.0]
 
-    def __init__(self, urdf_url, joint_names, floating_base=False, timestep=0.001, floor=True):
+    def __init__(self, urdf_url, joint_names, floating_base=False, timestep=0.001, floor=True,
+                 joint_limits=True):
         spec = mujoco.MjSpec.from_string(load_urdf_text(urdf_url))
         spec.option.timestep = timestep
         for joint in spec.joints:
@@ -62,8 +70,11 @@ class MujocoSimulation:
             for field in ("damping", "frictionloss", "armature"):
                 # (scalars or small arrays, depending on MuJoCo's version)
                 setattr(joint, field, np.zeros_like(np.asarray(getattr(joint, field), dtype=float)))
+            if not joint_limits:  # no end stops: only the controller keeps the joints in range
+                joint.limited = mujoco.mjtLimited.mjLIMITED_FALSE
         for geom in spec.geoms:
             geom.contype, geom.conaffinity = self._ROBOT_CONTYPE, self._ROBOT_CONAFFINITY
+            geom.solref = self._CONTACT_SOLREF
         if floating_base:
             spec.worldbody.first_body().add_freejoint()
         if floor:
@@ -74,6 +85,7 @@ class MujocoSimulation:
                 contype=self._FLOOR_CONTYPE,
                 conaffinity=self._FLOOR_CONAFFINITY,
                 rgba=[0.8, 0.8, 0.8, 1.0],
+                solref=self._CONTACT_SOLREF,
             )
             spec.worldbody.add_light(pos=[0, 0, 4], dir=[0, 0, -1], diffuse=[0.7, 0.7, 0.7])
         for name in joint_names:

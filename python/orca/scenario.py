@@ -8,6 +8,8 @@ plus what the simulation does with it, run in closed loop in MuJoCo.
       controller_period: 0.001  # s (1 kHz)
       simulation_timestep: 0.001
       initial_posture: [...]    # default: robot.home_posture
+      initial_base_pose:        # floating base: the base frame's pose in the world
+        {position: [0, 0, 1.02], orientation: [1, 0, 0, 0]}
       trajectories:             # references through min-jerk segments
         - task: reach           # a CartesianTask: poses in its servo's base frame
           waypoints:
@@ -15,6 +17,10 @@ plus what the simulation does with it, run in closed loop in MuJoCo.
         - task: posture         # a JointAccelerationTask: joint positions
           waypoints:
             - {joint_positions: [...], duration: 2.0}
+        - task: com             # a CoMTask: positions in the world
+          start: 1.0            # s; before it the task keeps its reference
+          waypoints:            # offset: relative to where the task was at the start
+            - {offset: [0.0, 0.08, 0.0], duration: 2.0, hold: 1.0}
       events:                   # what an event activates starts inactive
         - {time: 2.0, activate: [name, ...]}
         - {time: 4.0, deactivate: [name, ...]}
@@ -40,16 +46,22 @@ trajectory = _orca.trajectory
 
 @dataclasses.dataclass
 class Waypoint:
-    target: np.ndarray  # 4x4 pose in the base frame, or joint positions
+    target: np.ndarray  # 4x4 pose in the base frame, joint positions or a CoM position
     duration: float
     hold: float
+    relative: bool = False  # target (a translation) is an offset from the trajectory's start
 
 
 @dataclasses.dataclass
 class TaskTrajectory:
     task: str
-    cartesian: bool
+    kind: str  # "cartesian", "joint" or "com"
     waypoints: list
+    start: float = 0.0
+
+    @property
+    def cartesian(self):
+        return self.kind == "cartesian"
 
 
 @dataclasses.dataclass
@@ -106,6 +118,15 @@ class Scenario:
             self._check_times(node)
         home = self.configuration.home_posture
         self.initial_posture = node.getVector("initial_posture", ndof, False, home) if node else home
+        self.initial_base_pose = np.eye(4)
+        if node is not None and node.has("initial_base_pose"):
+            pose = node.child("initial_base_pose")
+            self.initial_base_pose[:3, 3] = pose.getVector("position", 3, False, np.zeros(3))
+            orientation = pose.getVector("orientation", 4, False, np.array([1.0, 0, 0, 0]))
+            if not np.linalg.norm(orientation) > 0.0:
+                pose.reportError("orientation", "expected a non-zero quaternion [w, x, y, z]")
+            else:
+                self.initial_base_pose[:3, :3] = _quaternion_matrix(orientation)
         self.trajectories = []
         self.events = []
         if node is None or self.controller is None:
@@ -137,12 +158,21 @@ class Scenario:
             node.reportError("task", str(error))
             node.skipUnknownKeyCheck()
             return
-        cartesian = isinstance(task, _orca.task.CartesianTask)
-        if not cartesian and not isinstance(task, _orca.task.JointAccelerationTask):
-            node.reportError("task", f"'{name}' is a {type(task).__name__}; trajectories drive a CartesianTask "
-                             "or a JointAccelerationTask")
+        if isinstance(task, _orca.task.CartesianTask):
+            kind = "cartesian"
+        elif isinstance(task, _orca.task.JointAccelerationTask):
+            kind = "joint"
+        elif isinstance(task, _orca.task.CoMTask):
+            kind = "com"
+        else:
+            node.reportError("task", f"'{name}' is a {type(task).__name__}; trajectories drive a CartesianTask, "
+                             "a JointAccelerationTask or a CoMTask")
             node.skipUnknownKeyCheck()
             return
+        start = node.getDouble("start", 0.0)
+        if not start >= 0.0:
+            node.reportError("start", f"expected a time >= 0 s, found {start}")
+            start = 0.0
         waypoints = []
         for wp in node.sequence("waypoints"):
             duration = wp.getDouble("duration")
@@ -151,18 +181,25 @@ class Scenario:
                 wp.skipUnknownKeyCheck()
                 continue
             hold = wp.getDouble("hold", 0.0)
-            if cartesian:
-                target = np.eye(4)
-                target[:3, 3] = wp.getVector("position", 3, False, np.zeros(3))
-                if wp.has("orientation"):
-                    q = wp.getVector("orientation", 4, False, np.array([1.0, 0, 0, 0]))
-                    target[:3, :3] = _quaternion_matrix(q)
-                else:
-                    target[:3, :3] = np.full((3, 3), np.nan)  # keep the orientation it has
+            if kind == "joint":
+                waypoints.append(Waypoint(np.asarray(wp.getVector("joint_positions", ndof)), duration, hold))
+                continue
+            relative = wp.has("offset")
+            if relative and wp.has("position"):
+                wp.reportError("offset", "give a position or an offset, not both")
+            translation = wp.getVector("offset" if relative else "position", 3, False, np.zeros(3))
+            if kind == "com":
+                waypoints.append(Waypoint(np.asarray(translation), duration, hold, relative))
+                continue
+            target = np.eye(4)
+            target[:3, 3] = translation
+            if wp.has("orientation"):
+                q = wp.getVector("orientation", 4, False, np.array([1.0, 0, 0, 0]))
+                target[:3, :3] = _quaternion_matrix(q)
             else:
-                target = wp.getVector("joint_positions", ndof)
-            waypoints.append(Waypoint(np.asarray(target), duration, hold))
-        self.trajectories.append(TaskTrajectory(name, cartesian, waypoints))
+                target[:3, :3] = np.full((3, 3), np.nan)  # keep the orientation it has
+            waypoints.append(Waypoint(target, duration, hold, relative))
+        self.trajectories.append(TaskTrajectory(name, kind, waypoints, start))
 
     def _read_event(self, node):
         event = Event(node.getDouble("time"), node.getStringList("activate"), node.getStringList("deactivate"))
@@ -194,17 +231,32 @@ class Scenario:
         ndof = robot.getNrOfDegreesOfFreedom()
         sim = MujocoSimulation(robot.getUrdfUrl(), robot.getJointNames(), robot.isFloatingBase(),
                                self.simulation_timestep)
-        sim.set_state(self.initial_posture)
+        sim.set_state(self.initial_posture, world_H_base=self.initial_base_pose)
         sim.send_state_to(robot)
-        # Everything starts active but what an event activates later.
-        later = {name for e in self.events if e.time > 0.0 for name in e.activate}
+        # Everything starts active but what an event activates before anything
+        # deactivates it.
+        first_event = {}
+        for event in sorted(self.events, key=lambda e: e.time):
+            for name in event.activate:
+                first_event.setdefault(name, ("activate", event.time))
+            for name in event.deactivate:
+                first_event.setdefault(name, ("deactivate", event.time))
         for obj in list(controller.getTasks()) + list(controller.getConstraints()):
-            if obj.getName() not in later:
+            action, when = first_event.get(obj.getName(), ("deactivate", 0.0))
+            if not (action == "activate" and when > 0.0):
+                # The scenario starts in that state: no ramp (a robot standing
+                # at t = 0 stands on its contacts at once).
+                ramp = obj.getRampDuration()
+                obj.setRampDuration(0.0)
                 obj.activate()
+                obj.setRampDuration(ramp)
         references = [_Reference(self, t) for t in self.trajectories]
         cartesian_tasks = [t for t in controller.getTasks() if isinstance(t, _orca.task.CartesianTask)]
+        com_tasks = [t for t in controller.getTasks() if isinstance(t, _orca.task.CoMTask)]
+        contacts = [c for c in controller.getConstraints() if isinstance(c, _orca.constraint.Contact)]
         steps = int(round(self.duration / self.controller_period))
-        result = Result.allocate(steps, ndof, [t.getName() for t in cartesian_tasks])
+        result = Result.allocate(steps, ndof, [t.getName() for t in cartesian_tasks],
+                                 [c.getName() for c in contacts])
         tau_max = robot.getJointTorqueMax()
         events = sorted(self.events, key=lambda e: e.time)
         push_until = -1.0
@@ -213,13 +265,19 @@ class Scenario:
             t = k * self.controller_period
             while events and events[0].time <= t + 1e-12:
                 event = events.pop(0)
-                for name in event.activate:
-                    self._object(name).activate()
-                for name in event.deactivate:
-                    self._object(name).deactivate()
+                for name in event.activate + event.deactivate:
+                    obj = self._object(name)
+                    obj.activate() if name in event.activate else obj.deactivate()
+                    if isinstance(obj, _orca.constraint.Contact):
+                        result.contact_switches.append({"time": t, "contact": name,
+                                                        "ramp": obj.getRampDuration(),
+                                                        "activate": name in event.activate})
                 if event.push_body:
                     sim.apply_external_force(event.push_body, event.push_force)
                     push_until = t + event.push_duration
+                    result.pushes.append({"time": t, "body": event.push_body,
+                                          "force": [float(f) for f in event.push_force],
+                                          "duration": event.push_duration})
             if push_until >= 0 and t >= push_until:
                 sim.clear_external_forces()
                 push_until = -1.0
@@ -237,9 +295,15 @@ class Scenario:
             result.torque[k] = torque
             result.joint_position[k] = robot.getJointPos()
             for i, task in enumerate(cartesian_tasks):
-                error = task.servoController().getPoseError()
+                error = task.servoController().getPoseError() * task.getSelection()  # the axes it controls
                 result.position_error[k, i] = np.linalg.norm(error[:3])
                 result.orientation_error[k, i] = np.linalg.norm(error[3:])
+            if com_tasks:
+                result.com_error[k] = np.linalg.norm(com_tasks[0].getPositionError())
+            for i, contact in enumerate(contacts):
+                result.contact_position[k, i] = robot.getTransform(contact.getContactFrame())[:3, 3]
+                result.contact_established[k, i] = contact.getState() == common.TaskState.Activated
+            result.com_height[k] = robot.getCenterOfMassPosition()[2]
             for reference in references:
                 reference.check_waypoint(t, result)
             if record_frames is not None and t >= next_frame:
@@ -281,28 +345,45 @@ class _Reference:
         self.segment = -1
         self.segment_start = 0.0
         self.generator = None
+        self.origin = None  # where the task was when the trajectory started
         self.checked = set()
-        self.resolved = {}  # waypoint index -> its target, orientation filled in
+        self.resolved = {}  # waypoint index -> its target, orientation and offset filled in
         self.ends = []
-        start = 0.0
+        end = traj.start
         for wp in traj.waypoints:
-            start += wp.duration + wp.hold
-            self.ends.append(start)
+            end += wp.duration + wp.hold
+            self.ends.append(end)
 
     def _current_target(self):
-        if self.traj.cartesian:
+        if self.traj.kind == "cartesian":
             servo = self.task.servoController()
-            base = np.eye(4) if not servo.getBaseFrame() else self.robot.getTransform(servo.getBaseFrame())
-            return np.linalg.inv(base) @ self.robot.getTransform(servo.getControlFrame())
+            return np.linalg.inv(self._base()) @ self.robot.getTransform(servo.getControlFrame())
+        if self.traj.kind == "com":
+            return np.asarray(self.robot.getCenterOfMassPosition())
         return np.asarray(self.robot.getJointPos())
 
-    def _start_segment(self, index, t):
-        wp = self.traj.waypoints[index]
-        start = self.previous if self.segment >= 0 else self._current_target()
+    def _base(self):
+        servo = self.task.servoController()
+        return np.eye(4) if not servo.getBaseFrame() else self.robot.getTransform(servo.getBaseFrame())
+
+    def _resolve(self, wp):
         end = wp.target.copy()
-        if self.traj.cartesian:
+        if self.traj.kind == "cartesian":
+            if wp.relative:
+                end[:3, 3] = self.origin[:3, 3] + end[:3, 3]
             if np.isnan(end[:3, :3]).any():
-                end[:3, :3] = start[:3, :3]
+                end[:3, :3] = self.origin[:3, :3]
+        elif self.traj.kind == "com" and wp.relative:
+            end = self.origin + end
+        return end
+
+    def _start_segment(self, index, t):
+        if self.origin is None:
+            self.origin = self._current_target()
+        wp = self.traj.waypoints[index]
+        start = self.previous if self.segment >= 0 else self.origin
+        end = self._resolve(wp)
+        if self.traj.kind == "cartesian":
             self.generator = trajectory.MinJerkPoseTrajectory(start, end, wp.duration)
         else:
             self.generator = trajectory.MinJerkTrajectory(start, end, wp.duration)
@@ -311,15 +392,13 @@ class _Reference:
 
     def update(self, t):
         waypoints = self.traj.waypoints
-        index = int(np.searchsorted(self.ends, t, side="right"))
-        if index >= len(waypoints):
-            index = len(waypoints) - 1
-        if index != self.segment and index > self.segment:
-            self._start_segment(index, t)
-        if self.generator is None:
+        if t + 1e-12 < self.traj.start or not waypoints:
             return
+        index = min(int(np.searchsorted(self.ends, t, side="right")), len(waypoints) - 1)
+        if index > self.segment:
+            self._start_segment(index, t)
         position, velocity, acceleration = self.generator.evaluate(t - self.segment_start)
-        if self.traj.cartesian:
+        if self.traj.kind == "cartesian":
             self.task.servoController().setDesired(position, velocity, acceleration)
         else:
             self.task.setDesired(position, velocity, acceleration)
@@ -333,18 +412,17 @@ class _Reference:
                 continue  # (its segment has not started: a waypoint shorter than a control period)
             self.checked.add(index)
             target = self.resolved[index]
-            if self.traj.cartesian:
+            record = {"task": self.traj.task, "index": index, "time": t}
+            if self.traj.kind == "cartesian":
                 servo = self.task.servoController()
-                base = np.eye(4) if not servo.getBaseFrame() else self.robot.getTransform(servo.getBaseFrame())
-                target_world = base @ target
-                error = _orca.math.poseError(target_world, self.robot.getTransform(servo.getControlFrame()))
-                result.waypoints.append({"task": self.traj.task, "index": index, "time": t,
-                                         "position_error": float(np.linalg.norm(error[:3])),
-                                         "orientation_error": float(np.linalg.norm(error[3:]))})
+                error = _orca.math.poseError(self._base() @ target, self.robot.getTransform(servo.getControlFrame()))
+                record.update(position_error=float(np.linalg.norm(error[:3])),
+                              orientation_error=float(np.linalg.norm(error[3:])))
+            elif self.traj.kind == "com":
+                record["position_error"] = float(np.linalg.norm(target - self.robot.getCenterOfMassPosition()))
             else:
-                error = np.asarray(target) - np.asarray(self.robot.getJointPos())
-                result.waypoints.append({"task": self.traj.task, "index": index, "time": t,
-                                         "joint_error": float(np.max(np.abs(error)))})
+                record["joint_error"] = float(np.max(np.abs(np.asarray(target) - np.asarray(self.robot.getJointPos()))))
+            result.waypoints.append(record)
 
 
 @dataclasses.dataclass
@@ -360,15 +438,61 @@ class Result:
     position_error: np.ndarray
     orientation_error: np.ndarray
     waypoints: list
+    contact_names: list
+    contact_position: np.ndarray  # (cycles, contacts, 3): each contact frame's origin
+    contact_established: np.ndarray  # (cycles, contacts): the contact fully active (ramp done)
+    com_error: np.ndarray  # the first CoMTask's |c_des - c| (0 without one)
+    com_height: np.ndarray
+    pushes: list
+    contact_switches: list
     torque_limit: np.ndarray | None = None
     position_min: np.ndarray | None = None
     position_max: np.ndarray | None = None
 
+    # After a push ends, the time given to the robot to recover before its
+    # tracking counts again.
+    PUSH_RECOVERY = 1.0  # s
+    # A contact switch lasts its ramp, and this long after it.
+    SWITCH_SETTLING = 0.2  # s
+
     @classmethod
-    def allocate(cls, steps, ndof, task_names):
-        n = len(task_names)
+    def allocate(cls, steps, ndof, task_names, contact_names=()):
+        n, c = len(task_names), len(contact_names)
         return cls(np.zeros(steps), np.zeros(steps, dtype=bool), np.zeros((steps, ndof)), np.zeros((steps, ndof)),
-                   np.zeros(steps), task_names, np.zeros((steps, n)), np.zeros((steps, n)), [])
+                   np.zeros(steps), task_names, np.zeros((steps, n)), np.zeros((steps, n)), [],
+                   list(contact_names), np.zeros((steps, c, 3)), np.zeros((steps, c), dtype=bool),
+                   np.zeros(steps), np.zeros(steps), [], [])
+
+    def outside_pushes(self):
+        """Cycles that are neither in a push nor in the recovery after one."""
+        mask = np.ones(len(self.time), dtype=bool)
+        for push in self.pushes:
+            end = push["time"] + push["duration"] + self.PUSH_RECOVERY
+            mask &= ~((self.time >= push["time"]) & (self.time < end))
+        return mask
+
+    def contact_drift(self):
+        """Per contact: the largest distance its frame moved from where each
+        spell of full activation began (m)."""
+        drift = {}
+        for i, name in enumerate(self.contact_names):
+            largest, anchor = 0.0, None
+            for k in range(len(self.time)):
+                if not self.contact_established[k, i]:
+                    anchor = None
+                    continue
+                if anchor is None:
+                    anchor = self.contact_position[k, i].copy()
+                largest = max(largest, float(np.linalg.norm(self.contact_position[k, i] - anchor)))
+            drift[name] = largest
+        return drift
+
+    def torque_steps(self):
+        """|tau_k - tau_k-1|, the largest over the joints, per cycle (N.m)."""
+        steps = np.zeros(len(self.time))
+        if len(self.time) > 1:
+            steps[1:] = np.max(np.abs(np.diff(self.torque, axis=0)), axis=1)
+        return steps
 
     def metrics(self):
         """The summary: tracking, limits, failures and controller time."""
@@ -385,7 +509,7 @@ class Result:
                 "orientation_error_rms": float(np.sqrt(np.mean(self.orientation_error[:, i] ** 2))),
                 "orientation_error_final": float(self.orientation_error[-1, i]),
             }
-        return {
+        metrics = {
             "cycles": int(len(self.time)),
             "duration": float(self.time[-1] + (self.time[1] - self.time[0] if len(self.time) > 1 else 0.0)),
             "solve_failures": int(np.count_nonzero(self.failures)),
@@ -394,12 +518,31 @@ class Result:
             "peak_torque_over_limit": float(np.max(torque_ratio)),
             "peak_torque_over_limit_per_joint": [float(r) for r in torque_ratio],
             "max_joint_position_limit_violation": float(max(np.max(below), np.max(above))),
+            "max_torque_step": float(np.max(self.torque_steps())),
             "controller_time_us": {
                 "median": float(np.median(times_us)),
                 "p99": float(np.percentile(times_us, 99)),
                 "max": float(np.max(times_us)),
             },
         }
+        if np.any(self.com_error):
+            outside = self.outside_pushes()
+            metrics["com_error_max_outside_pushes"] = float(np.max(self.com_error[outside])) if outside.any() else 0.0
+            metrics["com_error_max"] = float(np.max(self.com_error))
+            metrics["push_recovery_s"] = self.PUSH_RECOVERY
+            metrics["min_com_height"] = float(np.min(self.com_height))
+        if self.contact_names:
+            metrics["contact_drift_max"] = self.contact_drift()
+        if self.pushes:
+            metrics["pushes"] = self.pushes
+        if self.contact_switches:
+            steps = self.torque_steps()
+            for switch in self.contact_switches:
+                window = (self.time >= switch["time"]) & (
+                    self.time <= switch["time"] + switch["ramp"] + self.SWITCH_SETTLING)
+                switch["max_torque_step"] = float(np.max(steps[window])) if window.any() else 0.0
+            metrics["contact_switches"] = self.contact_switches
+        return metrics
 
 
 def _progress_bar(done, total, width=40):

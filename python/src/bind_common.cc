@@ -120,6 +120,18 @@ void bindCommon(nb::module_& m)
         .def("setRampDuration", &TaskBase::setRampDuration, "seconds"_a)
         .def("getRampDuration", &TaskBase::getRampDuration)
         .def("getRampFactor", &TaskBase::getRampFactor, "0 when inactive, 1 when activated, in between while ramping.")
+        .def("onActivationCallback", &TaskBase::onActivationCallback, "callback"_a,
+             "Called by activate() when it is accepted.")
+        .def("onActivatedCallback", &TaskBase::onActivatedCallback, "callback"_a,
+             "Called when the activation ramp reaches 1.")
+        .def("onDeactivationCallback", &TaskBase::onDeactivationCallback, "callback"_a,
+             "Called by deactivate() when it is accepted.")
+        .def("onDeactivatedCallback", &TaskBase::onDeactivatedCallback, "callback"_a,
+             "Called when the deactivation ramp reaches 0.")
+        .def("onComputeBeginCallback", &TaskBase::onComputeBeginCallback, "callback"_a,
+             "callback(current_time, dt) before each cycle's computation.")
+        .def("onComputeEndCallback", &TaskBase::onComputeEndCallback, "callback"_a,
+             "callback(current_time, dt) after each cycle's computation.")
         .def("update", &TaskBase::update, "current_time"_a, "dt"_a,
              "One cycle: advances the ramp by dt and recomputes the function at the robot's current state.")
         .def("resize", &TaskBase::resize, "Re-reads sizes from the robot and the layout (calls onResize).");

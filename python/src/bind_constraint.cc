@@ -116,6 +116,54 @@ void bindConstraint(nb::module_& m)
         "limits).")
         .def(nb::init<std::string>(), "name"_a);
 
+    using constraint::ViableJointLimitConstraint;
+    nb::class_<ViableJointLimitConstraint, GenericConstraint>(
+        m, "ViableJointLimitConstraint",
+        "A joint position or velocity limit as bounds on this cycle's joint accelerations, within the "
+        "acceleration capacity (setMaximumAcceleration, 10 by default).")
+        .def("setLimits", &ViableJointLimitConstraint::setLimits, "min"_a, "max"_a)
+        .def("getMinLimit", &ViableJointLimitConstraint::getMinLimit)
+        .def("getMaxLimit", &ViableJointLimitConstraint::getMaxLimit)
+        .def("setMaximumAcceleration",
+             nb::overload_cast<const Eigen::VectorXd&>(&ViableJointLimitConstraint::setMaximumAcceleration),
+             "acceleration"_a)
+        .def("setMaximumAcceleration", nb::overload_cast<double>(&ViableJointLimitConstraint::setMaximumAcceleration),
+             "acceleration"_a)
+        .def("getMaximumAcceleration", &ViableJointLimitConstraint::getMaximumAcceleration);
+
+    nb::class_<constraint::JointPositionLimitConstraint, ViableJointLimitConstraint>(
+        m, "JointPositionLimitConstraint",
+        "q_min <= q <= q_max (URDF by default) as viable acceleration bounds: the joint can always brake at its "
+        "capacity A to a stop inside its limits (discrete-time viability, Del Prete 2018).")
+        .def(nb::init<std::string>(), "name"_a);
+
+    nb::class_<constraint::JointVelocityLimitConstraint, ViableJointLimitConstraint>(
+        m, "JointVelocityLimitConstraint",
+        "-v_max <= qdot + dt ddq <= v_max (URDF by default) as acceleration bounds, within the capacity A.")
+        .def(nb::init<std::string>(), "name"_a);
+
+    nb::class_<constraint::ContactExistenceConditionConstraint, GenericConstraint>(
+        m, "ContactExistenceConditionConstraint",
+        "A frame in contact does not accelerate: J dnu + dJ nu = -Kd J nu (6 rows on the generalised "
+        "acceleration).")
+        .def(nb::init<std::string>(), "name"_a)
+        .def("setContactFrame", &constraint::ContactExistenceConditionConstraint::setContactFrame, "frame"_a)
+        .def("getContactFrame", &constraint::ContactExistenceConditionConstraint::getContactFrame)
+        .def("setExistenceDamping", &constraint::ContactExistenceConditionConstraint::setExistenceDamping, "kd"_a);
+
+    nb::class_<constraint::LinearizedCoulombConstraint, GenericConstraint>(
+        m, "LinearizedCoulombConstraint",
+        "A friction pyramid of n faces inscribed in the cone of coefficient mu - margin, and f_min <= f_n <= "
+        "f_max, on an external wrench of X (setExternalWrenchIndex).")
+        .def(nb::init<std::string>(), "name"_a)
+        .def("setContactFrame", &constraint::LinearizedCoulombConstraint::setContactFrame, "frame"_a)
+        .def("setFrictionCoeff", &constraint::LinearizedCoulombConstraint::setFrictionCoeff, "mu"_a)
+        .def("setNumberOfFaces", &constraint::LinearizedCoulombConstraint::setNumberOfFaces, "faces"_a)
+        .def("setMargin", &constraint::LinearizedCoulombConstraint::setMargin, "margin"_a)
+        .def("setConeOrientation", &constraint::LinearizedCoulombConstraint::setConeOrientation, "rotation"_a)
+        .def("setNormalForceLimits", &constraint::LinearizedCoulombConstraint::setNormalForceLimits, "f_min"_a,
+             "f_max"_a);
+
     nb::class_<constraint::Contact, GenericConstraint>(
         m, "Contact",
         "A surface contact at a frame: one external wrench w = [f; tau] (world axes, frame origin) in X, the "

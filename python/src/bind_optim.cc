@@ -199,6 +199,10 @@ void bindOptim(nb::module_& m)
         .def("activateTasksAndConstraints", &Controller::activateTasksAndConstraints)
         .def("deactivateTasksAndConstraints", &Controller::deactivateTasksAndConstraints)
         .def("tasksAndConstraintsDeactivated", &Controller::tasksAndConstraintsDeactivated)
+        .def("onUpdateBeginCallback", &Controller::onUpdateBeginCallback, "callback"_a,
+             "callback(current_time, dt) at the start of update, before any task is computed.")
+        .def("onUpdateEndCallback", &Controller::onUpdateEndCallback, "callback"_a,
+             "callback(current_time, dt) after a successful solve.")
         .def("setGlobalRegularisationWeight", &Controller::setGlobalRegularisationWeight, "weight"_a)
         .def("update", &Controller::update, "current_time"_a, "dt"_a,
              "One control cycle at the robot's current state. Never raises: returns False on failure "

@@ -122,7 +122,12 @@ void bindRobot(nb::module_& m)
         .def("getCenterOfMassPosition", &RobotModel::getCenterOfMassPosition)
         .def("getCenterOfMassVelocity", &RobotModel::getCenterOfMassVelocity)
         .def("getCenterOfMassJacobian", &RobotModel::getCenterOfMassJacobian, "3 x nv: the CoM velocity is J nu.")
-        .def("getCenterOfMassBiasAcc", &RobotModel::getCenterOfMassBiasAcc, "dJcom nu (m/s^2).");
+        .def("getCenterOfMassBiasAcc", &RobotModel::getCenterOfMassBiasAcc, "dJcom nu (m/s^2).")
+        .def("getCentroidalMomentumMatrix", &RobotModel::getCentroidalMomentumMatrix,
+             "Ag (6 x nv): the centroidal momentum h = [m c_dot; L] (about the CoM, world axes) is Ag nu.")
+        .def("getCentroidalMomentum", &RobotModel::getCentroidalMomentum, "h = Ag nu.")
+        .def("getCentroidalMomentumBiasRate", &RobotModel::getCentroidalMomentumBiasRate,
+             "dAg nu: h_dot = Ag dnu + dAg nu.");
 }
 
 } // namespace orca::python

@@ -132,7 +132,10 @@ void bindTask(nb::module_& m)
         .def(nb::init<std::string>(), "name"_a)
         .def("setServoController", &CartesianTask::setServoController, "servo"_a,
              "The orca.common.CartesianAccelerationPID giving a_des (shared: changing it changes the task).")
-        .def("servoController", &CartesianTask::servoController);
+        .def("servoController", &CartesianTask::servoController)
+        .def("setSelection", &CartesianTask::setSelection, "selection"_a,
+             "One entry per axis [x y z rx ry rz]: 1 keeps it, 0 leaves it free (E and f keep the selected rows).")
+        .def("getSelection", &CartesianTask::getSelection);
 
     nb::class_<JointAccelerationTask, GenericTask>(
         m, "JointAccelerationTask",
@@ -155,6 +158,31 @@ void bindTask(nb::module_& m)
         .def("getDesiredPosition", &task::CoMTask::getDesiredPosition)
         .def("getDesiredAcceleration", &task::CoMTask::getDesiredAcceleration, "a_des of the last update.")
         .def("getPositionError", &task::CoMTask::getPositionError, "c_des - c at the last update.");
+
+    nb::class_<task::WrenchTask, GenericTask>(
+        m, "WrenchTask",
+        "A desired wrench at a frame: owns a wrench w of X (world axes, frame origin, exerted by the environment "
+        "on the robot) and asks min ||w - w_cmd||^2, w_cmd = w_des + Kp e + Ki integral(e), e = w_des - "
+        "w_measured.")
+        .def(nb::init<std::string>(), "name"_a)
+        .def("setFrame", &task::WrenchTask::setFrame, "frame"_a)
+        .def("getFrame", &task::WrenchTask::getFrame)
+        .def("pid", &task::WrenchTask::pid, "The 6-D PID on the wrench error (shared).")
+        .def("setDesired", &task::WrenchTask::setDesired, "wrench"_a)
+        .def("getDesired", &task::WrenchTask::getDesired)
+        .def("setCurrentWrench", &task::WrenchTask::setCurrentWrench, "wrench"_a,
+             "The measured wrench (same convention); a non-finite one is ignored.")
+        .def("getCommand", &task::WrenchTask::getCommand, "w_cmd of the last update.")
+        .def("getWrench", &task::WrenchTask::getWrench, "The wrench of the last solution.");
+
+    nb::class_<task::AngularMomentumTask, GenericTask>(
+        m, "AngularMomentumTask",
+        "Centroidal angular momentum: min ||Ag_L dnu + dAg_L nu - L_dot_des||^2, L_dot_des = L_dot_ref + "
+        "Kp (L_ref - L); the reference is 0 by default (damps the whole-body rotation).")
+        .def(nb::init<std::string>(), "name"_a)
+        .def("pid", &task::AngularMomentumTask::pid, "The 3-D PID on the momentum error (shared).")
+        .def("setDesired", &task::AngularMomentumTask::setDesired, "momentum"_a, "momentum_rate"_a)
+        .def("getDesiredRate", &task::AngularMomentumTask::getDesiredRate, "L_dot_des of the last update.");
 
     nb::class_<task::JointTorqueTask, GenericTask>(
         m, "JointTorqueTask", "min ||tau_j - tau_des||^2 (E = I, f = -tau_des on the joint torques).")

@@ -147,6 +147,12 @@ def test_every_bound_class_constructs():
         JointTorqueLimitConstraint("torque"),
         JointAccelerationLimitConstraint("acceleration"),
         GenericConstraint("generic", CV.JointTorque),
+        orca.task.WrenchTask("wrench"),
+        orca.task.AngularMomentumTask("momentum"),
+        orca.constraint.JointPositionLimitConstraint("position"),
+        orca.constraint.JointVelocityLimitConstraint("velocity"),
+        orca.constraint.ContactExistenceConditionConstraint("existence"),
+        orca.constraint.LinearizedCoulombConstraint("friction"),
     ]
     for o in objects:
         assert o is not None
@@ -716,3 +722,60 @@ controller:
     np.testing.assert_allclose(left.getWrench()[2] + right.getWrench()[2], weight, rtol=1e-2)
     # The regularised split of a symmetric robot is symmetric.
     np.testing.assert_allclose(left.getWrench()[2], right.getWrench()[2], rtol=1e-3)
+
+
+def test_the_humanoid_objects_from_yaml_take_their_keys():
+    config = orca.common.ControllerConfiguration.fromString("""
+robot:
+  urdf_url: package://example-robot-data/robots/talos_data/robots/talos_reduced.urdf
+  base_type: floating
+controller:
+  tasks:
+    - {name: torso, type: CartesianTask, selection: [0, 0, 0, 1, 1, 1], servo: {control_frame: torso_2_link}}
+    - {name: momentum, type: AngularMomentumTask, kp: 5, desired_momentum: [0, 0, 0.5]}
+    - {name: hand_push, type: WrenchTask, frame: gripper_left_base_link, kp: 0.5,
+       desired_wrench: [0, 0, -10, 0, 0, 0]}
+  constraints:
+    - {name: position_limits, type: JointPositionLimitConstraint, max_acceleration: 15}
+    - {name: velocity_limits, type: JointVelocityLimitConstraint, max: 2.0}
+    - {name: hand_still, type: ContactExistenceConditionConstraint, contact_frame: gripper_left_base_link,
+       existence_damping: 3}
+    - {name: left_foot, type: Contact, contact_frame: left_sole_link, friction_coeff: 0.7, number_of_faces: 6,
+       cone_orientation: [1, 0, 0, 0], normal_force_limits: [10, 1000], existence_damping: 2, ramp_duration: 0.2}
+""")
+    controller = config.controller
+    n = config.robot.getNrOfDegreesOfFreedom()
+    assert list(controller.getTask("torso").getSelection()) == [0, 0, 0, 1, 1, 1]
+    assert controller.getTask("momentum").pid().getProportionalGain().tolist() == [5.0] * 3
+    push = controller.getTask("hand_push")
+    assert push.getFrame() == "gripper_left_base_link" and push.getDesired()[2] == -10.0
+    assert np.all(controller.getConstraint("position_limits").getMaximumAcceleration() == 15.0)
+    np.testing.assert_array_equal(controller.getConstraint("velocity_limits").getMaxLimit(), np.full(n, 2.0))
+    assert controller.getConstraint("hand_still").getContactFrame() == "gripper_left_base_link"
+    assert controller.getConstraint("left_foot").getRampDuration() == 0.2
+    # Two wrenches in X: the push's and the foot's.
+    assert controller.getSolution().size == 2 * (n + 6) + 12
+
+
+def test_lifecycle_callbacks_reach_python():
+    robot = panda()
+    controller = reach_controller(robot, cpp_posture())
+    calls = []
+    task = JointAccelerationTask("ramped")
+    controller.addTask(task)
+    task.setRampDuration(0.002)
+    task.onActivationCallback(lambda: calls.append("activation"))
+    task.onActivatedCallback(lambda: calls.append("activated"))
+    task.onComputeBeginCallback(lambda t, dt: calls.append(("begin", t)))
+    controller.onUpdateEndCallback(lambda t, dt: calls.append(("end", t)))
+    task.activate()
+    for k in range(3):
+        assert controller.update(k * 1e-3, 1e-3)
+    assert calls[0] == "activation"
+    assert "activated" in calls
+    assert [c for c in calls if isinstance(c, tuple) and c[0] == "end"] == [("end", 0.0), ("end", 1e-3), ("end", 2e-3)]
+    # A callback that raises fails the cycle, it does not escape it.
+    task.onComputeBeginCallback(lambda t, dt: 1 / 0)
+    assert not controller.update(3e-3, 1e-3)
+    assert controller.getReturnCode() == orca.optim.ReturnCode.TaskFailure
+    assert "division by zero" in controller.getErrorMessage()
