@@ -183,7 +183,12 @@ void Controller::removeDeactivated()
 {
     for (std::size_t i = 0; i < pending_removal_.size();) {
         common::TaskBase* object = pending_removal_[i];
-        if (object->isActive()) {
+        const auto state = object->getState();
+        if (state == common::TaskState::Activating || state == common::TaskState::Activated) {
+            pending_removal_.erase(pending_removal_.begin() + i); // activated again: it stays
+            continue;
+        }
+        if (object->isActive()) { // still ramping down
             ++i;
             continue;
         }

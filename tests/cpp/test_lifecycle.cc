@@ -160,3 +160,24 @@ TEST(Lifecycle, TorqueStaysContinuousWhileATaskRampsInAndOut)
     EXPECT_GT(without_ramp, 15.0 * with_ramp);
     EXPECT_LT(largest_step(1.0), 0.4 * with_ramp);
 }
+
+TEST(Lifecycle, ActivatingAgainCancelsAPendingRemoval)
+{
+    Panda panda;
+    panda.hand->setRampDuration(0.02);
+    panda.controller.activateTasksAndConstraints();
+    int k = 0;
+    for (; k < 30; ++k)
+        ASSERT_TRUE(panda.controller.update(k * kPeriod, kPeriod));
+    panda.controller.removeTask("hand");
+    ASSERT_TRUE(panda.controller.update(k++ * kPeriod, kPeriod));
+    // Mid-ramp: deactivating, so activate() refuses; once deactivated it may come back.
+    EXPECT_FALSE(panda.hand->activate());
+    for (; panda.hand->getState() == common::TaskState::Deactivating; ++k)
+        ASSERT_TRUE(panda.controller.update(k * kPeriod, kPeriod));
+    EXPECT_TRUE(panda.hand->activate());
+    for (int end = k + 50; k < end; ++k)
+        ASSERT_TRUE(panda.controller.update(k * kPeriod, kPeriod));
+    EXPECT_NO_THROW(panda.controller.getTask("hand"));
+    EXPECT_EQ(panda.hand->getState(), common::TaskState::Activated);
+}

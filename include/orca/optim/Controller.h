@@ -72,7 +72,8 @@ public:
     std::shared_ptr<constraint::GenericConstraint> getConstraint(const std::string& name) const;
     /// An active object is first deactivated: it leaves the controller at the
     /// end of its ramp (within update), so the command stays continuous.
-    /// Until then getTask / getConstraint still find it.
+    /// Until then getTask / getConstraint still find it, and activating it
+    /// again cancels the removal.
     void removeTask(const std::string& name);
     void removeConstraint(const std::string& name);
     const std::vector<std::shared_ptr<task::GenericTask>>& getTasks() const { return tasks_; }
