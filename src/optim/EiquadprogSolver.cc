@@ -6,6 +6,7 @@
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
 #include <cmath>
 
 namespace orca::optim {
@@ -89,11 +90,17 @@ ReturnCode EiquadprogSolver::solve(const Problem& problem)
         n_in += (isPresent(lb[i]) ? 1 : 0) + (isPresent(ub[i]) ? 1 : 0);
 
     // Eigen's resize() allocates only when the size changes, so in steady
-    // state (same sizes, same finite sides) nothing is allocated here.
+    // state (same sizes, same finite sides) nothing is allocated here. A bound
+    // may turn infinite from one cycle to the next (a contact's ramp ending):
+    // the inequality rows keep the largest count seen, the unused ones
+    // padded with 0 x + 1 >= 0, which always holds and never enters the
+    // active set.
     d.CE.resize(n_eq, n);
     d.ce0.resize(n_eq);
-    d.CI.resize(n_in, n);
-    d.ci0.resize(n_in);
+    if (d.CI.rows() < n_in || d.CI.cols() != n) {
+        d.CI.resize(std::max<Eigen::Index>(n_in, d.CI.cols() == n ? d.CI.rows() : 0), n);
+        d.ci0.resize(d.CI.rows());
+    }
     d.x.resize(n);
 
     int ie = 0, ii = 0;
@@ -124,6 +131,8 @@ ReturnCode EiquadprogSolver::solve(const Problem& problem)
             d.ci0[ii++] = ub[i];
         }
     }
+    d.CI.bottomRows(d.CI.rows() - ii).setZero();
+    d.ci0.tail(d.ci0.size() - ii).setOnes();
 
     EiquadprogFast_status status;
     try {

@@ -30,6 +30,31 @@ TEST(Allocations, NonePerCycleAfterTheFirst)
     posture->pid()->setProportionalGain(10.0);
     posture->setRampDuration(0.01); // ramping must not allocate either
     controller.addConstraint<constraint::JointTorqueLimitConstraint>("torque");
+    // The humanoid's objects too: contacts, CoM, momentum, a wrench, a
+    // selected orientation, the viable limits, and the callbacks.
+    for (const std::string foot : {"left_sole_link", "right_sole_link"}) {
+        auto contact = controller.addConstraint<constraint::Contact>(foot);
+        contact->setContactFrame(foot);
+        contact->setContactRectangle(-0.09, 0.09, -0.05, 0.05);
+        contact->setRampDuration(0.01);
+    }
+    controller.addTask<task::CoMTask>("com");
+    controller.addTask<task::AngularMomentumTask>("momentum")->setWeight(1e-3);
+    auto push = controller.addTask<task::WrenchTask>("push");
+    push->setFrame("arm_right_7_link");
+    push->pid()->setProportionalGain(0.5);
+    push->setCurrentWrench(math::Vector6d::Ones());
+    auto torso_servo = std::make_shared<common::CartesianAccelerationPID>("torso_servo");
+    torso_servo->setControlFrame("torso_2_link");
+    auto torso = controller.addTask<task::CartesianTask>("torso");
+    torso->setServoController(torso_servo);
+    torso->setSelection((math::Vector6d() << 0, 0, 0, 1, 1, 1).finished());
+    controller.addTask<task::RegularisationTask<optim::ControlVariable::ExternalWrenches>>("wrenches")->setWeight(1e-7);
+    controller.addConstraint<constraint::JointPositionLimitConstraint>("position");
+    controller.addConstraint<constraint::JointVelocityLimitConstraint>("velocity");
+    int callbacks = 0;
+    posture->onComputeBeginCallback([&](double, double) { ++callbacks; });
+    controller.onUpdateEndCallback([&](double, double) { ++callbacks; });
     controller.activateTasksAndConstraints();
 
     const int n = robot->getNrOfDegreesOfFreedom();
@@ -53,5 +78,6 @@ TEST(Allocations, NonePerCycleAfterTheFirst)
         allocations += test::heap_allocations.load() - before;
     }
     EXPECT_EQ(successes, 200);
+    EXPECT_EQ(callbacks, 2 * 201);
     EXPECT_EQ(allocations, 0) << "heap allocations in 200 cycles";
 }

@@ -8,8 +8,11 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <memory>
 #include <ostream>
 #include <string>
+#include <tuple>
 
 using namespace orca;
 using optim::ControlVariable;
@@ -208,4 +211,37 @@ TEST_P(QPSolver, ReportsContradictoryEqualitiesWithoutThrowing)
     ASSERT_EQ(solver->solve(problem), optim::ReturnCode::Success);
     const Eigen::VectorXd expected = equalityConstrainedMinimiser(E.transpose() * E, E.transpose() * f, C, d);
     EXPECT_LT((solver->getPrimalSolution() - expected).norm(), 1e-6 * (1.0 + expected.norm()));
+}
+
+TEST_P(QPSolver, ABoundTurningInfiniteBetweenSolvesGivesTheFreshSolution)
+{
+    // A contact's ramp ending turns its normal force bound infinite: the
+    // solver that saw the finite bound must solve the new problem as a fresh
+    // one does (eiquadprog keeps its rows, padded, to avoid reallocating).
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    std::mt19937 rng(9);
+    test::setRandomState(*robot, rng);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    const auto build = [&](double acceleration_bound) {
+        auto controller = std::make_unique<optim::Controller>(
+            "controller", robot, optim::ResolutionStrategy::OneLevelWeighted, GetParam());
+        auto posture = controller->addTask<task::JointAccelerationTask>("posture");
+        posture->pid()->setProportionalGain(100.0);
+        posture->setDesired(robot->getJointPosMax(), Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n));
+        auto limits = controller->addConstraint<constraint::JointAccelerationLimitConstraint>("limits");
+        limits->setLimits(Eigen::VectorXd::Constant(n, -acceleration_bound), Eigen::VectorXd::Constant(n, acceleration_bound));
+        controller->addConstraint<constraint::JointTorqueLimitConstraint>("torques");
+        controller->activateTasksAndConstraints();
+        return std::make_tuple(std::move(controller), limits);
+    };
+    auto [reused, limits] = build(1.0);
+    ASSERT_TRUE(reused->update(0.0, 0.001));
+    EXPECT_LT(reused->getJointAccelerationCommand().cwiseAbs().maxCoeff(), 1.0 + 1e-6); // the bound was active
+    const double inf = std::numeric_limits<double>::infinity();
+    limits->setLimits(Eigen::VectorXd::Constant(n, -inf), Eigen::VectorXd::Constant(n, inf));
+    ASSERT_TRUE(reused->update(0.001, 0.001));
+    auto [fresh, unused] = build(inf);
+    ASSERT_TRUE(fresh->update(0.001, 0.001));
+    EXPECT_LT((reused->getSolution() - fresh->getSolution()).norm(), 1e-6 * (1.0 + fresh->getSolution().norm()));
+    EXPECT_GT(reused->getJointAccelerationCommand().cwiseAbs().maxCoeff(), 2.0);
 }
