@@ -72,6 +72,7 @@ set(ORCA_SOURCES
   src/optim/ProxQPSolver.cc
   src/optim/QPOASESSolver.cc
   src/optim/QPSolver.cc
+  src/optim/ReducedProblem.cc
   src/optim/QPSolverImplType.cc
   src/optim/ResolutionStrategy.cc
   src/optim/ReturnCode.cc

@@ -17,3 +17,4 @@ add_executable(bench_controller bench_controller.cc)
 target_include_directories(bench_controller PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../examples/cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../tests/cpp)
 target_link_libraries(bench_controller PRIVATE orca::orca pinocchio::pinocchio_default pinocchio::pinocchio_parsers)
+target_compile_definitions(bench_controller PRIVATE ORCA_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../examples")

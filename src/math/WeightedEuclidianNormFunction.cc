@@ -26,8 +26,21 @@ void WeightedEuclidianNormFunction::setNormWeights(const Eigen::VectorXd& weight
     W_ = weights;
 }
 
+void WeightedEuclidianNormFunction::setIdentity(int size)
+{
+    resize(size, size);
+    E_.setIdentity();
+    identity_ = true;
+}
+
 void WeightedEuclidianNormFunction::computeQuadraticCost()
 {
+    if (identity_) {
+        hessian_.setZero();
+        hessian_.diagonal() = W_;
+        gradient_ = W_.cwiseProduct(f_);
+        return;
+    }
     WE_.noalias() = W_.asDiagonal() * E_;
     hessian_.noalias() = E_.transpose() * WE_;
     gradient_.noalias() = WE_.transpose() * f_;

@@ -5,6 +5,8 @@
 #include <orca/robot/RobotModel.h>
 #include <orca/task/RegularisationTask.h>
 
+#include "optim/ReducedProblem.h"
+
 #include <algorithm>
 
 namespace orca::optim {
@@ -51,6 +53,15 @@ Controller::Controller(std::string name, std::shared_ptr<robot::RobotModel> robo
     global_regularisation_ = std::make_shared<task::RegularisationTask<ControlVariable::X>>("GlobalRegularisation");
     global_regularisation_->setWeight(kDefaultGlobalRegularisation);
     addTask(global_regularisation_);
+
+    // What the dynamics and tau_fb = 0 determine outright (see ReducedProblem).
+    reduced_ = std::make_unique<ReducedProblem>();
+    const auto torque = mapping_->getSegment(ControlVariable::JointTorque);
+    const auto base_wrench = mapping_->getSegment(ControlVariable::FloatingBaseWrench);
+    std::vector<ReducedProblem::Determining> determining{{dynamics_.get(), base_wrench.size, torque}};
+    if (floating_base_)
+        determining.push_back({floating_base_.get(), 0, base_wrench});
+    reduced_->setDetermining(std::move(determining));
 
     const int ndof = robot_->getNrOfDegreesOfFreedom();
     solution_.setZero(mapping_->getTotalSize());
@@ -250,6 +261,11 @@ bool Controller::update(double current_time, double dt)
     }
 }
 
+const Problem& Controller::getSolvedProblem() const
+{
+    return reduce_ ? reduced_->problem() : problem_;
+}
+
 bool Controller::updateTasksAndSolve(double current_time, double dt)
 {
     if (!pending_removal_.empty())
@@ -272,14 +288,32 @@ bool Controller::updateTasksAndSolve(double current_time, double dt)
     }
 
     problem_.build(mapping_->getTotalSize(), active_tasks_, active_constraints_);
-    return_code_ = solver_->solve(problem_);
-    if (return_code_ != ReturnCode::Success)
-        return false;
+    if (reduce_) {
+        return_code_ = reduced_->build(mapping_->getTotalSize(), active_tasks_, active_constraints_);
+        if (return_code_ != ReturnCode::Success)
+            return false;
+        if (reduced_->problem().getNumberOfVariables() == 0) {
+            // The equalities determine X: nothing is left to optimise, only to check.
+            return_code_ = reduced_->checkDeterminedSolution();
+            if (return_code_ != ReturnCode::Success)
+                return false;
+            reduced_->recover(Eigen::VectorXd(), solution_);
+        } else {
+            return_code_ = solver_->solve(reduced_->problem());
+            if (return_code_ != ReturnCode::Success)
+                return false;
+            reduced_->recover(solver_->getPrimalSolution(), solution_);
+        }
+    } else {
+        return_code_ = solver_->solve(problem_);
+        if (return_code_ != ReturnCode::Success)
+            return false;
+        solution_ = solver_->getPrimalSolution();
+    }
 
-    const auto& x = solver_->getPrimalSolution();
+    const auto& x = solution_;
     const auto torque = mapping_->getSegment(ControlVariable::JointTorque);
     const auto acceleration = mapping_->getSegment(ControlVariable::JointAcceleration);
-    solution_ = x;
     for (auto* owner : wrench_owners_)
         owner->setExternalWrenchSolution(
             x.segment(mapping_->getIndex(ControlVariable::ExternalWrench, owner->getExternalWrenchIndex()), 6));

@@ -52,8 +52,7 @@ void JointAccelerationTask::onResize()
     position_error_.setZero(ndof);
     velocity_error_.setZero(ndof);
     desired_acc_.setZero(ndof);
-    euclidianNorm().resize(ndof, getVariableSize());
-    euclidianNorm().E().setIdentity();
+    euclidianNorm().setIdentity(getVariableSize());
 }
 
 void JointAccelerationTask::onActivation()

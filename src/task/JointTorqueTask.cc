@@ -34,8 +34,7 @@ void JointTorqueTask::onResize()
     const int ndof = robot().getNrOfDegreesOfFreedom();
     if (torque_des_.size() != ndof)
         torque_des_.setZero(ndof);
-    euclidianNorm().resize(ndof, getVariableSize());
-    euclidianNorm().E().setIdentity();
+    euclidianNorm().setIdentity(getVariableSize());
 }
 
 void JointTorqueTask::onUpdateAffineFunction(double, double)

@@ -11,8 +11,7 @@ RegularisationTask<Variable>::RegularisationTask(std::string name)
 template <optim::ControlVariable Variable>
 void RegularisationTask<Variable>::onResize()
 {
-    euclidianNorm().resize(getVariableSize(), getVariableSize());
-    euclidianNorm().E().setIdentity();
+    euclidianNorm().setIdentity(getVariableSize());
 }
 
 template class RegularisationTask<optim::ControlVariable::X>;

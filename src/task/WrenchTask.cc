@@ -53,8 +53,7 @@ void WrenchTask::onResize()
 {
     if (!frame_.empty())
         frame_index_ = robot().getFrameIndex(frame_);
-    euclidianNorm().resize(6, getVariableSize());
-    euclidianNorm().E().setIdentity();
+    euclidianNorm().setIdentity(getVariableSize());
 }
 
 void WrenchTask::onActivation()

@@ -15,10 +15,20 @@ public:
     int rows() const { return static_cast<int>(E_.rows()); }
     int cols() const { return static_cast<int>(E_.cols()); }
 
-    Eigen::MatrixXd& E() { return E_; }
+    /// Writable E: the function no longer assumes E is the identity.
+    Eigen::MatrixXd& E()
+    {
+        identity_ = false;
+        return E_;
+    }
     Eigen::VectorXd& f() { return f_; }
     const Eigen::MatrixXd& E() const { return E_; }
     const Eigen::VectorXd& f() const { return f_; }
+
+    /// E = I (size x size), remembered so that E' W E = W costs nothing:
+    /// regularisations on all of X would otherwise cost a size^3 product per cycle.
+    void setIdentity(int size);
+    bool isIdentity() const { return identity_; }
 
     /// Per-row weights of the norm (all 1 by default), non-negative.
     void setNormWeights(const Eigen::VectorXd& weights);
@@ -39,6 +49,7 @@ private:
     Eigen::MatrixXd WE_;
     Eigen::MatrixXd hessian_;
     Eigen::VectorXd gradient_;
+    bool identity_ = false;
 };
 
 } // namespace orca::math

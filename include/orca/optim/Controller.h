@@ -27,6 +27,8 @@ class DynamicsEquationConstraint;
 
 namespace orca::optim {
 
+class ReducedProblem;
+
 /// The whole-body controller. Each update(t, dt) reads the robot's state,
 /// updates every active task and constraint, assembles the QP on
 ///   X = [ dnu_fb ; dnu_j ; tau_fb ; tau_j ; w_0 ... w_n ]
@@ -110,7 +112,15 @@ public:
     const Eigen::VectorXd& getJointAccelerationCommand() const { return joint_acceleration_command_; }
     void removeGravityTorquesFromSolution(bool remove) { remove_gravity_ = remove; }
 
+    /// The problem on the full X, as the tasks and constraints write it.
     const Problem& getProblem() const { return problem_; }
+    /// The problem the solver gets: by default the equalities are eliminated
+    /// first (the torques from the dynamics, then a null-space basis of the
+    /// rest; see src/optim/ReducedProblem.h), which gives the same solution
+    /// on far fewer variables. False gives the solver the full problem.
+    void setProblemReduction(bool reduce) { reduce_ = reduce; }
+    bool getProblemReduction() const { return reduce_; }
+    const Problem& getSolvedProblem() const;
     const QPSolver& getSolver() const { return *solver_; }
 
 private:
@@ -143,6 +153,8 @@ private:
     void remove(Objects& objects, const std::string& name);
 
     std::vector<common::TaskBase*> pending_removal_;
+    bool reduce_ = true;
+    std::unique_ptr<ReducedProblem> reduced_;
     UpdateCallback on_update_begin_, on_update_end_;
 
     ReturnCode return_code_ = ReturnCode::NotSolvedYet;

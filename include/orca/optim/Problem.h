@@ -40,6 +40,7 @@ public:
     double evaluateCost(const Eigen::VectorXd& x) const;
 
 private:
+    friend class ReducedProblem; // fills a Problem on the reduced variables
     Eigen::MatrixXd H_;
     Eigen::VectorXd g_;
     Eigen::MatrixXd A_;
