@@ -39,11 +39,20 @@ test-cpp:
 test-python:
 	$(PYTHON) -m pytest tests/python -q
 
-# Benchmarks (Release build, never part of the tests).
+# Benchmarks (Release build, never part of the tests). TSID=1 also runs the
+# scenarios with TSID, built once by bench/build-tsid.sh (about 10 minutes).
+# One OpenMP thread: Pinocchio's wheel links OpenMP, and TSID's Eigen products
+# would otherwise wake threads inside the loop.
+TSID ?= 0
+TSID_PREFIX ?= $(CURDIR)/$(BUILD)/tsid-install
 bench: install
-	$(CONFIGURE) -S bench -B $(BUILD)/bench
+	if [ "$(TSID)" = 1 ] && [ ! -d "$(TSID_PREFIX)" ]; then bench/build-tsid.sh "$(TSID_PREFIX)"; fi
+	$(CONFIGURE) -DORCA_BENCH_TSID=$(if $(filter 1,$(TSID)),ON,OFF) -Dtsid_DIR="$(TSID_PREFIX)/lib/cmake/tsid" \
+	  -S bench -B $(BUILD)/bench
 	cmake --build $(BUILD)/bench -j $(JOBS)
-	$(BUILD)/bench/bench_controller --cycles 5000 --warmup 500
+	# (libtsid's own run path is only $$ORIGIN: its dependencies are found through the wheels' lib directory)
+	OMP_NUM_THREADS=1 LD_LIBRARY_PATH="$$($(PYTHON) -m cmeel cmake)/lib" \
+	  $(BUILD)/bench/bench_controller --cycles 5000 --warmup 500
 
 clean:
 	rm -rf $(BUILD)

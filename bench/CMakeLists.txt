@@ -18,3 +18,11 @@ target_include_directories(bench_controller PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/
   ${CMAKE_CURRENT_SOURCE_DIR}/../tests/cpp)
 target_link_libraries(bench_controller PRIVATE orca::orca pinocchio::pinocchio_default pinocchio::pinocchio_parsers)
 target_compile_definitions(bench_controller PRIVATE ORCA_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../examples")
+
+# TSID side by side (bench/build-tsid.sh builds it; make bench TSID=1).
+option(ORCA_BENCH_TSID "Also run the scenarios with TSID" OFF)
+if(ORCA_BENCH_TSID)
+  find_package(tsid REQUIRED)
+  target_compile_definitions(bench_controller PRIVATE ORCA_BENCH_TSID)
+  target_link_libraries(bench_controller PRIVATE tsid::tsid)
+endif()

@@ -47,7 +47,8 @@ public:
                                     model_);
         q_ = pinocchio::neutral(model_);
         q_[2] = kBaseHeight;
-        q_.tail(robot->getNrOfDegreesOfFreedom()) = configuration.home_posture;
+        home_posture = configuration.home_posture;
+        q_.tail(robot->getNrOfDegreesOfFreedom()) = home_posture;
         v_.setZero(model_.nv);
         setState();
         com_start_ = robot->getCenterOfMassPosition();
@@ -89,10 +90,10 @@ public:
 
     std::shared_ptr<robot::RobotModel> robot;
     std::shared_ptr<optim::Controller> controller;
-
-private:
+    Eigen::VectorXd home_posture;
     static constexpr double kBaseHeight = 1.0223; // the soles on the floor, as in the scenario
 
+private:
     pinocchio::Model model_;
     Eigen::VectorXd q_, v_, joint_pos_, joint_vel_;
     Eigen::Vector3d com_start_;

@@ -8,6 +8,9 @@
 #include "HeapAllocationCounter.h"
 #include "PandaReachScenario.h"
 #include "TalosBalanceBench.h"
+#ifdef ORCA_BENCH_TSID
+#include "TsidScenarios.h"
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -15,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace orca;
@@ -24,8 +28,15 @@ namespace {
 /// Times `cycles` control cycles after `warmup`: scenario.setReference(t)
 /// (untimed), then state in, update and torque out (timed), then
 /// scenario.advance(tau, dt) moves the state (untimed). Prints one table row.
-template <class Scenario>
-void measure(const char* name, Scenario& scenario, optim::Controller& controller, int cycles, int warmup)
+struct Timing {
+    double median, p99, max, allocations_per_cycle;
+    int failures;
+};
+
+/// Runs `cycles` after `warmup`: before(t) untimed, cycle(t) timed (returns
+/// success), after(dt) untimed.
+template <class Before, class Cycle, class After>
+Timing time(int cycles, int warmup, Before before, Cycle cycle, After after)
 {
     const double dt = 0.001;
     std::vector<double> times;
@@ -34,21 +45,36 @@ void measure(const char* name, Scenario& scenario, optim::Controller& controller
     int failures = 0;
     for (int k = 0; k < warmup + cycles; ++k) {
         const double t = k * dt;
-        scenario.setReference(t);
+        before(t);
         const long allocations_before = test::heap_allocations.load();
         const auto begin = std::chrono::steady_clock::now();
-        scenario.setState();
-        failures += controller.update(t, dt) ? 0 : 1;
-        const Eigen::VectorXd& tau = controller.getJointTorqueCommand();
+        const bool ok = cycle(t);
         const auto end = std::chrono::steady_clock::now();
         if (k >= warmup) {
             times.push_back(std::chrono::duration<double, std::micro>(end - begin).count());
             allocations += test::heap_allocations.load() - allocations_before;
+            failures += ok ? 0 : 1;
         }
-        scenario.advance(tau, dt);
+        after(dt);
     }
     std::sort(times.begin(), times.end());
     const auto percentile = [&](double p) { return times[std::min<std::size_t>(times.size() - 1, p * times.size())]; };
+    return {percentile(0.5), percentile(0.99), times.back(), double(allocations) / cycles, failures};
+}
+
+template <class Scenario>
+Timing measure(const char* name, Scenario& scenario, optim::Controller& controller, int cycles, int warmup)
+{
+    const Timing timing = time(
+        cycles, warmup, [&](double t) { scenario.setReference(t); },
+        [&](double t) {
+            scenario.setState(); // state in, update, torque out
+            const bool ok = controller.update(t, 0.001);
+            const Eigen::VectorXd& tau = controller.getJointTorqueCommand();
+            scenario.setCommand(tau);
+            return ok;
+        },
+        [&](double dt) { scenario.advance(dt); });
     const auto& problem = controller.getSolvedProblem();
     int equalities = 0, bounded_variables = 0;
     for (int i = 0; i < problem.getNumberOfConstraints(); ++i)
@@ -56,11 +82,12 @@ void measure(const char* name, Scenario& scenario, optim::Controller& controller
     for (int i = 0; i < problem.getNumberOfVariables(); ++i)
         bounded_variables += std::isfinite(problem.getVariableLowerBound()[i]) ||
                                      std::isfinite(problem.getVariableUpperBound()[i]) ? 1 : 0;
-    std::printf("| %s | %s | %d | %d | %d (+%d bounded variables) | %.1f | %.1f | %.1f | %.1f | %d |\n", name,
+    std::printf("| %s | orca, %s | %d | %d | %d (+%d bounded variables) | %.1f | %.1f | %.1f | %.1f | %d |\n", name,
                 optim::toString(controller.getSolver().getImplType()), problem.getNumberOfVariables(), equalities,
-                problem.getNumberOfConstraints() - equalities, bounded_variables, percentile(0.5), percentile(0.99),
-                times.back(), double(allocations) / cycles, failures);
+                problem.getNumberOfConstraints() - equalities, bounded_variables, timing.median, timing.p99,
+                timing.max, timing.allocations_per_cycle, timing.failures);
     std::fflush(stdout);
+    return timing;
 }
 
 /// The Panda follows a target moving on a 10 cm circle while Pinocchio's
@@ -75,7 +102,9 @@ struct PandaReach {
         scenario.servo->setDesiredPose(target);
     }
     void setState() { scenario.robot->setRobotState(scenario.q, scenario.v); }
-    void advance(const Eigen::VectorXd& tau, double dt) { scenario.simulate(tau, dt); }
+    void setCommand(const Eigen::VectorXd& tau) { tau_ = &tau; }
+    void advance(double dt) { scenario.simulate(*tau_, dt); }
+    const Eigen::VectorXd* tau_ = nullptr;
 };
 
 struct TalosBalance {
@@ -83,8 +112,24 @@ struct TalosBalance {
     explicit TalosBalance(optim::QPSolverImplType solver) : scenario(ORCA_EXAMPLES_DIR "/talos_balance.yaml", solver) {}
     void setReference(double t) { scenario.setReference(t); }
     void setState() { scenario.setState(); }
-    void advance(const Eigen::VectorXd&, double dt) { scenario.integrate(dt); }
+    void setCommand(const Eigen::VectorXd&) {}
+    void advance(double dt) { scenario.integrate(dt); }
 };
+
+#ifdef ORCA_BENCH_TSID
+template <class Scenario>
+Timing measureTsid(const char* name, Scenario& scenario, int cycles, int warmup)
+{
+    const Timing timing = time(
+        cycles, warmup, [&](double t) { scenario.setReference(t); }, [&](double t) { return scenario.cycle(t); },
+        [&](double dt) { scenario.advance(dt); });
+    std::printf("| %s | TSID, eiquadprog-fast | %d | %d | %d | %.1f | %.1f | %.1f | %.1f | %d |\n", name,
+                scenario.variables(), scenario.equalities(), scenario.inequalities(), timing.median, timing.p99,
+                timing.max, timing.allocations_per_cycle, timing.failures);
+    std::fflush(stdout);
+    return timing;
+}
+#endif
 
 } // namespace
 
@@ -111,17 +156,53 @@ int main(int argc, char** argv)
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     const auto solvers = {optim::QPSolverImplType::proxqp, optim::QPSolverImplType::eiquadprog,
                           optim::QPSolverImplType::qpOASES};
-    for (auto solver : solvers) {
-        if (!wanted("panda_reach", solver))
-            continue;
-        PandaReach panda(solver);
-        measure("panda_reach", panda, *panda.scenario.controller, cycles, warmup);
+    std::vector<std::pair<std::string, double>> ratios;
+    const auto compare = [&](const char* name, const std::vector<std::pair<std::string, Timing>>& orca_rows,
+                             const Timing* tsid) {
+        if (tsid)
+            for (const auto& [backend, timing] : orca_rows)
+                ratios.emplace_back(std::string(name) + ", orca " + backend, timing.median / tsid->median);
+    };
+    {
+        std::vector<std::pair<std::string, Timing>> rows;
+        for (auto solver : solvers) {
+            if (!wanted("panda_reach", solver))
+                continue;
+            PandaReach panda(solver);
+            rows.emplace_back(optim::toString(solver), measure("panda_reach", panda, *panda.scenario.controller, cycles, warmup));
+        }
+#ifdef ORCA_BENCH_TSID
+        if (only_scenario.empty() || only_scenario == "panda_reach") {
+            bench::TsidPandaReach tsid;
+            const Timing timing = measureTsid("panda_reach", tsid, cycles, warmup);
+            compare("panda_reach", rows, &timing);
+        }
+#endif
     }
-    for (auto solver : solvers) {
-        if (!wanted("talos_balance", solver))
-            continue;
-        TalosBalance talos(solver);
-        measure("talos_balance", talos, *talos.scenario.controller, cycles, warmup);
+    {
+        std::vector<std::pair<std::string, Timing>> rows;
+        Eigen::VectorXd home;
+        for (auto solver : solvers) {
+            if (!wanted("talos_balance", solver))
+                continue;
+            TalosBalance talos(solver);
+            home = talos.scenario.home_posture;
+            rows.emplace_back(optim::toString(solver), measure("talos_balance", talos, *talos.scenario.controller, cycles, warmup));
+        }
+#ifdef ORCA_BENCH_TSID
+        if (only_scenario.empty() || only_scenario == "talos_balance") {
+            if (home.size() == 0)
+                home = TalosBalance(optim::QPSolverImplType::eiquadprog).scenario.home_posture;
+            bench::TsidTalosBalance tsid(home, bench::TalosBalanceBench::kBaseHeight);
+            const Timing timing = measureTsid("talos_balance", tsid, cycles, warmup);
+            compare("talos_balance", rows, &timing);
+        }
+#endif
+    }
+    if (!ratios.empty()) {
+        std::printf("\nmedian time, orca over TSID (same run):\n");
+        for (const auto& [what, ratio] : ratios)
+            std::printf("  %s: %.2f\n", what.c_str(), ratio);
     }
     return 0;
 }

@@ -10,7 +10,7 @@ robot:
 controller:
   name: panda_controller
   resolution_strategy: OneLevelWeighted
-  qp_solver: proxqp
+  qp_solver: eiquadprog
   tasks:
     - name: hand
       type: CartesianTask

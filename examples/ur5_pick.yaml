@@ -9,7 +9,7 @@ robot:
 
 controller:
   name: ur5_controller
-  qp_solver: proxqp
+  qp_solver: eiquadprog
   tasks:
     - name: tool
       type: CartesianTask

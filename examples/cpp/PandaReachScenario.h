@@ -1,7 +1,8 @@
 #pragma once
 
 // The Panda reaching scenario shared by the example and the benchmark: a
-// controller (Cartesian reach, posture, torque and acceleration limits) on
+// controller (Cartesian reach, posture, torque, position, velocity and
+// acceleration limits) on
 // a Panda from example-robot-data, and a simulation of the same robot that
 // integrates Pinocchio's forward dynamics (semi-implicit Euler).
 #include <orca/orca.h>
@@ -22,7 +23,7 @@ public:
     static constexpr const char* kUrdf = "package://example-robot-data/robots/panda_description/urdf/panda.urdf";
     static constexpr const char* kHand = "panda_hand";
 
-    explicit PandaReachScenario(optim::QPSolverImplType solver = optim::QPSolverImplType::proxqp)
+    explicit PandaReachScenario(optim::QPSolverImplType solver = optim::QPSolverImplType::eiquadprog)
         : robot(std::make_shared<robot::RobotModel>("panda"))
     {
         robot->loadModelFromFile(kUrdf);
@@ -54,6 +55,10 @@ public:
         controller->addConstraint<constraint::JointTorqueLimitConstraint>("torque_limits");
         controller->addConstraint<constraint::JointAccelerationLimitConstraint>("acceleration_limits")
             ->setLimits(Eigen::VectorXd::Constant(ndof, -20.0), Eigen::VectorXd::Constant(ndof, 20.0));
+        controller->addConstraint<constraint::JointPositionLimitConstraint>("position_limits")
+            ->setMaximumAcceleration(20.0);
+        controller->addConstraint<constraint::JointVelocityLimitConstraint>("velocity_limits")
+            ->setMaximumAcceleration(20.0);
         controller->activateTasksAndConstraints();
     }
 

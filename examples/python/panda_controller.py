@@ -19,7 +19,7 @@ def build_panda_controller():
     robot = orca.robot.RobotModel("panda")
     robot.loadModelFromFile("package://example-robot-data/robots/panda_description/urdf/panda.urdf")
     robot.setRobotState(HOME, np.zeros(9))
-    controller = Controller("panda_controller", robot, ResolutionStrategy.OneLevelWeighted, QPSolverImplType.proxqp)
+    controller = Controller("panda_controller", robot, ResolutionStrategy.OneLevelWeighted, QPSolverImplType.eiquadprog)
 
     servo = CartesianAccelerationPID("hand_servo")
     servo.setControlFrame("panda_hand")

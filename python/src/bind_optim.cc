@@ -173,7 +173,7 @@ void bindOptim(nb::module_& m)
         nb::type_slots(controller_slots))
         .def(nb::init<std::string, std::shared_ptr<robot::RobotModel>, ResolutionStrategy, QPSolverImplType>(),
              "name"_a, "robot"_a, "strategy"_a = ResolutionStrategy::OneLevelWeighted,
-             "solver"_a = QPSolverImplType::proxqp,
+             "solver"_a = QPSolverImplType::eiquadprog,
              "The robot must already be loaded (RuntimeError otherwise).")
         .def("getName", &Controller::getName)
         .def("getRobotModel", &Controller::getRobotModel)

@@ -261,9 +261,18 @@ bool Controller::update(double current_time, double dt)
     }
 }
 
+const Problem& Controller::getProblem() const
+{
+    if (!problem_current_) {
+        problem_.build(mapping_->getTotalSize(), active_tasks_, active_constraints_);
+        problem_current_ = true;
+    }
+    return problem_;
+}
+
 const Problem& Controller::getSolvedProblem() const
 {
-    return reduce_ ? reduced_->problem() : problem_;
+    return reduce_ ? reduced_->problem() : getProblem();
 }
 
 bool Controller::updateTasksAndSolve(double current_time, double dt)
@@ -287,7 +296,7 @@ bool Controller::updateTasksAndSolve(double current_time, double dt)
         active_constraints_.push_back(constraint.get());
     }
 
-    problem_.build(mapping_->getTotalSize(), active_tasks_, active_constraints_);
+    problem_current_ = false;
     if (reduce_) {
         return_code_ = reduced_->build(mapping_->getTotalSize(), active_tasks_, active_constraints_);
         if (return_code_ != ReturnCode::Success)
@@ -305,7 +314,7 @@ bool Controller::updateTasksAndSolve(double current_time, double dt)
             reduced_->recover(solver_->getPrimalSolution(), solution_);
         }
     } else {
-        return_code_ = solver_->solve(problem_);
+        return_code_ = solver_->solve(getProblem());
         if (return_code_ != ReturnCode::Success)
             return false;
         solution_ = solver_->getPrimalSolution();

@@ -48,6 +48,18 @@ void ReducedProblem::classifyColumns(int size)
     }
     T_D_.setZero(d, nz_);
     t_D_.setZero(d);
+    // Runs of consecutive columns of one kind, each mapped by one block operation.
+    runs_.clear();
+    for (int col = 0; col < size; ++col) {
+        const bool free = free_index_[col] >= 0;
+        const int index = free ? free_index_[col] : determined_row_[col];
+        if (!runs_.empty() && runs_.back().free == free && runs_.back().start + runs_.back().size == col &&
+            runs_.back().index + runs_.back().size == index) {
+            ++runs_.back().size;
+            continue;
+        }
+        runs_.push_back({col, 1, free, index});
+    }
 }
 
 void ReducedProblem::buildSubstitution()
@@ -72,18 +84,28 @@ void ReducedProblem::buildSubstitution()
 }
 
 template <class Matrix>
-void ReducedProblem::mapThroughT(const Matrix& C, const std::vector<Segment>& segments,
-                                 Eigen::Ref<Eigen::MatrixXd> out) const
+void ReducedProblem::mapThroughT(const Matrix& C, const std::vector<Segment>& segments, Eigen::Ref<Eigen::MatrixXd> out,
+                                 Eigen::Ref<Eigen::VectorXd> constant) const
 {
+    // X = T z + t: a free column of X is a column of z, a determined one the
+    // row of T_D (and t_D) it is given by.
     out.setZero();
+    constant.setZero();
     int offset = 0;
     for (const auto& segment : segments) {
-        for (int j = 0; j < segment.size; ++j) {
-            const int col = segment.start + j;
-            if (free_index_[col] >= 0)
-                out.col(free_index_[col]) += C.col(offset + j);
-            else
-                out.noalias() += C.col(offset + j) * T_D_.row(determined_row_[col]);
+        for (const auto& run : runs_) {
+            const int begin = std::max(run.start, segment.start);
+            const int end = std::min(run.start + run.size, segment.start + segment.size);
+            if (begin >= end)
+                continue;
+            const auto columns = C.middleCols(offset + begin - segment.start, end - begin);
+            const int index = run.index + begin - run.start;
+            if (run.free) {
+                out.middleCols(index, end - begin) += columns;
+            } else {
+                out.noalias() += columns * T_D_.middleRows(index, end - begin);
+                constant.noalias() += columns * t_D_.segment(index, end - begin);
+            }
         }
         offset += segment.size;
     }
@@ -101,6 +123,34 @@ void ReducedProblem::mapThroughP(const Matrix& C, const std::vector<Segment>& se
         out.noalias() += C.middleCols(offset, segment.size) * P_.middleRows(segment.start, segment.size);
         offset_out.noalias() += C.middleCols(offset, segment.size) * p_.segment(segment.start, segment.size);
         offset += segment.size;
+    }
+}
+
+template <class Visit>
+void ReducedProblem::forEachRowBlock(const std::vector<constraint::GenericConstraint*>& constraints, bool equalities,
+                                     Visit visit) const
+{
+    // Consecutive rows of one constraint that are all equalities (or all
+    // inequalities), and not determining: one block each.
+    for (const auto* c : constraints) {
+        if (c->isBound())
+            continue;
+        const auto& function = c->getConstraintFunction();
+        const auto wanted = [&](int i) {
+            return !isDeterminingRow(c, i) &&
+                   isEquality(function.lowerBound()[i], function.upperBound()[i]) == equalities;
+        };
+        for (int i = 0; i < function.rows();) {
+            if (!wanted(i)) {
+                ++i;
+                continue;
+            }
+            int end = i + 1;
+            while (end < function.rows() && wanted(end))
+                ++end;
+            visit(*c, i, end - i);
+            i = end;
+        }
     }
 }
 
@@ -157,30 +207,14 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
     B_.resize(equalities, nz_);
     c_.resize(equalities);
     int row = 0;
-    for (const auto* c : constraints) {
-        if (c->isBound())
-            continue;
-        const auto& function = c->getConstraintFunction();
-        for (int i = 0; i < function.rows(); ++i) {
-            if (isDeterminingRow(c, i) || !isEquality(function.lowerBound()[i], function.upperBound()[i]))
-                continue;
-            row_z_.resize(1, nz_);
-            mapThroughT(function.C().row(i), c->getSegments(), row_z_);
-            B_.row(row) = row_z_;
-            // The determined columns' constant part moves to the right-hand side.
-            double constant = 0.0;
-            int offset = 0;
-            for (const auto& segment : c->getSegments()) {
-                for (int j = 0; j < segment.size; ++j) {
-                    const int d = determined_row_[segment.start + j];
-                    if (d >= 0)
-                        constant += function.C()(i, offset + j) * t_D_[d];
-                }
-                offset += segment.size;
-            }
-            c_[row++] = function.lowerBound()[i] - constant;
-        }
-    }
+    forEachRowBlock(constraints, true, [&](const constraint::GenericConstraint& c, int first, int rows) {
+        const auto& function = c.getConstraintFunction();
+        auto constant = c_.segment(row, rows);
+        mapThroughT(function.C().middleRows(first, rows), c.getSegments(), B_.middleRows(row, rows), constant);
+        // The determined columns' constant part moves to the right-hand side.
+        constant = function.lowerBound().segment(first, rows) - constant;
+        row += rows;
+    });
     for (int col = 0; col < size; ++col) {
         if (!isEquality(lb[col], ub[col]))
             continue;
@@ -255,6 +289,17 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
             continue;
         const auto& norm = task->getEuclidianNorm();
         const int rows = norm.rows();
+        const auto& W = norm.getNormWeights();
+        if (norm.isIdentity() && rows == size && (W.array() == W[0]).all()) {
+            // A uniform regularisation of all of X (the controller's global
+            // one): P'P = N'N + PD'PD = I + PD'PD, N having orthonormal columns.
+            const double c = w * W[0];
+            H.diagonal().array() += c;
+            H.noalias() += c * PD_.transpose() * PD_;
+            Ep_.head(size) = p_ + norm.f();
+            g.noalias() += c * P_.transpose() * Ep_.head(size);
+            continue;
+        }
         auto EP = EP_.topRows(rows);
         auto WEP = WEP_.topRows(rows);
         auto Ep = Ep_.head(rows);
@@ -283,21 +328,14 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
     lbA.resize(inequalities);
     ubA.resize(inequalities);
     row = 0;
-    for (const auto* c : constraints) {
-        if (c->isBound())
-            continue;
-        const auto& function = c->getConstraintFunction();
-        for (int i = 0; i < function.rows(); ++i) {
-            if (isDeterminingRow(c, i) || isEquality(function.lowerBound()[i], function.upperBound()[i]))
-                continue;
-            row_y_.resize(1, ny);
-            mapThroughP(function.C().row(i), c->getSegments(), row_y_, row_offset_);
-            A.row(row) = row_y_;
-            lbA[row] = function.lowerBound()[i] - row_offset_[0];
-            ubA[row] = function.upperBound()[i] - row_offset_[0];
-            ++row;
-        }
-    }
+    forEachRowBlock(constraints, false, [&](const constraint::GenericConstraint& c, int first, int rows) {
+        const auto& function = c.getConstraintFunction();
+        auto offset = lbA.segment(row, rows); // C p, then the shifted bounds
+        mapThroughP(function.C().middleRows(first, rows), c.getSegments(), A.middleRows(row, rows), offset);
+        ubA.segment(row, rows) = function.upperBound().segment(first, rows) - offset;
+        lbA.segment(row, rows) = function.lowerBound().segment(first, rows) - offset;
+        row += rows;
+    });
     for (int col = 0; col < size; ++col) {
         if (isEquality(lb[col], ub[col]) || !(std::isfinite(lb[col]) || std::isfinite(ub[col])))
             continue;

@@ -67,9 +67,16 @@ private:
     void classifyColumns(int size);
     void buildSubstitution();
     bool isDeterminingRow(const constraint::GenericConstraint* constraint, int row) const;
-    /// out (rows x nz) = C T on the columns `segments` of X, C: rows x (their total size).
+    /// out (rows x nz) = C T and constant = C t on the columns `segments` of
+    /// X, C: rows x (their total size).
     template <class Matrix>
-    void mapThroughT(const Matrix& C, const std::vector<Segment>& segments, Eigen::Ref<Eigen::MatrixXd> out) const;
+    void mapThroughT(const Matrix& C, const std::vector<Segment>& segments, Eigen::Ref<Eigen::MatrixXd> out,
+                     Eigen::Ref<Eigen::VectorXd> constant) const;
+    /// visit(constraint, first_row, rows) for each block of consecutive
+    /// equality (or inequality) rows that are not determining.
+    template <class Visit>
+    void forEachRowBlock(const std::vector<constraint::GenericConstraint*>& constraints, bool equalities,
+                         Visit visit) const;
     template <class Matrix>
     void mapThroughP(const Matrix& C, const std::vector<Segment>& segments, Eigen::Ref<Eigen::MatrixXd> out,
                      Eigen::Ref<Eigen::VectorXd> offset) const;
@@ -78,6 +85,12 @@ private:
     // Per column of X: its index in z (-1 if determined), or the row of T_D.
     std::vector<int> free_index_, determined_row_;
     std::vector<int> free_columns_;
+    struct Run { // consecutive columns of X, all free or all determined
+        int start, size;
+        bool free;
+        int index; ///< in z, or in the rows of T_D
+    };
+    std::vector<Run> runs_;
     int nz_ = 0;
     Eigen::MatrixXd T_D_; ///< X[determined] = T_D z + t_D
     Eigen::VectorXd t_D_;
@@ -90,9 +103,8 @@ private:
     Eigen::MatrixXd P_; ///< X = P y + p, all N rows
     Eigen::VectorXd p_;
     Eigen::MatrixXd PD_; ///< T_D N
-    Eigen::MatrixXd EP_, WEP_, row_z_, row_y_;
+    Eigen::MatrixXd EP_, WEP_;
     Eigen::VectorXd Ep_;
-    Eigen::Matrix<double, 1, 1> row_offset_;
     Problem reduced_;
 };
 

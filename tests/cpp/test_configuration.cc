@@ -21,7 +21,7 @@ robot:
 controller:
   name: controller
   resolution_strategy: OneLevelWeighted
-  qp_solver: proxqp
+  qp_solver: eiquadprog
   remove_gravity_torques: false
   tasks:
     - name: reach
@@ -132,7 +132,7 @@ TEST(ControllerConfiguration, EveryKindOfMistakeNamesItsPath)
     expectProblems(replaced(kPandaYaml, "panda_description/urdf/panda.urdf", "panda_description/urdf/nope.urdf"),
                    {"robot.urdf_url", "nope.urdf"});
     expectProblems(replaced(kPandaYaml, "weight: 1.0e-4", "weight: -1"), {"controller.tasks[1].weight", "expected a finite value >= 0"});
-    expectProblems(replaced(kPandaYaml, "qp_solver: proxqp", "qp_solver: gurobi"),
+    expectProblems(replaced(kPandaYaml, "qp_solver: eiquadprog", "qp_solver: gurobi"),
                    {"controller.qp_solver", "expected one of", "eiquadprog", "'gurobi'"});
     expectProblems(replaced(kPandaYaml, "  - name: posture\n", "  - nom: posture\n"), {"controller.tasks[1].name: missing"});
     expectProblems("robot: [1, 2", {"not valid YAML"});

@@ -40,11 +40,13 @@ class ReducedProblem;
 /// tau_fb = 0 (constraint "FloatingBaseNotActuated"), and a global
 /// regularisation (task "GlobalRegularisation", weight 1e-8 on X, so the QP
 /// is strictly convex) are always present.
+/// The default backend is eiquadprog: on the benchmark (README) it is the
+/// fastest on both scenarios and allocates nothing per cycle.
 class Controller {
 public:
     Controller(std::string name, std::shared_ptr<robot::RobotModel> robot,
                ResolutionStrategy strategy = ResolutionStrategy::OneLevelWeighted,
-               QPSolverImplType solver = QPSolverImplType::proxqp);
+               QPSolverImplType solver = QPSolverImplType::eiquadprog);
     ~Controller();
     Controller(const Controller&) = delete;
     Controller& operator=(const Controller&) = delete;
@@ -112,8 +114,9 @@ public:
     const Eigen::VectorXd& getJointAccelerationCommand() const { return joint_acceleration_command_; }
     void removeGravityTorquesFromSolution(bool remove) { remove_gravity_ = remove; }
 
-    /// The problem on the full X, as the tasks and constraints write it.
-    const Problem& getProblem() const { return problem_; }
+    /// The problem on the full X, as the tasks and constraints write it at
+    /// the last update (assembled on demand when the solver got the reduced one).
+    const Problem& getProblem() const;
     /// The problem the solver gets: by default the equalities are eliminated
     /// first (the torques from the dynamics, then a null-space basis of the
     /// rest; see src/optim/ReducedProblem.h), which gives the same solution
@@ -135,7 +138,8 @@ private:
     std::shared_ptr<robot::RobotModel> robot_;
     std::shared_ptr<ControlVariableMapping> mapping_;
     std::unique_ptr<QPSolver> solver_;
-    Problem problem_;
+    mutable Problem problem_;
+    mutable bool problem_current_ = false;
 
     std::vector<std::shared_ptr<task::GenericTask>> tasks_;
     std::vector<std::shared_ptr<constraint::GenericConstraint>> constraints_;
