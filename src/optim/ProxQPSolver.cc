@@ -19,7 +19,9 @@ void clampBounds(Eigen::VectorXd& v)
 struct ProxQPSolver::Impl {
     std::unique_ptr<proxsuite::proxqp::dense::QP<double>> qp;
     int n = -1, n_eq = -1, n_in = -1;
-    Eigen::MatrixXd A_eq, C_in;
+    // Row-major, as ProxQP's matrix arguments: a column-major one would be
+    // copied into a temporary on every call.
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> A_eq, C_in;
     Eigen::VectorXd b, l, u, l_box, u_box;
 };
 
@@ -43,10 +45,15 @@ ReturnCode ProxQPSolver::solve(const Problem& problem)
     for (int i = 0; i < m; ++i)
         n_eq += lbA[i] == ubA[i] ? 1 : 0;
     const int n_in = m - n_eq;
-
+    // Always with variable bounds (infinite ones are harmless): on the
+    // reduced contact problems, ProxQP built without them reported primal
+    // infeasibility where it otherwise finds the solution.
     const bool new_structure = !d.qp || n != d.n || n_eq != d.n_eq || n_in != d.n_in;
     if (new_structure) {
-        d.qp = std::make_unique<dense::QP<double>>(n, n_eq, n_in, true);
+        // The primal-dual LDLT backend refactorises in ProxQP's preallocated
+        // stack; the primal one (chosen automatically for few equalities)
+        // evaluates a product into a temporary at every refactorisation.
+        d.qp = std::make_unique<dense::QP<double>>(n, n_eq, n_in, true, DenseBackend::PrimalDualLDLT);
         d.n = n;
         d.n_eq = n_eq;
         d.n_in = n_in;
@@ -60,6 +67,10 @@ ReturnCode ProxQPSolver::solve(const Problem& problem)
     d.qp->settings.eps_abs = tolerance_;
     d.qp->settings.eps_rel = 0.0;
     d.qp->settings.verbose = false;
+    // Its infeasibility certificates are tested at 1e-4 by default, which
+    // on the contact problems flagged feasible instances as infeasible.
+    d.qp->settings.eps_primal_inf = 1e-12;
+    d.qp->settings.eps_dual_inf = 1e-12;
     // Warm start from the previous primal solution and equality multipliers,
     // but not the inequality ones: ProxQP stops on primal and dual residuals,
     // and a multiplier left on a bound that has since moved away keeps the
@@ -85,12 +96,23 @@ ReturnCode ProxQPSolver::solve(const Problem& problem)
     clampBounds(d.u_box);
 
     try {
+        // H is symmetric: its column-major storage is its row-major one.
+        const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> H(
+            problem.getHessian().data(), n, n);
         if (new_structure) {
-            d.qp->init(problem.getHessian(), problem.getGradient(), d.A_eq, d.b, d.C_in, d.l, d.u, d.l_box,
-                       d.u_box);
+            d.qp->init(H, problem.getGradient(), d.A_eq, d.b, d.C_in, d.l, d.u, d.l_box, d.u_box);
         } else {
-            d.qp->update(problem.getHessian(), problem.getGradient(), d.A_eq, d.b, d.C_in, d.l, d.u, d.l_box,
-                         d.u_box, true);
+            // The vectors straight into ProxQP's model: passed to update() they
+            // would be copied through temporaries (allocations every cycle).
+            auto& model = d.qp->model;
+            model.g = problem.getGradient();
+            model.b = d.b;
+            model.l = d.l;
+            model.u = d.u;
+            model.l_box = d.l_box;
+            model.u_box = d.u_box;
+            const proxsuite::optional<dense::VecRef<double>> unchanged = proxsuite::nullopt;
+            d.qp->update(H, unchanged, d.A_eq, unchanged, d.C_in, unchanged, unchanged, unchanged, unchanged, true);
         }
         d.qp->results.z.setZero();
         d.qp->solve();
