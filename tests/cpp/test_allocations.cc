@@ -9,18 +9,32 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 using namespace orca;
 
-// eiquadprog's fast variant allocates nothing once sized, so with it the
-// count is orca's own. (ProxSuite's update and qpOASES' hot start allocate
-// inside the libraries: see the benchmark.)
-TEST(Allocations, NonePerCycleAfterTheFirst)
+// Every backend but qpOASES: its active-set steps (QProblem::performStep,
+// addConstraint, Indexlist::copy) allocate with new[] inside the library at
+// every hot start, which no caller can avoid; the benchmark reports the count.
+class Allocations : public ::testing::TestWithParam<optim::QPSolverImplType> {};
+
+namespace {
+/// Threads of this process (Linux): one, unless something started a pool.
+int threadCount()
+{
+    int count = 0;
+    for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator("/proc/self/task"))
+        ++count;
+    return count;
+}
+} // namespace
+
+TEST_P(Allocations, NonePerCycleAfterTheFirst)
 {
     auto robot = test::loadRobot(test::kTalosUrdf, robot::BaseType::Floating);
     std::mt19937 rng(5);
     test::setRandomState(*robot, rng);
-    optim::Controller controller("c", robot, optim::ResolutionStrategy::OneLevelWeighted,
-                                 optim::QPSolverImplType::eiquadprog);
+    optim::Controller controller("c", robot, optim::ResolutionStrategy::OneLevelWeighted, GetParam());
     auto servo = std::make_shared<common::CartesianAccelerationPID>("servo");
     servo->setControlFrame("arm_left_7_link");
     servo->pid()->setProportionalGain(50.0);
@@ -78,6 +92,12 @@ TEST(Allocations, NonePerCycleAfterTheFirst)
         allocations += test::heap_allocations.load() - before;
     }
     EXPECT_EQ(successes, 200);
+    // Nothing started or woke a thread (an OpenMP pool would show here).
+    EXPECT_EQ(threadCount(), 1);
     EXPECT_EQ(callbacks, 2 * 201);
     EXPECT_EQ(allocations, 0) << "heap allocations in 200 cycles";
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, Allocations,
+                         ::testing::Values(optim::QPSolverImplType::eiquadprog, optim::QPSolverImplType::proxqp),
+                         [](const auto& info) { return std::string(optim::toString(info.param)); });
