@@ -152,7 +152,7 @@ int main(int argc, char** argv)
         return (only_scenario.empty() || only_scenario == scenario) &&
                (only_backend.empty() || only_backend == optim::toString(solver));
     };
-    std::printf("| scenario | backend | QP variables | equalities | inequalities | median [us] | p99 [us] | max [us] | allocations / cycle | failures |\n");
+    std::printf("| scenario | controller, backend | QP variables | equalities | inequalities | median [us] | p99 [us] | max [us] | allocations / cycle | failures |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     const auto solvers = {optim::QPSolverImplType::proxqp, optim::QPSolverImplType::eiquadprog,
                           optim::QPSolverImplType::qpOASES};

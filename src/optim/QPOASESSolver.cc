@@ -44,6 +44,11 @@ struct QPOASESSolver::Impl {
     // qpOASES keeps pointers to H and A (shallow copies) between solves, so
     // these buffers must outlive every call that received them.
     RowMajorMatrix H, A;
+    // Matrix objects over those buffers, given to init and hotstart: passed
+    // raw pointers, qpOASES wraps them in matrix objects of its own on each
+    // call, and one of them (SQProblem::setupNewAuxiliaryQP) is never freed.
+    std::unique_ptr<qpOASES::SymDenseMat> H_matrix;
+    std::unique_ptr<qpOASES::DenseMatrix> A_matrix;
     Eigen::VectorXd lb, ub, lbA, ubA, x;
     // hotstart rejects a null A even when there is no constraint row, and an
     // empty Eigen matrix has a null data(): point it here instead.
@@ -82,6 +87,8 @@ ReturnCode QPOASESSolver::solve(const Problem& problem)
             d.ubA.resize(m);
             d.x.resize(n);
             solution_.setZero(n);
+            d.H_matrix = std::make_unique<SymDenseMat>(n, n, n, d.H.data());
+            d.A_matrix = std::make_unique<DenseMatrix>(m, n, n, m > 0 ? d.A.data() : &d.no_constraint_rows);
         }
         d.options.terminationTolerance = tolerance_;
         d.qp->setOptions(d.options);
@@ -93,12 +100,12 @@ ReturnCode QPOASESSolver::solve(const Problem& problem)
         clampBounds(problem.getLowerBound(), d.lbA);
         clampBounds(problem.getUpperBound(), d.ubA);
         const double* g = problem.getGradient().data();
-        const double* A = m > 0 ? d.A.data() : &d.no_constraint_rows;
 
         returnValue status = RET_HOTSTART_FAILED;
         if (d.initialised) {
             int_t nWSR = kMaxWorkingSetRecalculations;
-            status = d.qp->hotstart(d.H.data(), g, A, d.lb.data(), d.ub.data(), d.lbA.data(), d.ubA.data(), nWSR);
+            status = d.qp->hotstart(d.H_matrix.get(), g, d.A_matrix.get(), d.lb.data(), d.ub.data(), d.lbA.data(),
+                                    d.ubA.data(), nWSR);
             iterations_ += static_cast<int>(nWSR);
         }
         // A failed hotstart leaves a working set that may not be worth
@@ -106,7 +113,8 @@ ReturnCode QPOASESSolver::solve(const Problem& problem)
         // start again from scratch once.
         if (status != SUCCESSFUL_RETURN) {
             int_t nWSR = kMaxWorkingSetRecalculations;
-            status = d.qp->init(d.H.data(), g, A, d.lb.data(), d.ub.data(), d.lbA.data(), d.ubA.data(), nWSR);
+            status = d.qp->init(d.H_matrix.get(), g, d.A_matrix.get(), d.lb.data(), d.ub.data(), d.lbA.data(),
+                                d.ubA.data(), nWSR);
             iterations_ += static_cast<int>(nWSR);
         }
         d.initialised = status == SUCCESSFUL_RETURN;
