@@ -229,20 +229,27 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
         }
     }
 
-    // The null space of B and the minimum-norm z0 with B z0 = c.
+    // The null space of B and the minimum-norm z0 with B z0 = c, from the
+    // Householder reflectors of the QR of B' (Q itself is never formed).
     int rank = 0;
     z0_.setZero(nz_);
     if (equalities > 0) {
         qr_.compute(B_.transpose());
         rank = static_cast<int>(qr_.rank());
-        q_workspace_.resize(nz_);
-        Q_.resize(nz_, nz_);
-        qr_.householderQ().evalTo(Q_, q_workspace_);
+        N_.setZero(nz_, nz_ - rank);
+        N_.bottomRows(nz_ - rank).setIdentity();
+        qr_.householderQ().applyThisOnTheLeft(N_, q_workspace_);
         u_.resize(equalities);
         u_.noalias() = qr_.colsPermutation().transpose() * c_;
         qr_.matrixQR().topLeftCorner(rank, rank).triangularView<Eigen::Upper>().transpose().solveInPlace(
             u_.head(rank));
-        z0_.noalias() = Q_.leftCols(rank) * u_.head(rank);
+        // (An nz x 1 matrix, not a vector: Eigen applies reflectors to a
+        // vector through temporaries. A workspace per shape: each is resized
+        // to the columns it is applied to.)
+        z0_column_.setZero(nz_, 1);
+        z0_column_.topRows(rank) = u_.head(rank);
+        qr_.householderQ().applyThisOnTheLeft(z0_column_, z_workspace_);
+        z0_ = z0_column_.col(0);
         // Rows beyond the rank must agree with the others.
         residual_.resize(equalities);
         residual_.noalias() = B_ * z0_;
@@ -250,10 +257,10 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
         if (!(residual_.cwiseAbs().maxCoeff() <= kInconsistency * (1.0 + c_.cwiseAbs().maxCoeff())))
             return ReturnCode::PrimalInfeasible;
     } else {
-        Q_.setIdentity(nz_, nz_);
+        N_.setIdentity(nz_, nz_);
     }
     const int ny = nz_ - rank;
-    const auto N = Q_.rightCols(ny);
+    const auto& N = N_;
 
     // 3. X = P y + p.
     P_.resize(size, ny);

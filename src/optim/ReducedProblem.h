@@ -98,8 +98,9 @@ private:
     Eigen::MatrixXd B_;
     Eigen::VectorXd c_;
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_;
-    Eigen::MatrixXd Q_;
-    Eigen::VectorXd z0_, u_, q_workspace_, residual_;
+    Eigen::MatrixXd N_; ///< orthonormal basis of the null space of B
+    Eigen::MatrixXd z0_column_;
+    Eigen::VectorXd z0_, u_, q_workspace_, z_workspace_, residual_;
     Eigen::MatrixXd P_; ///< X = P y + p, all N rows
     Eigen::VectorXd p_;
     Eigen::MatrixXd PD_; ///< T_D N

@@ -70,19 +70,20 @@ struct RobotModel::Impl {
     bool dirty = true;
     bool valid = true;
 
-    // The centroidal map has its own Data: its algorithm rewrites the
-    // kinematics, and it is computed only when a task asks for it.
-    std::optional<pinocchio::Data> centroidal_data;
+    // The centroidal momentum matrix comes with computeAllTerms (its ccrba);
+    // its rate at dnu = 0 is one more pass over the same state, done only
+    // when a task asks for it.
     Eigen::MatrixXd Ag;
     math::Vector6d momentum, momentum_bias_rate;
     bool centroidal_dirty = true;
 
     void computeCentroidal()
     {
-        pinocchio::computeCentroidalMapTimeVariation(model, *centroidal_data, q, v);
-        Ag = centroidal_data->Ag;
-        momentum.noalias() = Ag * v;
-        momentum_bias_rate.noalias() = centroidal_data->dAg * v;
+        // computeAllTerms left the accelerations at dnu = 0 in data: the
+        // momentum's rate from them is dAg nu.
+        momentum_bias_rate = pinocchio::computeCentroidalMomentumTimeVariation(model, *data).toVector();
+        Ag = data->Ag;
+        momentum = data->hg.toVector();
         centroidal_dirty = false;
     }
 
@@ -179,7 +180,6 @@ void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseT
     impl->torque_max = infiniteWhereUnset(model.effortLimit.tail(ndof));
 
     impl->data.emplace(model);
-    impl->centroidal_data.emplace(model);
     impl->q = pinocchio::neutral(model);
     impl->v.setZero(model.nv);
     impl->joint_pos.setZero(ndof);
@@ -334,7 +334,7 @@ Eigen::Vector3d RobotModel::getCenterOfMassBiasAcc() const { return computed().d
 
 const RobotModel::Impl& RobotModel::centroidal() const
 {
-    auto& impl = const_cast<Impl&>(loaded("a centroidal query"));
+    auto& impl = const_cast<Impl&>(computed());
     if (impl.centroidal_dirty)
         impl.computeCentroidal();
     return impl;
