@@ -4,7 +4,7 @@
 // while its CoM sways (so the state is never frozen).
 //
 //   bench_controller [--cycles N] [--warmup N] [--scenario panda_reach|talos_balance]
-//                    [--backend proxqp|eiquadprog|qpOASES]
+//                    [--backend proxqp|eiquadprog|qpOASES|tsid]
 #include "HeapAllocationCounter.h"
 #include "PandaReachScenario.h"
 #include "TalosBalanceBench.h"
@@ -172,7 +172,7 @@ int main(int argc, char** argv)
             rows.emplace_back(optim::toString(solver), measure("panda_reach", panda, *panda.scenario.controller, cycles, warmup));
         }
 #ifdef ORCA_BENCH_TSID
-        if (only_scenario.empty() || only_scenario == "panda_reach") {
+        if ((only_scenario.empty() || only_scenario == "panda_reach") && (only_backend.empty() || only_backend == "tsid")) {
             bench::TsidPandaReach tsid;
             const Timing timing = measureTsid("panda_reach", tsid, cycles, warmup);
             compare("panda_reach", rows, &timing);
@@ -190,7 +190,7 @@ int main(int argc, char** argv)
             rows.emplace_back(optim::toString(solver), measure("talos_balance", talos, *talos.scenario.controller, cycles, warmup));
         }
 #ifdef ORCA_BENCH_TSID
-        if (only_scenario.empty() || only_scenario == "talos_balance") {
+        if ((only_scenario.empty() || only_scenario == "talos_balance") && (only_backend.empty() || only_backend == "tsid")) {
             if (home.size() == 0)
                 home = TalosBalance(optim::QPSolverImplType::eiquadprog).scenario.home_posture;
             bench::TsidTalosBalance tsid(home, bench::TalosBalanceBench::kBaseHeight);
