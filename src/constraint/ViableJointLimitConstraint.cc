@@ -3,6 +3,8 @@
 #include <orca/constraint/ViableJointLimitConstraint.h>
 #include <orca/robot/RobotModel.h>
 
+#include "constraint/JointLimitsCheck.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -20,14 +22,7 @@ ViableJointLimitConstraint::ViableJointLimitConstraint(std::string name)
 
 void ViableJointLimitConstraint::setLimits(const Eigen::VectorXd& min, const Eigen::VectorXd& max)
 {
-    if (min.size() != max.size())
-        throw Error("'" + getName() + "': limits have sizes " + std::to_string(min.size()) + " and " +
-                    std::to_string(max.size()) + ", expected equal sizes");
-    if (hasRobotModel() && min.size() != robot().getNrOfDegreesOfFreedom())
-        throw Error("'" + getName() + "': limits have size " + std::to_string(min.size()) + ", expected " +
-                    std::to_string(robot().getNrOfDegreesOfFreedom()) + " (one per degree of freedom)");
-    if (min.hasNaN() || max.hasNaN() || (min.array() > max.array()).any())
-        throw Error("'" + getName() + "': limits must satisfy min <= max and contain no NaN");
+    checkJointLimits(*this, min, max);
     min_ = min;
     max_ = max;
     user_limits_ = true;
