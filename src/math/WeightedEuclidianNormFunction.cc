@@ -12,6 +12,7 @@ void WeightedEuclidianNormFunction::resize(int rows, int cols)
     if (W_.size() != rows)
         W_.setOnes(rows);
     WE_.setZero(rows, cols);
+    cost_current_ = false;
     hessian_.setZero(cols, cols);
     gradient_.setZero(cols);
 }
@@ -24,6 +25,7 @@ void WeightedEuclidianNormFunction::setNormWeights(const Eigen::VectorXd& weight
     if (!weights.allFinite() || (weights.array() < 0.0).any())
         throw Error("WeightedEuclidianNormFunction: norm weights must be finite and non-negative");
     W_ = weights;
+    cost_current_ = false;
 }
 
 void WeightedEuclidianNormFunction::setIdentity(int size)
@@ -31,10 +33,14 @@ void WeightedEuclidianNormFunction::setIdentity(int size)
     resize(size, size);
     E_.setIdentity();
     identity_ = true;
+    cost_current_ = false;
 }
 
-void WeightedEuclidianNormFunction::computeQuadraticCost()
+void WeightedEuclidianNormFunction::refreshQuadraticCost() const
 {
+    if (cost_current_)
+        return;
+    cost_current_ = true;
     if (identity_) {
         hessian_.setZero();
         hessian_.diagonal() = W_;

@@ -56,7 +56,7 @@ void GenericTask::configure(const common::ConfigurationNode& node)
 void GenericTask::onUpdate(double current_time, double dt)
 {
     onUpdateAffineFunction(current_time, dt);
-    norm_.computeQuadraticCost();
+    norm_.invalidateQuadraticCost(); // E' W E and E' W f: computed if the full problem asks for them
 }
 
 } // namespace orca::task

@@ -19,9 +19,14 @@ public:
     Eigen::MatrixXd& E()
     {
         identity_ = false;
+        cost_current_ = false;
         return E_;
     }
-    Eigen::VectorXd& f() { return f_; }
+    Eigen::VectorXd& f()
+    {
+        cost_current_ = false;
+        return f_;
+    }
     const Eigen::MatrixXd& E() const { return E_; }
     const Eigen::VectorXd& f() const { return f_; }
 
@@ -35,9 +40,21 @@ public:
     const Eigen::VectorXd& getNormWeights() const { return W_; }
 
     /// Computes E' W E and E' W f from the current E, f (no allocation).
-    void computeQuadraticCost();
-    const Eigen::MatrixXd& getHessian() const { return hessian_; }
-    const Eigen::VectorXd& getGradient() const { return gradient_; }
+    void computeQuadraticCost() { refreshQuadraticCost(); }
+    /// E or f changed (through a view kept from before): the getters
+    /// recompute. The reduced problem the solver gets reads E and f
+    /// themselves, so these products are only paid for when asked.
+    void invalidateQuadraticCost() { cost_current_ = false; }
+    const Eigen::MatrixXd& getHessian() const
+    {
+        refreshQuadraticCost();
+        return hessian_;
+    }
+    const Eigen::VectorXd& getGradient() const
+    {
+        refreshQuadraticCost();
+        return gradient_;
+    }
 
     /// || E x + f ||^2_W at x.
     double evaluate(const Eigen::VectorXd& x) const;
@@ -46,10 +63,14 @@ private:
     Eigen::MatrixXd E_;
     Eigen::VectorXd f_;
     Eigen::VectorXd W_;
-    Eigen::MatrixXd WE_;
-    Eigen::MatrixXd hessian_;
-    Eigen::VectorXd gradient_;
+    void refreshQuadraticCost() const;
+
     bool identity_ = false;
+    // The cost's products, computed on demand.
+    mutable Eigen::MatrixXd WE_;
+    mutable Eigen::MatrixXd hessian_;
+    mutable Eigen::VectorXd gradient_;
+    mutable bool cost_current_ = false;
 };
 
 } // namespace orca::math
