@@ -28,6 +28,18 @@ bool ReducedProblem::isDeterminingRow(const constraint::GenericConstraint* const
     return false;
 }
 
+void ReducedProblem::appendColumn(std::vector<Run>& runs, int column, bool copied, int index)
+{
+    if (!runs.empty()) {
+        auto& last = runs.back();
+        if (last.copied == copied && last.start + last.size == column && last.index + last.size == index) {
+            ++last.size;
+            return;
+        }
+    }
+    runs.push_back({column, 1, copied, index});
+}
+
 void ReducedProblem::classifyColumns(int size)
 {
     free_index_.assign(size, 0);
@@ -36,30 +48,15 @@ void ReducedProblem::classifyColumns(int size)
     for (const auto& block : determining_)
         for (int k = 0; k < block.columns.size; ++k)
             determined_row_[block.columns.start + k] = d++;
-    free_columns_.clear();
     nz_ = 0;
+    t_runs_.clear();
     for (int col = 0; col < size; ++col) {
-        if (determined_row_[col] >= 0) {
-            free_index_[col] = -1;
-            continue;
-        }
-        free_index_[col] = nz_++;
-        free_columns_.push_back(col);
+        const bool free = determined_row_[col] < 0;
+        free_index_[col] = free ? nz_++ : -1;
+        appendColumn(t_runs_, col, free, free ? free_index_[col] : determined_row_[col]);
     }
     T_D_.setZero(d, nz_);
     t_D_.setZero(d);
-    // Runs of consecutive columns of one kind, each mapped by one block operation.
-    runs_.clear();
-    for (int col = 0; col < size; ++col) {
-        const bool free = free_index_[col] >= 0;
-        const int index = free ? free_index_[col] : determined_row_[col];
-        if (!runs_.empty() && runs_.back().free == free && runs_.back().start + runs_.back().size == col &&
-            runs_.back().index + runs_.back().size == index) {
-            ++runs_.back().size;
-            continue;
-        }
-        runs_.push_back({col, 1, free, index});
-    }
 }
 
 void ReducedProblem::buildSubstitution()
@@ -93,14 +90,14 @@ void ReducedProblem::mapThroughT(const Matrix& C, const std::vector<Segment>& se
     constant.setZero();
     int offset = 0;
     for (const auto& segment : segments) {
-        for (const auto& run : runs_) {
+        for (const auto& run : t_runs_) {
             const int begin = std::max(run.start, segment.start);
             const int end = std::min(run.start + run.size, segment.start + segment.size);
             if (begin >= end)
                 continue;
             const auto columns = C.middleCols(offset + begin - segment.start, end - begin);
             const int index = run.index + begin - run.start;
-            if (run.free) {
+            if (run.copied) {
                 out.middleCols(index, end - begin) += columns;
             } else {
                 out.noalias() += columns * T_D_.middleRows(index, end - begin);
@@ -115,15 +112,68 @@ template <class Matrix>
 void ReducedProblem::mapThroughP(const Matrix& C, const std::vector<Segment>& segments,
                                  Eigen::Ref<Eigen::MatrixXd> out, Eigen::Ref<Eigen::VectorXd> offset_out) const
 {
-    // C times the rows of P (and p) that its columns occupy, segment by segment.
+    // C's columns on unit rows of P are copied to their column of y; those on
+    // dense rows are multiplied by them (p is 0 on unit rows).
     out.setZero();
     offset_out.setZero();
     int offset = 0;
     for (const auto& segment : segments) {
-        out.noalias() += C.middleCols(offset, segment.size) * P_.middleRows(segment.start, segment.size);
-        offset_out.noalias() += C.middleCols(offset, segment.size) * p_.segment(segment.start, segment.size);
+        for (const auto& run : runs_) {
+            const int begin = std::max(run.start, segment.start);
+            const int end = std::min(run.start + run.size, segment.start + segment.size);
+            if (begin >= end)
+                continue;
+            const auto columns = C.middleCols(offset + begin - segment.start, end - begin);
+            const int index = run.index + begin - run.start;
+            if (run.copied) {
+                out.middleCols(index, end - begin) += columns;
+            } else {
+                out.noalias() += columns * P_dense_.middleRows(index, end - begin);
+                offset_out.noalias() += columns * p_dense_.segment(index, end - begin);
+            }
+        }
         offset += segment.size;
     }
+}
+
+void ReducedProblem::addIdentityTask(double w, const Eigen::VectorXd& W, const Eigen::VectorXd& f,
+                                     const std::vector<Segment>& segments)
+{
+    // A unit row e_j adds w W_r to H_jj and w W_r f_r to g_j; the dense rows
+    // are gathered in D (with d = p + f) for H += D' (w W) D, g += D' (w W) d.
+    auto& H = reduced_.H_;
+    auto& g = reduced_.g_;
+    int dense = 0, offset = 0;
+    for (const auto& segment : segments) {
+        for (const auto& run : runs_) {
+            const int begin = std::max(run.start, segment.start);
+            const int end = std::min(run.start + run.size, segment.start + segment.size);
+            if (begin >= end)
+                continue;
+            const int row = offset + begin - segment.start, rows = end - begin;
+            const int index = run.index + begin - run.start;
+            if (run.copied) {
+                for (int k = 0; k < rows; ++k) {
+                    H(index + k, index + k) += w * W[row + k];
+                    g[index + k] += w * W[row + k] * f[row + k];
+                }
+            } else {
+                D_.middleRows(dense, rows) = P_dense_.middleRows(index, rows);
+                Dd_.segment(dense, rows) = p_dense_.segment(index, rows) + f.segment(row, rows);
+                Dw_.segment(dense, rows) = w * W.segment(row, rows);
+                dense += rows;
+            }
+        }
+        offset += segment.size;
+    }
+    if (dense == 0)
+        return;
+    const auto D = D_.topRows(dense);
+    auto WD = WD_.topRows(dense);
+    WD.noalias() = Dw_.head(dense).asDiagonal() * D;
+    H.noalias() += D.transpose() * WD;
+    Dd_.head(dense).array() *= Dw_.head(dense).array();
+    g.noalias() += D.transpose() * Dd_.head(dense);
 }
 
 template <class Visit>
@@ -229,55 +279,10 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
         }
     }
 
-    // The null space of B and the minimum-norm z0 with B z0 = c, from the
-    // Householder reflectors of the QR of B' (Q itself is never formed).
-    int rank = 0;
-    z0_.setZero(nz_);
-    if (equalities > 0) {
-        qr_.compute(B_.transpose());
-        rank = static_cast<int>(qr_.rank());
-        N_.setZero(nz_, nz_ - rank);
-        N_.bottomRows(nz_ - rank).setIdentity();
-        qr_.householderQ().applyThisOnTheLeft(N_, q_workspace_);
-        u_.resize(equalities);
-        u_.noalias() = qr_.colsPermutation().transpose() * c_;
-        qr_.matrixQR().topLeftCorner(rank, rank).triangularView<Eigen::Upper>().transpose().solveInPlace(
-            u_.head(rank));
-        // (An nz x 1 matrix, not a vector: Eigen applies reflectors to a
-        // vector through temporaries. A workspace per shape: each is resized
-        // to the columns it is applied to.)
-        z0_column_.setZero(nz_, 1);
-        z0_column_.topRows(rank) = u_.head(rank);
-        qr_.householderQ().applyThisOnTheLeft(z0_column_, z_workspace_);
-        z0_ = z0_column_.col(0);
-        // Rows beyond the rank must agree with the others.
-        residual_.resize(equalities);
-        residual_.noalias() = B_ * z0_;
-        residual_ -= c_;
-        if (!(residual_.cwiseAbs().maxCoeff() <= kInconsistency * (1.0 + c_.cwiseAbs().maxCoeff())))
-            return ReturnCode::PrimalInfeasible;
-    } else {
-        N_.setIdentity(nz_, nz_);
-    }
-    const int ny = nz_ - rank;
-    const auto& N = N_;
-
-    // 3. X = P y + p.
-    P_.resize(size, ny);
-    p_.resize(size);
-    PD_.resize(T_D_.rows(), ny);
-    PD_.noalias() = T_D_ * N;
-    for (int col = 0; col < size; ++col) {
-        const int fi = free_index_[col];
-        if (fi >= 0) {
-            P_.row(col) = N.row(fi);
-            p_[col] = z0_[fi];
-        } else {
-            const int d = determined_row_[col];
-            P_.row(col) = PD_.row(d);
-            p_[col] = T_D_.row(d).dot(z0_) + t_D_[d];
-        }
-    }
+    if (!partition())
+        return ReturnCode::PrimalInfeasible;
+    buildP(size);
+    const int ny = static_cast<int>(y_columns_.size());
 
     // The cost on y, task by task, in buffers sized for the largest task.
     auto& H = reduced_.H_;
@@ -290,36 +295,24 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
     EP_.resize(largest, ny);
     WEP_.resize(largest, ny);
     Ep_.resize(largest);
+    D_.resize(P_dense_.rows(), ny);
+    WD_.resize(P_dense_.rows(), ny);
+    Dd_.resize(P_dense_.rows());
+    Dw_.resize(P_dense_.rows());
     for (const auto* task : tasks) {
         const double w = task->getEffectiveWeight();
         if (w == 0.0)
             continue;
         const auto& norm = task->getEuclidianNorm();
-        const int rows = norm.rows();
-        const auto& W = norm.getNormWeights();
-        if (norm.isIdentity() && rows == size && (W.array() == W[0]).all()) {
-            // A uniform regularisation of all of X (the controller's global
-            // one): P'P = N'N + PD'PD = I + PD'PD, N having orthonormal columns.
-            const double c = w * W[0];
-            H.diagonal().array() += c;
-            H.noalias() += c * PD_.transpose() * PD_;
-            Ep_.head(size) = p_ + norm.f();
-            g.noalias() += c * P_.transpose() * Ep_.head(size);
+        if (norm.isIdentity()) {
+            addIdentityTask(w, norm.getNormWeights(), norm.f(), task->getSegments());
             continue;
         }
+        const int rows = norm.rows();
         auto EP = EP_.topRows(rows);
         auto WEP = WEP_.topRows(rows);
         auto Ep = Ep_.head(rows);
-        if (norm.isIdentity()) { // E = I: the rows of P themselves, no product
-            int r = 0;
-            for (const auto& segment : task->getSegments()) {
-                EP.middleRows(r, segment.size) = P_.middleRows(segment.start, segment.size);
-                Ep.segment(r, segment.size) = p_.segment(segment.start, segment.size);
-                r += segment.size;
-            }
-        } else {
-            mapThroughP(norm.E(), task->getSegments(), EP, Ep);
-        }
+        mapThroughP(norm.E(), task->getSegments(), EP, Ep);
         Ep += norm.f();
         // H += w (EP)' W (EP), g += w (EP)' W (Ep + f)
         WEP.noalias() = norm.getNormWeights().asDiagonal() * EP;
@@ -327,7 +320,11 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
         g.noalias() += w * WEP.transpose() * Ep;
     }
 
-    // Inequalities on y: every inequality row and every (non-fixed) bound of X.
+    // Inequalities on y: every inequality row, and the bounds of X's columns
+    // on dense rows of P. The bounds of the others are bounds of y.
+    for (int col = 0; col < size; ++col)
+        if (unit_index_[col] >= 0 && !isEquality(lb[col], ub[col]) && (std::isfinite(lb[col]) || std::isfinite(ub[col])))
+            --inequalities;
     auto& A = reduced_.A_;
     auto& lbA = reduced_.lbA_;
     auto& ubA = reduced_.ubA_;
@@ -343,17 +340,163 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
         lbA.segment(row, rows) = function.lowerBound().segment(first, rows) - offset;
         row += rows;
     });
+    reduced_.lb_.setConstant(ny, -kInf);
+    reduced_.ub_.setConstant(ny, kInf);
     for (int col = 0; col < size; ++col) {
         if (isEquality(lb[col], ub[col]) || !(std::isfinite(lb[col]) || std::isfinite(ub[col])))
             continue;
-        A.row(row) = P_.row(col);
-        lbA[row] = lb[col] - p_[col];
-        ubA[row] = ub[col] - p_[col];
+        if (unit_index_[col] >= 0) {
+            reduced_.lb_[unit_index_[col]] = lb[col];
+            reduced_.ub_[unit_index_[col]] = ub[col];
+            continue;
+        }
+        const int d = dense_row_[col];
+        A.row(row) = P_dense_.row(d);
+        lbA[row] = lb[col] - p_dense_[d];
+        ubA[row] = ub[col] - p_dense_[d];
         ++row;
     }
-    reduced_.lb_.setConstant(ny, -kInf); // every bound is a row now
-    reduced_.ub_.setConstant(ny, kInf);
     return ReturnCode::Success;
+}
+
+bool ReducedProblem::partition()
+{
+    const auto m = static_cast<std::size_t>(B_.rows());
+    const bool same_layout = rows_.size() + other_rows_.size() == m &&
+                             pivot_index_.size() == static_cast<std::size_t>(nz_) && pivots_.size() <= m;
+    if (!same_layout || !factorisePartition()) {
+        choosePartition();
+        factorisePartition(); // the best partition there is
+    }
+    // Every row of B z0 = c must hold, the rows left out included.
+    residual_.resize(B_.rows());
+    residual_ = -c_;
+    for (std::size_t k = 0; k < pivots_.size(); ++k)
+        residual_ += B_.col(pivots_[k]) * z0_pivot_[k];
+    return B_.rows() == 0 ||
+           residual_.cwiseAbs().maxCoeff() <= kInconsistency * (1.0 + c_.cwiseAbs().maxCoeff());
+}
+
+void ReducedProblem::choosePartition()
+{
+    rows_.clear();
+    other_rows_.clear();
+    pivots_.clear();
+    y_columns_.clear();
+    pivot_index_.assign(nz_, -1);
+    y_index_.assign(nz_, -1);
+    const int m = static_cast<int>(B_.rows());
+    int rank = 0;
+    if (m > 0) {
+        choice_lu_.compute(B_); // P B Q = L U
+        rank = static_cast<int>(choice_lu_.rank());
+        // Row i of B is row P(i) of P B; column j of B Q is column Q(j) of B.
+        const auto& row_order = choice_lu_.permutationP().indices();
+        for (int i = 0; i < m; ++i)
+            (row_order[i] < rank ? rows_ : other_rows_).push_back(i);
+        const auto& column_order = choice_lu_.permutationQ().indices();
+        for (int j = 0; j < rank; ++j)
+            pivot_index_[column_order[j]] = 0;
+    }
+    for (int k = 0; k < nz_; ++k) {
+        if (pivot_index_[k] >= 0) {
+            pivot_index_[k] = static_cast<int>(pivots_.size());
+            pivots_.push_back(k);
+        } else {
+            y_index_[k] = static_cast<int>(y_columns_.size());
+            y_columns_.push_back(k);
+        }
+    }
+    chosen_conditioning_ = -1.0; // recorded by the next factorisation
+}
+
+bool ReducedProblem::factorisePartition()
+{
+    const int r = static_cast<int>(pivots_.size());
+    const int ny = static_cast<int>(y_columns_.size());
+    B1_.resize(r, r);
+    B2_.resize(r, ny);
+    c1_.resize(r);
+    for (int i = 0; i < r; ++i) {
+        for (int k = 0; k < r; ++k)
+            B1_(i, k) = B_(rows_[i], pivots_[k]);
+        for (int k = 0; k < ny; ++k)
+            B2_(i, k) = B_(rows_[i], y_columns_[k]);
+        c1_[i] = c_[rows_[i]];
+    }
+    K_.resize(r, ny);
+    z0_pivot_.resize(r);
+    if (r == 0)
+        return true;
+    lu_.compute(B1_);
+    const auto pivots = lu_.matrixLU().diagonal().cwiseAbs();
+    const double conditioning = pivots.minCoeff() / pivots.maxCoeff();
+    if (chosen_conditioning_ < 0.0)
+        chosen_conditioning_ = conditioning;
+    else if (!(conditioning >= 0.1 * chosen_conditioning_))
+        return false;
+    K_ = lu_.solve(B2_);
+    z0_pivot_ = lu_.solve(c1_);
+    // The rows left out must stay combinations of the others: B_o N = 0.
+    if (other_rows_.empty())
+        return true;
+    const double tolerance = kInconsistency * (1.0 + B_.cwiseAbs().maxCoeff());
+    for (const int i : other_rows_) {
+        for (int k = 0; k < ny; ++k) {
+            double value = B_(i, y_columns_[k]);
+            for (int j = 0; j < r; ++j)
+                value -= B_(i, pivots_[j]) * K_(j, k);
+            if (!(std::abs(value) <= tolerance))
+                return false;
+        }
+    }
+    return true;
+}
+
+void ReducedProblem::buildP(int size)
+{
+    // z = z0 + N y: z_y = y, z_pivot = z0_pivot - K y; the determined
+    // columns X_D = T_D z + t_D = PD y + pD with PD = T_D,y - T_D,pivot K.
+    const int r = static_cast<int>(pivots_.size());
+    const int ny = static_cast<int>(y_columns_.size());
+    const int nd = static_cast<int>(T_D_.rows());
+    T_D_pivot_.resize(nd, r);
+    PD_.resize(nd, ny);
+    for (int k = 0; k < r; ++k)
+        T_D_pivot_.col(k) = T_D_.col(pivots_[k]);
+    for (int k = 0; k < ny; ++k)
+        PD_.col(k) = T_D_.col(y_columns_[k]);
+    PD_.noalias() -= T_D_pivot_ * K_;
+    pD_ = t_D_;
+    pD_.noalias() += T_D_pivot_ * z0_pivot_;
+
+    unit_index_.assign(size, -1);
+    dense_row_.assign(size, -1);
+    runs_.clear();
+    P_dense_.resize(r + nd, ny);
+    p_dense_.resize(r + nd);
+    p_.setZero(size);
+    int dense = 0;
+    for (int col = 0; col < size; ++col) {
+        const int fi = free_index_[col];
+        if (fi >= 0 && y_index_[fi] >= 0) {
+            unit_index_[col] = y_index_[fi];
+            appendColumn(runs_, col, true, unit_index_[col]);
+            continue;
+        }
+        if (fi >= 0) {
+            const int k = pivot_index_[fi];
+            P_dense_.row(dense) = -K_.row(k);
+            p_dense_[dense] = z0_pivot_[k];
+        } else {
+            const int d = determined_row_[col];
+            P_dense_.row(dense) = PD_.row(d);
+            p_dense_[dense] = pD_[d];
+        }
+        p_[col] = p_dense_[dense];
+        dense_row_[col] = dense;
+        appendColumn(runs_, col, false, dense++);
+    }
 }
 
 ReturnCode ReducedProblem::checkDeterminedSolution() const
@@ -366,8 +509,17 @@ ReturnCode ReducedProblem::checkDeterminedSolution() const
 
 void ReducedProblem::recover(const Eigen::VectorXd& y, Eigen::VectorXd& x) const
 {
-    x = p_;
-    x.noalias() += P_ * y;
+    x.resize(static_cast<Eigen::Index>(unit_index_.size()));
+    x_dense_.resize(p_dense_.size());
+    x_dense_ = p_dense_;
+    if (y.size() > 0)
+        x_dense_.noalias() += P_dense_ * y;
+    for (const auto& run : runs_) {
+        if (run.copied)
+            x.segment(run.start, run.size) = y.segment(run.index, run.size);
+        else
+            x.segment(run.start, run.size) = x_dense_.segment(run.index, run.size);
+    }
 }
 
 } // namespace orca::optim

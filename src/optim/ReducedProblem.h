@@ -5,7 +5,7 @@
 #include <orca/optim/ReturnCode.h>
 
 #include <Eigen/Core>
-#include <Eigen/QR>
+#include <Eigen/LU>
 
 #include <vector>
 
@@ -24,17 +24,26 @@ namespace orca::optim {
 ///    joint rows of the dynamics equation have the identity on tau_j, so
 ///    tau_j = (C + G)_j + M_j dnu - J_j' w; tau_fb = 0 likewise. With z the
 ///    remaining variables (accelerations and wrenches),  X = T z + t.
-/// 2. Null space. The other equalities (the floating-base rows of the
-///    dynamics, contacts holding frames still, ...) read B z = c on z. A QR
-///    factorisation of B' (column pivoting, so a rank-deficient B is fine)
-///    gives an orthonormal basis N of its null space and the minimum-norm
-///    z0 with B z0 = c, so z = z0 + N y for every feasible z.
-/// 3. The QP on y: X = P y + p, P = T N, p = T z0 + t. Each task's
-///    ||E x + f||^2_W becomes ||(E P_i) y + (E p_i + f)||^2_W (P_i: the rows
-///    of P its columns occupy), each inequality row and each variable bound
-///    becomes a row on y. No equality is left, and the solver works on
-///    dim(y) = dim(X) - (number of independent equalities) variables (32
-///    instead of 88 for Talos on two contacts).
+/// 2. Variable partition. The other equalities (the floating-base rows of the
+///    dynamics, contacts holding frames still, ...) read B z = c on z. An LU
+///    factorisation with complete pivoting picks r independent rows of B and
+///    r pivot variables such that the r x r block B1 of those rows and
+///    columns is well conditioned (r, the rank of B: redundant equalities are
+///    fine). With y the other variables of z and B2 their columns,
+///        z_pivot = B1^-1 c1 - K y,   K = B1^-1 B2,
+///    so z = z0 + N y with N = [-K; I] (rows in the order of z) and
+///    z0 = [B1^-1 c1; 0]. The choice is kept from cycle to cycle, so that y
+///    keeps its meaning (a warm start stays warm), and made again when the
+///    layout changes, when B1 becomes ten times worse conditioned than when
+///    it was chosen, or when the rows left out stop following the others.
+/// 3. The QP on y: X = P y + p, P = T N, p = T z0 + t. A row of P is either
+///    a unit row (a variable of y, with p = 0) or a dense row (a pivot or a
+///    determined variable), so that a task's ||E x + f||^2_W becomes
+///    ||(E P) y + (E p + f)||^2_W with E P a copy of E's columns on the
+///    first kind and one product on the second; each inequality row and each
+///    variable bound becomes a row on y. No equality is left, and the solver
+///    works on dim(y) = dim(X) - (number of independent equalities)
+///    variables (32 instead of 88 for Talos on two contacts).
 /// The solution of the reduced problem maps back to X exactly (recover), so
 /// the user sees the full X; both problems have the same minimiser.
 class ReducedProblem {
@@ -64,6 +73,15 @@ public:
     void recover(const Eigen::VectorXd& y, Eigen::VectorXd& x) const;
 
 private:
+    /// Consecutive columns of X mapped alike, to consecutive indices: copied
+    /// (to columns of z, or of y) or multiplied (by rows of T_D, or of P_dense_).
+    struct Run {
+        int start, size;
+        bool copied;
+        int index;
+    };
+    static void appendColumn(std::vector<Run>& runs, int column, bool copied, int index);
+
     void classifyColumns(int size);
     void buildSubstitution();
     bool isDeterminingRow(const constraint::GenericConstraint* constraint, int row) const;
@@ -77,35 +95,52 @@ private:
     template <class Visit>
     void forEachRowBlock(const std::vector<constraint::GenericConstraint*>& constraints, bool equalities,
                          Visit visit) const;
+    /// Step 2: K and z0 from B z = c, choosing the partition again when
+    /// needed. False when the equalities contradict each other.
+    bool partition();
+    void choosePartition();
+    bool factorisePartition();
+    /// Step 3: the rows of P and p, and the runs of X's columns.
+    void buildP(int size);
+    /// out = C P and offset = C p on the columns `segments` of X.
     template <class Matrix>
     void mapThroughP(const Matrix& C, const std::vector<Segment>& segments, Eigen::Ref<Eigen::MatrixXd> out,
                      Eigen::Ref<Eigen::VectorXd> offset) const;
+    /// H += w P_S' W P_S, g += w P_S' W (p_S + f), with S the columns of X
+    /// of `segments` (a task whose E is the identity).
+    void addIdentityTask(double w, const Eigen::VectorXd& W, const Eigen::VectorXd& f,
+                         const std::vector<Segment>& segments);
 
     std::vector<Determining> determining_;
     // Per column of X: its index in z (-1 if determined), or the row of T_D.
     std::vector<int> free_index_, determined_row_;
-    std::vector<int> free_columns_;
-    struct Run { // consecutive columns of X, all free or all determined
-        int start, size;
-        bool free;
-        int index; ///< in z, or in the rows of T_D
-    };
-    std::vector<Run> runs_;
+    std::vector<Run> t_runs_; ///< X = T z + t, run by run
     int nz_ = 0;
     Eigen::MatrixXd T_D_; ///< X[determined] = T_D z + t_D
     Eigen::VectorXd t_D_;
     Eigen::VectorXd x_lb_, x_ub_; ///< the variable bounds on X, intersected
     Eigen::MatrixXd B_;
     Eigen::VectorXd c_;
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_;
-    Eigen::MatrixXd N_; ///< orthonormal basis of the null space of B
-    Eigen::MatrixXd z0_column_;
-    Eigen::VectorXd z0_, u_, q_workspace_, z_workspace_, residual_;
-    Eigen::MatrixXd P_; ///< X = P y + p, all N rows
-    Eigen::VectorXd p_;
-    Eigen::MatrixXd PD_; ///< T_D N
-    Eigen::MatrixXd EP_, WEP_;
-    Eigen::VectorXd Ep_;
+
+    // The partition of z: B1 = B(rows_, pivots_), B2 = B(rows_, y_columns_).
+    std::vector<int> rows_, other_rows_, pivots_, y_columns_;
+    std::vector<int> y_index_, pivot_index_; ///< per variable of z: its index in y, or in pivots_ (else -1)
+    double chosen_conditioning_ = 0.0; ///< min/max |U_ii| of B1 when chosen
+    Eigen::FullPivLU<Eigen::MatrixXd> choice_lu_;
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+    Eigen::MatrixXd B1_, B2_, K_, other_N_;
+    Eigen::VectorXd c1_, z0_pivot_, residual_;
+
+    // X = P y + p: per column of X, its index in y (unit row) or its row of
+    // the dense rows P_dense_, p_dense_ (both in the order of X's columns).
+    std::vector<int> unit_index_, dense_row_;
+    std::vector<Run> runs_;
+    Eigen::MatrixXd T_D_pivot_, PD_, P_dense_;
+    Eigen::VectorXd pD_, p_dense_, p_;
+    mutable Eigen::VectorXd x_dense_;
+
+    Eigen::MatrixXd EP_, WEP_, D_, WD_;
+    Eigen::VectorXd Ep_, Dd_, Dw_;
     Problem reduced_;
 };
 
