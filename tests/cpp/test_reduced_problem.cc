@@ -86,6 +86,100 @@ TEST_P(ReducedProblem, GivesTheSolutionOfTheFullProblemOnTalos)
     EXPECT_GE(compared, 15);
 }
 
+// One controller kept over cycles keeps its choice of pivot variables while
+// it stays good, and chooses again when the state has moved far: at every
+// cycle the solution is still the full problem's.
+TEST_P(ReducedProblem, KeepsGivingTheFullSolutionAsTheStateMovesFromCycleToCycle)
+{
+    auto robot = test::loadRobot(test::kTalosUrdf, robot::BaseType::Floating);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    std::mt19937 rng(53);
+    // The base upright (a random orientation puts gravity outside the
+    // friction cones: infeasible), tilted and moved at random.
+    const auto basePose = [&](double spread) {
+        const Eigen::VectorXd r = test::randomVector(6, rng, spread);
+        Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
+        pose.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(0.2 * r[0], Eigen::Vector3d::UnitX()) *
+                                      Eigen::AngleAxisd(0.2 * r[1], Eigen::Vector3d::UnitY()) *
+                                      Eigen::AngleAxisd(r[2], Eigen::Vector3d::UnitZ()))
+                                         .toRotationMatrix();
+        pose.topRightCorner<3, 1>() = r.tail<3>();
+        return pose;
+    };
+    robot->setRobotState(basePose(1.0), Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(6),
+                         Eigen::VectorXd::Zero(n), Eigen::Vector3d(0, 0, -9.81));
+    auto full = talosController(robot, GetParam(), false);
+    auto reduced = talosController(robot, GetParam(), true);
+    int compared = 0;
+    for (int cycle = 0; cycle < 30; ++cycle) {
+        // Small steps, then a jump to an unrelated state every tenth cycle.
+        const double spread = cycle % 10 == 9 ? 1.0 : 0.05;
+        robot->setRobotState(basePose(spread), test::randomVector(n, rng, 0.1 * spread),
+                             test::randomVector(6, rng, 0.2 * spread), test::randomVector(n, rng, 0.3 * spread),
+                             Eigen::Vector3d(0, 0, -9.81));
+        const bool full_ok = full->update(0.001 * cycle, 0.001);
+        const bool reduced_ok = reduced->update(0.001 * cycle, 0.001);
+        if (!full_ok)
+            continue;
+        ASSERT_TRUE(reduced_ok) << optim::toString(reduced->getReturnCode()) << " at cycle " << cycle;
+        ++compared;
+        const Eigen::VectorXd& x = full->getSolution();
+        if (GetParam() == optim::QPSolverImplType::eiquadprog) {
+            EXPECT_LT((reduced->getSolution() - x).norm(), 1e-8 * (1.0 + x.norm())) << "cycle " << cycle;
+            continue;
+        }
+        // The iterative backends stop at a tolerance on the residuals: where
+        // the cost is nearly flat (how the weight is shared between the
+        // feet, regularised at 1e-7) that leaves solutions far apart whose
+        // costs agree. So: as good a cost, and every constraint holding.
+        const auto& problem = full->getProblem();
+        const double cost = problem.evaluateCost(x);
+        EXPECT_NEAR(problem.evaluateCost(reduced->getSolution()), cost, 1e-5 * (1.0 + std::abs(cost)))
+            << "cycle " << cycle;
+        const Eigen::VectorXd& xr = reduced->getSolution();
+        const Eigen::VectorXd Ax = problem.getConstraintMatrix() * xr;
+        const double slack = 1e-6 * (1.0 + xr.cwiseAbs().maxCoeff());
+        EXPECT_TRUE((Ax.array() >= problem.getLowerBound().array() - slack).all() &&
+                    (Ax.array() <= problem.getUpperBound().array() + slack).all() &&
+                    (xr.array() >= problem.getVariableLowerBound().array() - slack).all() &&
+                    (xr.array() <= problem.getVariableUpperBound().array() + slack).all())
+            << "cycle " << cycle;
+    }
+    EXPECT_GE(compared, 25);
+}
+
+// The same contact twice: 12 of the equalities repeat others. The partition
+// leaves them out, and they still hold at the solution.
+TEST_P(ReducedProblem, RedundantEqualitiesAreLeftOutAndStillHold)
+{
+    auto robot = test::loadRobot(test::kTalosUrdf, robot::BaseType::Floating);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    std::mt19937 rng(54);
+    robot->setRobotState(test::randomPose(rng), test::randomVector(n, rng, 0.1), test::randomVector(6, rng, 0.2),
+                         test::randomVector(n, rng, 0.3), Eigen::Vector3d(0, 0, -9.81));
+    auto controller = talosController(robot, GetParam(), true);
+    auto again = controller->addConstraint<constraint::Contact>("left_again");
+    again->setContactFrame("left_sole_link");
+    again->setFrictionCoeff(0.6);
+    again->setContactRectangle(-0.09, 0.09, -0.05, 0.05);
+    again->setNormalForceLimits(10.0, 1500.0);
+    again->activate();
+    ASSERT_TRUE(controller->update(0.0, 0.001)) << optim::toString(controller->getReturnCode());
+    ASSERT_TRUE(controller->update(0.001, 0.001)) << optim::toString(controller->getReturnCode());
+    // 6 more wrench variables; 6 + 3 x 6 equalities (besides the 38 giving
+    // the torques), of which 18 are independent.
+    const auto& full = controller->getProblem();
+    EXPECT_EQ(controller->getSolvedProblem().getNumberOfVariables(), full.getNumberOfVariables() - 38 - 18);
+    const Eigen::VectorXd& x = controller->getSolution();
+    const Eigen::VectorXd Ax = full.getConstraintMatrix() * x;
+    const double scale = 1.0 + x.cwiseAbs().maxCoeff();
+    for (int i = 0; i < full.getNumberOfConstraints(); ++i) {
+        if (full.getLowerBound()[i] != full.getUpperBound()[i])
+            continue;
+        EXPECT_NEAR(Ax[i], full.getLowerBound()[i], 1e-8 * scale) << "equality row " << i;
+    }
+}
+
 TEST_P(ReducedProblem, GivesTheSolutionOfTheFullProblemOnThePandaWithActiveLimits)
 {
     auto robot = test::loadRobot(test::kPandaUrdf);
