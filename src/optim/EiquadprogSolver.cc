@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace orca::optim {
 
@@ -31,16 +32,20 @@ constexpr double kFeasibilityTolerance = 1e-6;
 
 /// Whether C x + c0 == 0 (equality) or >= 0 holds at x, within the tolerance.
 bool holds(const Eigen::MatrixXd& C, const Eigen::VectorXd& c0, const Eigen::VectorXd& x, bool equality,
-           Eigen::VectorXd& residual)
+           Eigen::VectorXd& residual, Eigen::VectorXd& row_size)
 {
     if (C.rows() == 0)
         return true;
     residual = c0;
     residual.noalias() += C * x;
+    // The size of each row's terms, sum_j |C_ij| max|x| + |c0_i|, summed
+    // column by column (C is column-major).
+    row_size = c0.cwiseAbs();
     const double x_max = x.size() > 0 ? x.cwiseAbs().maxCoeff() : 0.0;
+    for (Eigen::Index j = 0; j < C.cols(); ++j)
+        row_size += x_max * C.col(j).cwiseAbs();
     for (Eigen::Index i = 0; i < C.rows(); ++i) {
-        const double tolerance =
-            kFeasibilityTolerance * (1.0 + C.row(i).cwiseAbs().sum() * x_max + std::abs(c0[i]));
+        const double tolerance = kFeasibilityTolerance * (1.0 + row_size[i]);
         if (equality ? !(std::abs(residual[i]) <= tolerance) : !(residual[i] >= -tolerance))
             return false;
     }
@@ -53,7 +58,8 @@ struct EiquadprogSolver::Impl {
     Eigen::LLT<Eigen::MatrixXd> llt;
     Eigen::MatrixXd CE, CI;
     Eigen::VectorXd ce0, ci0, x;
-    Eigen::VectorXd residual_eq, residual_in; // one each, so neither is resized
+    Eigen::VectorXd residual_eq, residual_in, size_eq, size_in; // one each, so none is resized
+    std::vector<int> ce_rows, ci_rows; // the row of A behind each row; in CI, +-(row + 1) for the side
 };
 
 EiquadprogSolver::EiquadprogSolver()
@@ -103,20 +109,33 @@ ReturnCode EiquadprogSolver::solve(const Problem& problem)
     }
     d.x.resize(n);
 
+    // Which row of A (and with which sign) each row of CE and CI is; the
+    // matrices are then filled column by column, as they are stored.
     int ie = 0, ii = 0;
+    d.ce_rows.clear();
+    d.ci_rows.clear();
     for (int i = 0; i < m; ++i) {
         if (lbA[i] == ubA[i]) {
-            d.CE.row(ie) = A.row(i);
+            d.ce_rows.push_back(i);
             d.ce0[ie++] = -lbA[i];
             continue;
         }
         if (isPresent(lbA[i])) {
-            d.CI.row(ii) = A.row(i);
+            d.ci_rows.push_back(i + 1);
             d.ci0[ii++] = -lbA[i];
         }
         if (isPresent(ubA[i])) {
-            d.CI.row(ii) = -A.row(i);
+            d.ci_rows.push_back(-(i + 1));
             d.ci0[ii++] = ubA[i];
+        }
+    }
+    for (int j = 0; j < n; ++j) {
+        const auto column = A.col(j);
+        for (int k = 0; k < ie; ++k)
+            d.CE(k, j) = column[d.ce_rows[k]];
+        for (int k = 0; k < ii; ++k) {
+            const int row = d.ci_rows[k];
+            d.CI(k, j) = row > 0 ? column[row - 1] : -column[-row - 1];
         }
     }
     for (int i = 0; i < n; ++i) {
@@ -151,8 +170,8 @@ ReturnCode EiquadprogSolver::solve(const Problem& problem)
     iterations_ = d.qp.getIteratios();
     switch (status) {
     case EIQUADPROG_FAST_OPTIMAL:
-        if (!d.x.allFinite() || !holds(d.CE, d.ce0, d.x, true, d.residual_eq) ||
-            !holds(d.CI, d.ci0, d.x, false, d.residual_in))
+        if (!d.x.allFinite() || !holds(d.CE, d.ce0, d.x, true, d.residual_eq, d.size_eq) ||
+            !holds(d.CI, d.ci0, d.x, false, d.residual_in, d.size_in))
             return ReturnCode::NumericalFailure;
         solution_ = d.x;
         return ReturnCode::Success;

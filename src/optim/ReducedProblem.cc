@@ -18,6 +18,13 @@ bool isEquality(double lower, double upper)
 {
     return lower == upper;
 }
+
+/// y -= a x on n entries (written so that the compiler vectorises it).
+void subtractScaled(double* __restrict y, const double* __restrict x, double a, int n)
+{
+    for (int i = 0; i < n; ++i)
+        y[i] -= a * x[i];
+}
 } // namespace
 
 bool ReducedProblem::isDeterminingRow(const constraint::GenericConstraint* constraint, int row) const
@@ -99,9 +106,21 @@ void ReducedProblem::mapThroughT(const Matrix& C, const std::vector<Segment>& se
             const int index = run.index + begin - run.start;
             if (run.copied) {
                 out.middleCols(index, end - begin) += columns;
-            } else {
-                out.noalias() += columns * T_D_.middleRows(index, end - begin);
-                constant.noalias() += columns * t_D_.segment(index, end - begin);
+                continue;
+            }
+            // Only the nonzero columns of C count (the floating-base rows of
+            // the dynamics touch tau_fb alone among the torques).
+            for (int k = 0; k < end - begin;) {
+                if (columns.col(k).isZero(0.0)) {
+                    ++k;
+                    continue;
+                }
+                int last = k + 1;
+                while (last < end - begin && !columns.col(last).isZero(0.0))
+                    ++last;
+                out.noalias() += columns.middleCols(k, last - k) * T_D_.middleRows(index + k, last - k);
+                constant.noalias() += columns.middleCols(k, last - k) * t_D_.segment(index + k, last - k);
+                k = last;
             }
         }
         offset += segment.size;
@@ -169,11 +188,11 @@ void ReducedProblem::addIdentityTask(double w, const Eigen::VectorXd& W, const E
     if (dense == 0)
         return;
     const auto D = D_.topRows(dense);
-    auto WD = WD_.topRows(dense);
-    WD.noalias() = Dw_.head(dense).asDiagonal() * D;
-    H.noalias() += D.transpose() * WD;
     Dd_.head(dense).array() *= Dw_.head(dense).array();
     g.noalias() += D.transpose() * Dd_.head(dense);
+    auto WD = WD_.topRows(dense); // (w W)^1/2 D, for the lower triangle of H
+    WD.noalias() = Dw_.head(dense).cwiseSqrt().asDiagonal() * D;
+    H.selfadjointView<Eigen::Lower>().rankUpdate(WD.transpose());
 }
 
 template <class Visit>
@@ -314,11 +333,14 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
         auto Ep = Ep_.head(rows);
         mapThroughP(norm.E(), task->getSegments(), EP, Ep);
         Ep += norm.f();
-        // H += w (EP)' W (EP), g += w (EP)' W (Ep + f)
-        WEP.noalias() = norm.getNormWeights().asDiagonal() * EP;
-        H.noalias() += w * EP.transpose() * WEP;
-        g.noalias() += w * WEP.transpose() * Ep;
+        // H += w (EP)' W (EP) (its lower triangle), g += w (EP)' W (Ep + f)
+        Ep.array() *= norm.getNormWeights().array();
+        g.noalias() += w * EP.transpose() * Ep;
+        WEP.noalias() = norm.getNormWeights().cwiseSqrt().asDiagonal() * EP;
+        H.selfadjointView<Eigen::Lower>().rankUpdate(WEP.transpose(), w);
     }
+    // Only the lower triangle was accumulated: H is symmetric.
+    H.triangularView<Eigen::StrictlyUpper>() = H.transpose();
 
     // Inequalities on y: every inequality row, and the bounds of X's columns
     // on dense rows of P. The bounds of the others are bounds of y.
@@ -366,7 +388,8 @@ bool ReducedProblem::partition()
                              pivot_index_.size() == static_cast<std::size_t>(nz_) && pivots_.size() <= m;
     if (!same_layout || !factorisePartition()) {
         choosePartition();
-        factorisePartition(); // the best partition there is
+        if (!factorisePartition() && chosen_conditioning_ < 0.0)
+            return false; // B1 singular even so
     }
     // Every row of B z0 = c must hold, the rows left out included.
     residual_.resize(B_.rows());
@@ -414,29 +437,62 @@ bool ReducedProblem::factorisePartition()
 {
     const int r = static_cast<int>(pivots_.size());
     const int ny = static_cast<int>(y_columns_.size());
-    B1_.resize(r, r);
-    B2_.resize(r, ny);
-    c1_.resize(r);
+    // [B1 | B2 c1] by Gaussian elimination with row pivoting, then back
+    // substitution: [I | K z0_pivot]. Row operations on a row-major copy,
+    // in plain loops: at these sizes (r of about 18) Eigen's blocked LU and
+    // triangular solves cost several times the arithmetic.
+    auto& M = elimination_;
+    const int columns = r + ny + 1;
+    M.resize(r, columns);
     for (int i = 0; i < r; ++i) {
         for (int k = 0; k < r; ++k)
-            B1_(i, k) = B_(rows_[i], pivots_[k]);
+            M(i, k) = B_(rows_[i], pivots_[k]);
         for (int k = 0; k < ny; ++k)
-            B2_(i, k) = B_(rows_[i], y_columns_[k]);
-        c1_[i] = c_[rows_[i]];
+            M(i, r + k) = B_(rows_[i], y_columns_[k]);
+        M(i, r + ny) = c_[rows_[i]];
     }
     K_.resize(r, ny);
     z0_pivot_.resize(r);
     if (r == 0)
         return true;
-    lu_.compute(B1_);
-    const auto pivots = lu_.matrixLU().diagonal().cwiseAbs();
-    const double conditioning = pivots.minCoeff() / pivots.maxCoeff();
+    double smallest = kInf, largest = 0.0;
+    for (int k = 0; k < r; ++k) {
+        int p = k;
+        for (int i = k + 1; i < r; ++i)
+            if (std::abs(M(i, k)) > std::abs(M(p, k)))
+                p = i;
+        if (p != k)
+            M.row(k).swap(M.row(p));
+        const double pivot = M(k, k);
+        smallest = std::min(smallest, std::abs(pivot));
+        largest = std::max(largest, std::abs(pivot));
+        if (!(smallest > 0.0))
+            return false;
+        for (int i = k + 1; i < r; ++i) {
+            const double factor = M(i, k) / pivot;
+            if (factor != 0.0)
+                subtractScaled(&M(i, k + 1), &M(k, k + 1), factor, columns - k - 1);
+        }
+    }
+    for (int k = r - 1; k >= 0; --k) {
+        double* row = &M(k, r);
+        const double pivot = M(k, k);
+        for (int j = 0; j < ny + 1; ++j)
+            row[j] /= pivot;
+        for (int i = 0; i < k; ++i)
+            if (M(i, k) != 0.0)
+                subtractScaled(&M(i, r), row, M(i, k), ny + 1);
+    }
+    const auto solution = M.rightCols(ny + 1);
+    // A partition kept from earlier cycles must stay about as well
+    // conditioned as when it was chosen.
+    const double conditioning = smallest / largest;
     if (chosen_conditioning_ < 0.0)
         chosen_conditioning_ = conditioning;
     else if (!(conditioning >= 0.1 * chosen_conditioning_))
         return false;
-    K_ = lu_.solve(B2_);
-    z0_pivot_ = lu_.solve(c1_);
+    K_ = solution.leftCols(ny);
+    z0_pivot_ = solution.col(ny);
     // The rows left out must stay combinations of the others: B_o N = 0.
     if (other_rows_.empty())
         return true;

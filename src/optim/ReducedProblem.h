@@ -127,9 +127,9 @@ private:
     std::vector<int> y_index_, pivot_index_; ///< per variable of z: its index in y, or in pivots_ (else -1)
     double chosen_conditioning_ = 0.0; ///< min/max |U_ii| of B1 when chosen
     Eigen::FullPivLU<Eigen::MatrixXd> choice_lu_;
-    Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
-    Eigen::MatrixXd B1_, B2_, K_, other_N_;
-    Eigen::VectorXd c1_, z0_pivot_, residual_;
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> elimination_; ///< [B1 | B2 c1]
+    Eigen::MatrixXd K_;
+    Eigen::VectorXd z0_pivot_, residual_;
 
     // X = P y + p: per column of X, its index in y (unit row) or its row of
     // the dense rows P_dense_, p_dense_ (both in the order of X's columns).
