@@ -82,7 +82,10 @@ void bindOptim(nb::module_& m)
         .value("NotSolvedYet", ReturnCode::NotSolvedYet, "update() has not run")
         .value("PrimalInfeasible", ReturnCode::PrimalInfeasible, "the constraints cannot all hold")
         .value("DualInfeasible", ReturnCode::DualInfeasible, "the cost is unbounded below")
-        .value("MaxIterationsReached", ReturnCode::MaxIterationsReached, "the solver stopped before converging")
+        .value("MaxIterationsReached", ReturnCode::MaxIterationsReached,
+               "the solver stopped at its iteration budget before converging")
+        .value("TimeBudgetExceeded", ReturnCode::TimeBudgetExceeded,
+               "the solve took longer than the solver's time budget")
         .value("InvalidInput", ReturnCode::InvalidInput, "the robot state held a NaN or an infinity")
         .value("NumericalFailure", ReturnCode::NumericalFailure,
                "the solver returned a non-finite or unusable result")
@@ -156,7 +159,14 @@ void bindOptim(nb::module_& m)
         .def("getIterations", &QPSolver::getIterations)
         .def("setTolerance", &QPSolver::setTolerance, "tolerance"_a,
              "Convergence tolerance (primal and dual residuals, absolute).")
-        .def("getTolerance", &QPSolver::getTolerance);
+        .def("getTolerance", &QPSolver::getTolerance)
+        .def("setIterationBudget", &QPSolver::setIterationBudget, "iterations"_a,
+             "The most iterations one solve may take (> 0).")
+        .def("getIterationBudget", &QPSolver::getIterationBudget)
+        .def("setTimeBudget", &QPSolver::setTimeBudget, "seconds"_a,
+             "The longest one solve may take, in seconds; 0 for none.")
+        .def("getTimeBudget", &QPSolver::getTimeBudget)
+        .def("getSolveTime", &QPSolver::getSolveTime, "How long the last solve took, in seconds.");
 
     // The command and solution getters return copies: the controller
     // rewrites them on every update, so a view kept by the caller (e.g. a
@@ -222,7 +232,7 @@ void bindOptim(nb::module_& m)
              "For drives that already compensate gravity.")
         .def("getProblem", &Controller::getProblem, nb::rv_policy::reference_internal,
              "The QP assembled by the last update (its matrices are returned as copies).")
-        .def("getSolver", &Controller::getSolver, nb::rv_policy::reference_internal);
+        .def("getSolver", nb::overload_cast<>(&Controller::getSolver), nb::rv_policy::reference_internal);
 }
 
 } // namespace orca::python

@@ -100,6 +100,19 @@ ControllerConfiguration ControllerConfiguration::fromNode(const ConfigurationNod
         return config;
     }
     config.controller->removeGravityTorquesFromSolution(remove_gravity);
+    auto& qp = config.controller->getSolver();
+    const int iteration_budget = node.getInt("qp_iteration_budget", qp.getIterationBudget());
+    const double time_budget = node.getDouble("qp_time_budget", qp.getTimeBudget());
+    try {
+        qp.setIterationBudget(iteration_budget);
+    } catch (const Error& e) {
+        node.reportError("qp_iteration_budget", e.what());
+    }
+    try {
+        qp.setTimeBudget(time_budget);
+    } catch (const Error& e) {
+        node.reportError("qp_time_budget", e.what());
+    }
     const Factory& factory = Factory::instance();
     auto& controller = *config.controller;
     loadObjects<task::GenericTask>(

@@ -69,7 +69,7 @@ EiquadprogSolver::EiquadprogSolver()
 
 EiquadprogSolver::~EiquadprogSolver() = default;
 
-ReturnCode EiquadprogSolver::solve(const Problem& problem)
+ReturnCode EiquadprogSolver::solveWithinBudget(const Problem& problem)
 {
     using namespace eiquadprog::solvers;
     auto& d = *impl_;
@@ -162,6 +162,7 @@ ReturnCode EiquadprogSolver::solve(const Problem& problem)
         d.llt.compute(H);
         if (d.llt.info() != Eigen::Success)
             return ReturnCode::NumericalFailure;
+        d.qp.setMaxIter(iteration_budget_);
         status = d.qp.solve_quadprog(H, problem.getGradient(), d.CE, d.ce0, d.CI, d.ci0, d.x);
     } catch (const std::exception&) {
         return ReturnCode::NumericalFailure;

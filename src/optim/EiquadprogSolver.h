@@ -25,9 +25,10 @@ public:
     ~EiquadprogSolver() override;
 
     QPSolverImplType getImplType() const override { return QPSolverImplType::eiquadprog; }
-    ReturnCode solve(const Problem& problem) override;
 
 private:
+    ReturnCode solveWithinBudget(const Problem& problem) override;
+
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

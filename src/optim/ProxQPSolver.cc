@@ -9,6 +9,8 @@ namespace orca::optim {
 namespace {
 // ProxQP reads bounds beyond +-1e20 as absent.
 constexpr double kInfiniteBound = 1e20;
+// Outer iterations between two looks at the clock when there is a time budget.
+constexpr int kOuterIterationsPerRound = 5;
 
 void clampBounds(Eigen::VectorXd& v)
 {
@@ -32,7 +34,7 @@ ProxQPSolver::ProxQPSolver()
 
 ProxQPSolver::~ProxQPSolver() = default;
 
-ReturnCode ProxQPSolver::solve(const Problem& problem)
+ReturnCode ProxQPSolver::solveWithinBudget(const Problem& problem)
 {
     using namespace proxsuite::proxqp;
     auto& d = *impl_;
@@ -45,6 +47,7 @@ ReturnCode ProxQPSolver::solve(const Problem& problem)
     for (int i = 0; i < m; ++i)
         n_eq += lbA[i] == ubA[i] ? 1 : 0;
     const int n_in = m - n_eq;
+    iterations_ = 0;
     // Always with variable bounds (infinite ones are harmless): on the
     // reduced contact problems, ProxQP built without them reported primal
     // infeasibility where it otherwise finds the solution.
@@ -115,13 +118,27 @@ ReturnCode ProxQPSolver::solve(const Problem& problem)
             d.qp->update(H, unchanged, d.A_eq, unchanged, d.C_in, unchanged, unchanged, unchanged, unchanged, true);
         }
         d.qp->results.z.setZero();
-        d.qp->solve();
+        // Its outer iterations are bounded by the iteration budget. ProxQP
+        // has no clock: with a time budget it runs in rounds of a few outer
+        // iterations, each continuing from the last one's result (the warm
+        // start), and stops between two rounds once the time is up.
+        const int round = time_budget_ > 0.0 ? std::min(kOuterIterationsPerRound, iteration_budget_)
+                                             : iteration_budget_;
+        for (int used = 0;;) {
+            d.qp->settings.max_iter = std::min(round, iteration_budget_ - used);
+            d.qp->solve();
+            used += static_cast<int>(d.qp->results.info.iter_ext);
+            iterations_ += static_cast<int>(d.qp->results.info.iter);
+            if (d.qp->results.info.status != QPSolverOutput::PROXQP_MAX_ITER_REACHED || used >= iteration_budget_)
+                break;
+            if (time_budget_ > 0.0 && elapsed() >= time_budget_)
+                return ReturnCode::TimeBudgetExceeded;
+        }
     } catch (const std::exception&) {
         d.qp.reset();
         return ReturnCode::NumericalFailure;
     }
 
-    iterations_ = static_cast<int>(d.qp->results.info.iter);
     switch (d.qp->results.info.status) {
     case QPSolverOutput::PROXQP_SOLVED:
         if (!d.qp->results.x.allFinite())

@@ -18,9 +18,10 @@ public:
     ~ProxQPSolver() override;
 
     QPSolverImplType getImplType() const override { return QPSolverImplType::proxqp; }
-    ReturnCode solve(const Problem& problem) override;
 
 private:
+    ReturnCode solveWithinBudget(const Problem& problem) override;
+
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -7,10 +7,6 @@
 namespace orca::optim {
 
 namespace {
-// Working-set changes allowed per init or hotstart: bounds the time one
-// control cycle can spend in the solver.
-constexpr int kMaxWorkingSetRecalculations = 1000;
-
 using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // qpOASES reads bounds beyond +-INFTY (1e20) as absent; an actual infinity
@@ -65,7 +61,7 @@ QPOASESSolver::QPOASESSolver()
 
 QPOASESSolver::~QPOASESSolver() = default;
 
-ReturnCode QPOASESSolver::solve(const Problem& problem)
+ReturnCode QPOASESSolver::solveWithinBudget(const Problem& problem)
 {
     using namespace qpOASES;
     auto& d = *impl_;
@@ -101,25 +97,37 @@ ReturnCode QPOASESSolver::solve(const Problem& problem)
         clampBounds(problem.getUpperBound(), d.ubA);
         const double* g = problem.getGradient().data();
 
+        // The budgets are shared by the hotstart and, when it fails, the
+        // init after it: qpOASES stops at either (working-set changes, and
+        // the time given as cputime).
         returnValue status = RET_HOTSTART_FAILED;
-        if (d.initialised) {
-            int_t nWSR = kMaxWorkingSetRecalculations;
-            status = d.qp->hotstart(d.H_matrix.get(), g, d.A_matrix.get(), d.lb.data(), d.ub.data(), d.lbA.data(),
-                                    d.ubA.data(), nWSR);
+        int_t budget = iteration_budget_;
+        const auto run = [&](auto&& step) {
+            int_t nWSR = budget;
+            real_t seconds = time_budget_ > 0.0 ? time_budget_ - elapsed() : 0.0;
+            status = step(nWSR, time_budget_ > 0.0 ? &seconds : nullptr);
             iterations_ += static_cast<int>(nWSR);
-        }
+            budget -= nWSR;
+        };
+        if (d.initialised)
+            run([&](int_t& nWSR, real_t* seconds) {
+                return d.qp->hotstart(d.H_matrix.get(), g, d.A_matrix.get(), d.lb.data(), d.ub.data(), d.lbA.data(),
+                                      d.ubA.data(), nWSR, seconds);
+            });
         // A failed hotstart leaves a working set that may not be worth
         // continuing from (infeasible homotopy, degenerate factorisation):
-        // start again from scratch once.
-        if (status != SUCCESSFUL_RETURN) {
-            int_t nWSR = kMaxWorkingSetRecalculations;
-            status = d.qp->init(d.H_matrix.get(), g, d.A_matrix.get(), d.lb.data(), d.ub.data(), d.lbA.data(),
-                                d.ubA.data(), nWSR);
-            iterations_ += static_cast<int>(nWSR);
-        }
+        // start again from scratch once, if the budgets leave room.
+        const bool room = budget > 0 && (time_budget_ == 0.0 || elapsed() < time_budget_);
+        if (status != SUCCESSFUL_RETURN && room)
+            run([&](int_t& nWSR, real_t* seconds) {
+                return d.qp->init(d.H_matrix.get(), g, d.A_matrix.get(), d.lb.data(), d.ub.data(), d.lbA.data(),
+                                  d.ubA.data(), nWSR, seconds);
+            });
         d.initialised = status == SUCCESSFUL_RETURN;
-        if (status != SUCCESSFUL_RETURN)
-            return toReturnCode(status);
+        if (status != SUCCESSFUL_RETURN) {
+            const bool late = time_budget_ > 0.0 && elapsed() >= time_budget_;
+            return status == RET_MAX_NWSR_REACHED && late ? ReturnCode::TimeBudgetExceeded : toReturnCode(status);
+        }
 
         if (d.qp->getPrimalSolution(d.x.data()) != SUCCESSFUL_RETURN || !d.x.allFinite()) {
             d.initialised = false;

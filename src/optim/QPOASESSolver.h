@@ -24,9 +24,10 @@ public:
     ~QPOASESSolver() override;
 
     QPSolverImplType getImplType() const override { return QPSolverImplType::qpOASES; }
-    ReturnCode solve(const Problem& problem) override;
 
 private:
+    ReturnCode solveWithinBudget(const Problem& problem) override;
+
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -10,6 +10,7 @@ const char* toString(ReturnCode code)
     case ReturnCode::PrimalInfeasible: return "PrimalInfeasible";
     case ReturnCode::DualInfeasible: return "DualInfeasible";
     case ReturnCode::MaxIterationsReached: return "MaxIterationsReached";
+    case ReturnCode::TimeBudgetExceeded: return "TimeBudgetExceeded";
     case ReturnCode::InvalidInput: return "InvalidInput";
     case ReturnCode::NumericalFailure: return "NumericalFailure";
     case ReturnCode::TaskFailure: return "TaskFailure";

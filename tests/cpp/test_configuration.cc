@@ -135,6 +135,10 @@ TEST(ControllerConfiguration, EveryKindOfMistakeNamesItsPath)
     expectProblems(replaced(kPandaYaml, "qp_solver: eiquadprog", "qp_solver: gurobi"),
                    {"controller.qp_solver", "expected one of", "eiquadprog", "'gurobi'"});
     expectProblems(replaced(kPandaYaml, "  - name: posture\n", "  - nom: posture\n"), {"controller.tasks[1].name: missing"});
+    expectProblems(replaced(kPandaYaml, "qp_solver: eiquadprog", "qp_solver: eiquadprog\n  qp_iteration_budget: 0"),
+                   {"controller.qp_iteration_budget", "expected a positive number"});
+    expectProblems(replaced(kPandaYaml, "qp_solver: eiquadprog", "qp_solver: eiquadprog\n  qp_time_budget: -0.001"),
+                   {"controller.qp_time_budget", "expected a finite, non-negative number of seconds"});
     expectProblems("robot: [1, 2", {"not valid YAML"});
 }
 

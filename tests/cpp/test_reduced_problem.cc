@@ -1,6 +1,7 @@
 // The problem the solver gets (every equality eliminated, see
 // src/optim/ReducedProblem.h) has the minimiser of the full one: on random
 // instances both give the same X, on every backend.
+#include "TalosBalanceController.h"
 #include "TestRobots.h"
 
 #include <orca/orca.h>
@@ -10,44 +11,6 @@
 using namespace orca;
 
 namespace {
-
-/// Talos on two contacts with the balance tasks and every limit, at a random
-/// near-standing state.
-std::unique_ptr<optim::Controller> talosController(std::shared_ptr<robot::RobotModel> robot,
-                                                   optim::QPSolverImplType solver, bool reduce)
-{
-    auto controller = std::make_unique<optim::Controller>("talos", robot, optim::ResolutionStrategy::OneLevelWeighted,
-                                                          solver);
-    controller->setProblemReduction(reduce);
-    for (const std::string foot : {"left_sole_link", "right_sole_link"}) {
-        auto contact = controller->addConstraint<constraint::Contact>(foot);
-        contact->setContactFrame(foot);
-        contact->setFrictionCoeff(0.6);
-        contact->setContactRectangle(-0.09, 0.09, -0.05, 0.05);
-        contact->setNormalForceLimits(10.0, 1500.0);
-    }
-    auto com = controller->addTask<task::CoMTask>("com");
-    com->pid()->setProportionalGain(50.0);
-    com->setDesired(robot->getCenterOfMassPosition() + Eigen::Vector3d(0.0, 0.05, -0.02), Eigen::Vector3d::Zero(),
-                    Eigen::Vector3d::Zero());
-    auto servo = std::make_shared<common::CartesianAccelerationPID>("torso_servo");
-    servo->setControlFrame("torso_2_link");
-    servo->pid()->setProportionalGain(30.0);
-    auto torso = controller->addTask<task::CartesianTask>("torso");
-    torso->setServoController(servo);
-    torso->setSelection((math::Vector6d() << 0, 0, 0, 1, 1, 1).finished());
-    torso->setWeight(0.1);
-    controller->addTask<task::AngularMomentumTask>("momentum")->setWeight(1e-3);
-    auto posture = controller->addTask<task::JointAccelerationTask>("posture");
-    posture->setWeight(1e-2);
-    posture->pid()->setProportionalGain(20.0);
-    controller->addTask<task::RegularisationTask<optim::ControlVariable::ExternalWrenches>>("wrenches")->setWeight(1e-7);
-    controller->addConstraint<constraint::JointTorqueLimitConstraint>("torque_limits");
-    controller->addConstraint<constraint::JointPositionLimitConstraint>("position_limits");
-    controller->addConstraint<constraint::JointVelocityLimitConstraint>("velocity_limits");
-    controller->activateTasksAndConstraints();
-    return controller;
-}
 
 class ReducedProblem : public ::testing::TestWithParam<optim::QPSolverImplType> {};
 
@@ -65,8 +28,8 @@ TEST_P(ReducedProblem, GivesTheSolutionOfTheFullProblemOnTalos)
     for (int trial = 0; trial < 20; ++trial) {
         robot->setRobotState(test::randomPose(rng), test::randomVector(n, rng, 0.1), test::randomVector(6, rng, 0.2),
                              test::randomVector(n, rng, 0.3), Eigen::Vector3d(0, 0, -9.81));
-        auto full = talosController(robot, GetParam(), false);
-        auto reduced = talosController(robot, GetParam(), true);
+        auto full = test::talosBalanceController(robot, GetParam(), false);
+        auto reduced = test::talosBalanceController(robot, GetParam(), true);
         // Wherever the full problem is solved the reduced one is too (ProxQP
         // sometimes fails on the full problem, with its 56 equalities, where
         // the reduced one succeeds).
@@ -108,8 +71,8 @@ TEST_P(ReducedProblem, KeepsGivingTheFullSolutionAsTheStateMovesFromCycleToCycle
     };
     robot->setRobotState(basePose(1.0), Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(6),
                          Eigen::VectorXd::Zero(n), Eigen::Vector3d(0, 0, -9.81));
-    auto full = talosController(robot, GetParam(), false);
-    auto reduced = talosController(robot, GetParam(), true);
+    auto full = test::talosBalanceController(robot, GetParam(), false);
+    auto reduced = test::talosBalanceController(robot, GetParam(), true);
     int compared = 0;
     for (int cycle = 0; cycle < 30; ++cycle) {
         // Small steps, then a jump to an unrelated state every tenth cycle.
@@ -157,7 +120,7 @@ TEST_P(ReducedProblem, RedundantEqualitiesAreLeftOutAndStillHold)
     std::mt19937 rng(54);
     robot->setRobotState(test::randomPose(rng), test::randomVector(n, rng, 0.1), test::randomVector(6, rng, 0.2),
                          test::randomVector(n, rng, 0.3), Eigen::Vector3d(0, 0, -9.81));
-    auto controller = talosController(robot, GetParam(), true);
+    auto controller = test::talosBalanceController(robot, GetParam(), true);
     auto again = controller->addConstraint<constraint::Contact>("left_again");
     again->setContactFrame("left_sole_link");
     again->setFrictionCoeff(0.6);

@@ -169,7 +169,7 @@ def test_enums_have_the_cpp_value_names():
         ],
         orca.robot.BaseType: ["Fixed", "Floating"],
         orca.optim.ReturnCode: [
-            "Success", "NotSolvedYet", "PrimalInfeasible", "DualInfeasible", "MaxIterationsReached",
+            "Success", "NotSolvedYet", "PrimalInfeasible", "DualInfeasible", "MaxIterationsReached", "TimeBudgetExceeded",
             "InvalidInput", "NumericalFailure", "TaskFailure",
         ],
         orca.optim.QPSolverImplType: ["proxqp", "eiquadprog", "qpOASES"],
@@ -372,6 +372,21 @@ def test_every_solver_gives_the_same_torque(solver):
     assert controller.update(0.0, 1e-3), controller.getReturnCode()
     np.testing.assert_allclose(controller.getJointTorqueCommand(), reference_tau.getJointTorqueCommand(),
                                rtol=1e-5, atol=1e-6)
+
+
+def test_solver_budgets_are_set_through_the_controller():
+    controller = reach_controller(panda(Q0, np.zeros(NDOF)), cpp_posture())
+    solver = controller.getSolver()
+    assert solver.getIterationBudget() == 1000 and solver.getTimeBudget() == 0.0
+    solver.setTimeBudget(1e-9)  # no solve is that fast: the result is refused
+    assert not controller.update(0.0, 1e-3)
+    assert controller.getReturnCode() == orca.optim.ReturnCode.TimeBudgetExceeded
+    assert np.isfinite(controller.getJointTorqueCommand()).all()
+    assert controller.getSolver().getSolveTime() > 1e-9
+    solver.setTimeBudget(0.0)
+    assert controller.update(1e-3, 1e-3)
+    with pytest.raises(RuntimeError, match="iteration budget 0: expected a positive number"):
+        solver.setIterationBudget(0)
 
 
 def test_task_lifecycle_and_removal():

@@ -118,13 +118,15 @@ public:
     /// the last update (assembled on demand when the solver got the reduced one).
     const Problem& getProblem() const;
     /// The problem the solver gets: by default the equalities are eliminated
-    /// first (the torques from the dynamics, then a null-space basis of the
-    /// rest; see src/optim/ReducedProblem.h), which gives the same solution
+    /// first (the torques from the dynamics, then the rest by a partition of
+    /// the variables; see src/optim/ReducedProblem.h), which gives the same solution
     /// on far fewer variables. False gives the solver the full problem.
     void setProblemReduction(bool reduce) { reduce_ = reduce; }
     bool getProblemReduction() const { return reduce_; }
     const Problem& getSolvedProblem() const;
     const QPSolver& getSolver() const { return *solver_; }
+    /// The backend, for its tolerance and budgets.
+    QPSolver& getSolver() { return *solver_; }
 
 private:
     void attach(common::TaskBase& object);

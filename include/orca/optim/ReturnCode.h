@@ -8,7 +8,8 @@ enum class ReturnCode {
     NotSolvedYet,         ///< update() has not run
     PrimalInfeasible,     ///< the constraints cannot all hold
     DualInfeasible,       ///< the cost is unbounded below
-    MaxIterationsReached, ///< the solver stopped before converging
+    MaxIterationsReached, ///< the solver stopped at its iteration budget before converging
+    TimeBudgetExceeded,   ///< the solve took longer than the solver's time budget
     InvalidInput,         ///< the robot state held a NaN or an infinity
     NumericalFailure,     ///< the solver returned a non-finite or unusable result
     TaskFailure           ///< a task or constraint raised while updating (e.g. one written in Python)
