@@ -73,6 +73,7 @@ set(ORCA_SOURCES
   src/optim/QPOASESSolver.cc
   src/optim/QPSolver.cc
   src/optim/ReducedProblem.cc
+  src/optim/TorqueOutput.cc
   src/optim/QPSolverImplType.cc
   src/optim/ResolutionStrategy.cc
   src/optim/ReturnCode.cc

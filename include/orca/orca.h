@@ -29,6 +29,7 @@
 #include <orca/optim/ControlVariable.h>
 #include <orca/optim/ControlVariableMapping.h>
 #include <orca/optim/Controller.h>
+#include <orca/optim/FallbackPolicy.h>
 #include <orca/optim/Problem.h>
 #include <orca/optim/QPSolver.h>
 #include <orca/optim/QPSolverImplType.h>

@@ -6,8 +6,10 @@
 #include <orca/task/RegularisationTask.h>
 
 #include "optim/ReducedProblem.h"
+#include "optim/TorqueOutput.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace orca::optim {
 
@@ -67,6 +69,11 @@ Controller::Controller(std::string name, std::shared_ptr<robot::RobotModel> robo
     solution_.setZero(mapping_->getTotalSize());
     joint_torque_command_.setZero(ndof);
     joint_acceleration_command_.setZero(ndof);
+    solution_torque_.setZero(ndof);
+    safe_command_.setZero(ndof);
+    last_gravity_.setZero(ndof);
+    output_ = std::make_unique<TorqueOutput>();
+    output_->resize(ndof, robot_->getJointTorqueMax());
 }
 
 Controller::~Controller() = default;
@@ -246,20 +253,82 @@ void Controller::setGlobalRegularisationWeight(double weight)
 
 bool Controller::update(double current_time, double dt)
 {
+    bool solved = false;
     if (!robot_->isStateValid()) {
         return_code_ = ReturnCode::InvalidInput;
-        return false;
+    } else {
+        // Nothing escapes the control loop: a task that raises (a Python one,
+        // or a user's C++ one) fails the cycle.
+        try {
+            solved = updateTasksAndSolve(current_time, dt);
+        } catch (const std::exception& e) {
+            return_code_ = ReturnCode::TaskFailure;
+            error_message_ = e.what();
+        }
     }
-    // Nothing escapes the control loop: a task that raises (a Python one, or
-    // a user's C++ one) fails the cycle and the last command is kept.
+    // The command, whatever happened (see TorqueOutput).
+    if (solved) {
+        output_->fromSolution(solution_torque_, dt);
+        last_gravity_ = robot_->getGeneralizedGravityTorques().tail(last_gravity_.size());
+    } else
+        output_->afterFailure(safeCommand(), dt);
+    joint_torque_command_ = output_->command();
+    if (!solved || !on_update_end_)
+        return solved;
     try {
-        return updateTasksAndSolve(current_time, dt);
+        on_update_end_(current_time, dt);
     } catch (const std::exception& e) {
         return_code_ = ReturnCode::TaskFailure;
         error_message_ = e.what();
         return false;
     }
+    return true;
 }
+
+const Eigen::VectorXd& Controller::safeCommand()
+{
+    const auto& policy = output_->getFallbackPolicy();
+    const int n = static_cast<int>(safe_command_.size());
+    if (robot_->isStateValid()) {
+        last_gravity_ = robot_->getGeneralizedGravityTorques().tail(n);
+        safe_command_ = last_gravity_ - policy.joint_damping * robot_->getGeneralisedVelocity().tail(n);
+    } else {
+        safe_command_ = last_gravity_; // no velocity to damp
+    }
+    if (remove_gravity_)
+        safe_command_ -= last_gravity_;
+    return safe_command_;
+}
+
+void Controller::setFallbackPolicy(const FallbackPolicy& policy)
+{
+    if (policy.hold_cycles < 0)
+        throw Error("Controller '" + name_ + "': fallback hold_cycles " + std::to_string(policy.hold_cycles) +
+                    ": expected a number of cycles >= 0");
+    if (!(std::isfinite(policy.joint_damping) && policy.joint_damping >= 0.0))
+        throw Error("Controller '" + name_ + "': fallback joint_damping " + std::to_string(policy.joint_damping) +
+                    ": expected a finite value >= 0");
+    output_->setFallbackPolicy(policy);
+}
+
+const FallbackPolicy& Controller::getFallbackPolicy() const { return output_->getFallbackPolicy(); }
+
+void Controller::setTorqueRateLimit(const Eigen::VectorXd& max_rate)
+{
+    const int n = robot_->getNrOfDegreesOfFreedom();
+    if (max_rate.size() != 0 && max_rate.size() != n)
+        throw Error("Controller '" + name_ + "': torque rate limit of size " + std::to_string(max_rate.size()) +
+                    ": expected " + std::to_string(n) + " values (one per joint), or none");
+    for (Eigen::Index i = 0; i < max_rate.size(); ++i)
+        if (!(max_rate[i] > 0.0))
+            throw Error("Controller '" + name_ + "': torque rate limit of joint " + std::to_string(i) + " is " +
+                        std::to_string(max_rate[i]) + ": expected a value > 0 (N.m/s; +inf for none)");
+    output_->setRateLimit(max_rate);
+}
+
+const Eigen::VectorXd& Controller::getTorqueRateLimit() const { return output_->getRateLimit(); }
+
+CommandSource Controller::getCommandSource() const { return output_->source(); }
 
 const Problem& Controller::getProblem() const
 {
@@ -326,12 +395,10 @@ bool Controller::updateTasksAndSolve(double current_time, double dt)
     for (auto* owner : wrench_owners_)
         owner->setExternalWrenchSolution(
             x.segment(mapping_->getIndex(ControlVariable::ExternalWrench, owner->getExternalWrenchIndex()), 6));
-    joint_torque_command_ = x.segment(torque.start, torque.size);
+    solution_torque_ = x.segment(torque.start, torque.size);
     joint_acceleration_command_ = x.segment(acceleration.start, acceleration.size);
     if (remove_gravity_)
-        joint_torque_command_ -= robot_->getGeneralizedGravityTorques().tail(torque.size);
-    if (on_update_end_)
-        on_update_end_(current_time, dt);
+        solution_torque_ -= robot_->getGeneralizedGravityTorques().tail(torque.size);
     return true;
 }
 

@@ -191,7 +191,14 @@ TEST(ControllerCycle, TorqueIsRneaOfTheAccelerationsAndTheTaskIsRealised)
         Eigen::VectorXd pin_q, pin_v;
         toPinocchio(*robot, Eigen::Matrix4d::Identity(), Eigen::VectorXd::Zero(6), ref, pin_q, pin_v);
         const Eigen::VectorXd tau = pinocchio::rnea(ref.model, *ref.data, pin_q, pin_v, dnu);
-        EXPECT_LT((controller.getJointTorqueCommand() - tau).norm(), 1e-6 * tau.norm()) << "trial " << trial;
+        const auto torques = controller.getControlVariableMapping().getSegment(optim::ControlVariable::JointTorque);
+        EXPECT_LT((controller.getSolution().segment(torques.start, torques.size) - tau).norm(), 1e-6 * tau.norm())
+            << "trial " << trial;
+        // The command sent is that torque within the URDF's effort limits
+        // (random states ask for more than the Panda's motors give).
+        const Eigen::VectorXd& limit = robot->getJointTorqueMax();
+        const auto clamped = [&](const Eigen::VectorXd& t) { return t.cwiseMax(-limit).cwiseMin(limit).eval(); };
+        EXPECT_LT((controller.getJointTorqueCommand() - clamped(tau)).norm(), 1e-6 * tau.norm()) << "trial " << trial;
 
         const Eigen::VectorXd achieved =
             robot->getFrameFreeFloatingJacobian("panda_hand") * dnu + robot->getFrameBiasAcc("panda_hand");
@@ -201,6 +208,6 @@ TEST(ControllerCycle, TorqueIsRneaOfTheAccelerationsAndTheTaskIsRealised)
         controller.removeGravityTorquesFromSolution(true);
         ASSERT_TRUE(controller.update(0.0, 0.001));
         const Eigen::VectorXd g = pinocchio::computeGeneralizedGravity(ref.model, *ref.data, pin_q);
-        EXPECT_LT((controller.getJointTorqueCommand() - (tau - g)).norm(), 1e-6 * tau.norm());
+        EXPECT_LT((controller.getJointTorqueCommand() - clamped(tau - g)).norm(), 1e-6 * tau.norm());
     }
 }

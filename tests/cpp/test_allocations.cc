@@ -35,6 +35,8 @@ TEST_P(Allocations, NonePerCycleAfterTheFirst)
     std::mt19937 rng(5);
     test::setRandomState(*robot, rng);
     optim::Controller controller("c", robot, optim::ResolutionStrategy::OneLevelWeighted, GetParam());
+    // A time budget never reached, so that ProxQP runs in rounds (see QPSolver).
+    controller.getSolver().setTimeBudget(1.0);
     auto servo = std::make_shared<common::CartesianAccelerationPID>("servo");
     servo->setControlFrame("arm_left_7_link");
     servo->pid()->setProportionalGain(50.0);

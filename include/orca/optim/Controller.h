@@ -1,6 +1,7 @@
 #pragma once
 
 #include <orca/optim/ControlVariableMapping.h>
+#include <orca/optim/FallbackPolicy.h>
 #include <orca/optim/Problem.h>
 #include <orca/optim/QPSolver.h>
 #include <orca/optim/QPSolverImplType.h>
@@ -28,6 +29,7 @@ class DynamicsEquationConstraint;
 namespace orca::optim {
 
 class ReducedProblem;
+class TorqueOutput;
 
 /// The whole-body controller. Each update(t, dt) reads the robot's state,
 /// updates every active task and constraint, assembles the QP on
@@ -101,9 +103,22 @@ public:
     void onUpdateEndCallback(UpdateCallback callback) { on_update_end_ = std::move(callback); }
 
     /// One control cycle at the robot's current state. Never throws: on
-    /// failure it returns false, getReturnCode() says why and the previous
-    /// torque command is kept (zero before the first success).
+    /// failure it returns false, getReturnCode() says why and the command
+    /// follows the fallback policy (the last valid one held, then the safe
+    /// command). Either way the command is finite, rate limited if a rate
+    /// limit is set, and within the robot's torque limits (the URDF's
+    /// efforts; a joint without one is not clamped).
     bool update(double current_time, double dt);
+    /// orca::Error for a negative hold count or a negative or non-finite damping.
+    void setFallbackPolicy(const FallbackPolicy& policy);
+    const FallbackPolicy& getFallbackPolicy() const;
+    /// The most each joint torque may change per second (N.m/s), applied to
+    /// every command after the first; +inf for none on a joint, an empty
+    /// vector for none at all. orca::Error for a wrong size or a value <= 0.
+    void setTorqueRateLimit(const Eigen::VectorXd& max_rate);
+    const Eigen::VectorXd& getTorqueRateLimit() const;
+    /// Where the current command came from.
+    CommandSource getCommandSource() const;
     bool solutionFound() const { return return_code_ == ReturnCode::Success; }
     ReturnCode getReturnCode() const { return return_code_; }
     /// With ReturnCode::TaskFailure, what the failing task or constraint raised.
@@ -161,6 +176,11 @@ private:
     std::vector<common::TaskBase*> pending_removal_;
     bool reduce_ = true;
     std::unique_ptr<ReducedProblem> reduced_;
+    std::unique_ptr<TorqueOutput> output_;
+    Eigen::VectorXd solution_torque_;     ///< this cycle's, before the output stage
+    Eigen::VectorXd safe_command_, last_gravity_;
+    /// g(q) - D dq (without g when removing gravity), at the last valid state.
+    const Eigen::VectorXd& safeCommand();
     UpdateCallback on_update_begin_, on_update_end_;
 
     ReturnCode return_code_ = ReturnCode::NotSolvedYet;
