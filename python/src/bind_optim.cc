@@ -77,6 +77,26 @@ void bindOptim(nb::module_& m)
         .value("Generalized", ResolutionStrategy::Generalized)
         .def("__str__", [](ResolutionStrategy v) { return toString(v); });
 
+    nb::class_<FallbackPolicy>(m, "FallbackPolicy",
+                               "After a failed cycle: the last valid command held for hold_cycles cycles, then "
+                               "the safe command g(q) - joint_damping * dq.")
+        .def(nb::init<>())
+        .def(
+            "__init__",
+            [](FallbackPolicy* self, int hold_cycles, double joint_damping) {
+                new (self) FallbackPolicy{hold_cycles, joint_damping};
+            },
+            "hold_cycles"_a, "joint_damping"_a = 0.0)
+        .def_rw("hold_cycles", &FallbackPolicy::hold_cycles)
+        .def_rw("joint_damping", &FallbackPolicy::joint_damping);
+
+    nb::enum_<CommandSource>(m, "CommandSource", "Where the last torque command came from.")
+        .value("NoCommand", CommandSource::NoCommand, "no command yet (zero torques)")
+        .value("Solution", CommandSource::Solution)
+        .value("HeldCommand", CommandSource::HeldCommand, "the last valid command, held after a failure")
+        .value("SafeCommand", CommandSource::SafeCommand, "gravity compensation and damping")
+        .def("__str__", [](CommandSource v) { return toString(v); });
+
     nb::enum_<ReturnCode>(m, "ReturnCode", "Outcome of one control cycle.")
         .value("Success", ReturnCode::Success)
         .value("NotSolvedYet", ReturnCode::NotSolvedYet, "update() has not run")
@@ -216,16 +236,24 @@ void bindOptim(nb::module_& m)
         .def("setGlobalRegularisationWeight", &Controller::setGlobalRegularisationWeight, "weight"_a)
         .def("update", &Controller::update, "current_time"_a, "dt"_a,
              "One control cycle at the robot's current state. Never raises: returns False on failure "
-             "(getReturnCode() says why, getErrorMessage() what a failing task raised; the previous torque "
-             "command is kept).")
+             "(getReturnCode() says why, getErrorMessage() what a failing task raised) and the command follows "
+             "the fallback policy. The command is always finite, rate limited if a limit is set, and within "
+             "the robot's torque limits.")
+        .def("setFallbackPolicy", &Controller::setFallbackPolicy, "policy"_a)
+        .def("getFallbackPolicy", &Controller::getFallbackPolicy, nb::rv_policy::copy)
+        .def("setTorqueRateLimit", &Controller::setTorqueRateLimit, "max_rate"_a,
+             "N.m/s per joint (inf for none on a joint), applied after the first command; an empty array for "
+             "none.")
+        .def("getTorqueRateLimit", &Controller::getTorqueRateLimit)
+        .def("getCommandSource", &Controller::getCommandSource, "Where the current command came from.")
         .def("getErrorMessage", &Controller::getErrorMessage,
              "What the task or constraint that failed the last update raised (empty otherwise).")
         .def("solutionFound", &Controller::solutionFound)
         .def("getReturnCode", &Controller::getReturnCode)
         .def("getSolution", &Controller::getSolution, "The full X of the last successful solve (a copy).")
         .def("getJointTorqueCommand", &Controller::getJointTorqueCommand,
-             "tau_j of the last successful solve, minus gravity if removeGravityTorquesFromSolution(True) "
-             "(a copy).")
+             "The command to send (a copy): tau_j of this cycle's solution, minus gravity if "
+             "removeGravityTorquesFromSolution(True), through the fallback, rate limit and torque limits.")
         .def("getJointAccelerationCommand", &Controller::getJointAccelerationCommand,
              "dnu_j of the last successful solve (a copy).")
         .def("removeGravityTorquesFromSolution", &Controller::removeGravityTorquesFromSolution, "remove"_a,

@@ -113,6 +113,25 @@ ControllerConfiguration ControllerConfiguration::fromNode(const ConfigurationNod
     } catch (const Error& e) {
         node.reportError("qp_time_budget", e.what());
     }
+    if (node.has("fallback")) {
+        const ConfigurationNode fallback = node.child("fallback");
+        optim::FallbackPolicy policy = config.controller->getFallbackPolicy();
+        policy.hold_cycles = fallback.getInt("hold_cycles", policy.hold_cycles);
+        policy.joint_damping = fallback.getDouble("joint_damping", policy.joint_damping);
+        try {
+            config.controller->setFallbackPolicy(policy);
+        } catch (const Error& e) {
+            node.reportError("fallback", e.what());
+        }
+    }
+    if (node.has("torque_rate_limit")) {
+        const int n = config.robot->getNrOfDegreesOfFreedom();
+        try {
+            config.controller->setTorqueRateLimit(node.getVector("torque_rate_limit", n, true));
+        } catch (const Error& e) {
+            node.reportError("torque_rate_limit", e.what());
+        }
+    }
     const Factory& factory = Factory::instance();
     auto& controller = *config.controller;
     loadObjects<task::GenericTask>(

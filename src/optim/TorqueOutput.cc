@@ -7,7 +7,7 @@ namespace orca::optim {
 const char* toString(CommandSource source)
 {
     switch (source) {
-    case CommandSource::None: return "None";
+    case CommandSource::NoCommand: return "NoCommand";
     case CommandSource::Solution: return "Solution";
     case CommandSource::HeldCommand: return "HeldCommand";
     case CommandSource::SafeCommand: return "SafeCommand";
@@ -23,7 +23,7 @@ void TorqueOutput::resize(int ndof, const Eigen::VectorXd& torque_max)
     has_valid_ = false;
     sent_ = false;
     failures_ = 0;
-    source_ = CommandSource::None;
+    source_ = CommandSource::NoCommand;
 }
 
 void TorqueOutput::fromSolution(const Eigen::VectorXd& torque, double dt)

@@ -42,7 +42,7 @@ private:
     bool has_valid_ = false;
     bool sent_ = false; ///< a command went out (the rate limit starts from it)
     int failures_ = 0;
-    CommandSource source_ = CommandSource::None;
+    CommandSource source_ = CommandSource::NoCommand;
 };
 
 } // namespace orca::optim

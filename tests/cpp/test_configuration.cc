@@ -139,6 +139,14 @@ TEST(ControllerConfiguration, EveryKindOfMistakeNamesItsPath)
                    {"controller.qp_iteration_budget", "expected a positive number"});
     expectProblems(replaced(kPandaYaml, "qp_solver: eiquadprog", "qp_solver: eiquadprog\n  qp_time_budget: -0.001"),
                    {"controller.qp_time_budget", "expected a finite, non-negative number of seconds"});
+    expectProblems(replaced(kPandaYaml, "qp_solver: eiquadprog",
+                            "qp_solver: eiquadprog\n  fallback: {hold_cycles: 5, joint_damping: -1}"),
+                   {"controller.fallback", "joint_damping", "expected a finite value >= 0"});
+    expectProblems(replaced(kPandaYaml, "qp_solver: eiquadprog",
+                            "qp_solver: eiquadprog\n  fallback: {hold_cyles: 5}"),
+                   {"controller.fallback.hold_cyles: unknown key"});
+    expectProblems(replaced(kPandaYaml, "qp_solver: eiquadprog", "qp_solver: eiquadprog\n  torque_rate_limit: [1, 2]"),
+                   {"controller.torque_rate_limit"});
     expectProblems("robot: [1, 2", {"not valid YAML"});
 }
 
@@ -195,4 +203,22 @@ TEST(ControllerConfiguration, UserTypesJoinTheRegistry)
     config.controller->activateTasksAndConstraints();
     EXPECT_TRUE(config.controller->update(0.0, 0.001));
     expectProblems(replaced(yaml, "      stiffness: 3.5\n", ""), {"controller.tasks[2].stiffness: missing"});
+}
+
+TEST(ControllerConfiguration, SolverBudgetsFallbackAndRateLimitAreRead)
+{
+    const std::string yaml = replaced(kPandaYaml, "qp_solver: eiquadprog",
+                                      "qp_solver: eiquadprog\n"
+                                      "  qp_iteration_budget: 200\n"
+                                      "  qp_time_budget: 0.0005\n"
+                                      "  fallback: {hold_cycles: 7, joint_damping: 1.5}\n"
+                                      "  torque_rate_limit: 500");
+    auto config = common::ControllerConfiguration::fromString(yaml);
+    auto& controller = *config.controller;
+    EXPECT_EQ(controller.getSolver().getIterationBudget(), 200);
+    EXPECT_EQ(controller.getSolver().getTimeBudget(), 0.0005);
+    EXPECT_EQ(controller.getFallbackPolicy().hold_cycles, 7);
+    EXPECT_EQ(controller.getFallbackPolicy().joint_damping, 1.5);
+    const int n = config.robot->getNrOfDegreesOfFreedom();
+    EXPECT_EQ(controller.getTorqueRateLimit(), Eigen::VectorXd::Constant(n, 500.0));
 }

@@ -173,6 +173,7 @@ def test_enums_have_the_cpp_value_names():
             "InvalidInput", "NumericalFailure", "TaskFailure",
         ],
         orca.optim.QPSolverImplType: ["proxqp", "eiquadprog", "qpOASES"],
+        orca.optim.CommandSource: ["NoCommand", "Solution", "HeldCommand", "SafeCommand"],
         orca.optim.ResolutionStrategy: ["OneLevelWeighted", "MultiLevelWeighted", "Generalized"],
         orca.common.TaskState: ["Init", "Activating", "Activated", "Deactivating", "Deactivated", "Error"],
     }
@@ -387,6 +388,25 @@ def test_solver_budgets_are_set_through_the_controller():
     assert controller.update(1e-3, 1e-3)
     with pytest.raises(RuntimeError, match="iteration budget 0: expected a positive number"):
         solver.setIterationBudget(0)
+
+
+def test_fallback_policy_and_rate_limit_from_python():
+    controller = reach_controller(panda(Q0, np.zeros(NDOF)), cpp_posture())
+    controller.setFallbackPolicy(orca.optim.FallbackPolicy(hold_cycles=0, joint_damping=0.0))
+    assert controller.getFallbackPolicy().hold_cycles == 0
+    assert controller.getCommandSource() == orca.optim.CommandSource.NoCommand
+    assert controller.update(0.0, 1e-3)
+    assert controller.getCommandSource() == orca.optim.CommandSource.Solution
+    rate = np.full(NDOF, 100.0)
+    controller.setTorqueRateLimit(rate)
+    np.testing.assert_array_equal(controller.getTorqueRateLimit(), rate)
+    controller.getSolver().setTimeBudget(1e-9)  # every solve now fails: the safe command at once
+    assert not controller.update(1e-3, 1e-3)
+    assert controller.getCommandSource() == orca.optim.CommandSource.SafeCommand
+    with pytest.raises(RuntimeError, match="expected a finite value >= 0"):
+        controller.setFallbackPolicy(orca.optim.FallbackPolicy(hold_cycles=1, joint_damping=-1.0))
+    with pytest.raises(RuntimeError, match="expected 9 values"):
+        controller.setTorqueRateLimit(np.ones(3))
 
 
 def test_task_lifecycle_and_removal():

@@ -17,7 +17,7 @@ struct FallbackPolicy {
 
 /// Where the last torque command came from.
 enum class CommandSource {
-    None,        ///< no command yet (zero torques)
+    NoCommand,   ///< no command yet (zero torques)
     Solution,    ///< this cycle's solution
     HeldCommand, ///< the last valid command, held after a failure
     SafeCommand  ///< gravity compensation and damping (FallbackPolicy)
