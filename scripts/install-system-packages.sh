@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Debian packages the build, the tests and the offscreen renderer need, installed
-# where missing (everything else comes from PyPI through pyproject.toml).
+# where missing (everything else comes from PyPI through pyproject.toml);
+# arguments name more (scripts/fuzz.sh asks for clang).
 set -euo pipefail
-packages=(cmake g++ libgtest-dev libosmesa6)
+packages=(cmake g++ libgtest-dev libosmesa6 "$@")
 missing=()
 for pkg in "${packages[@]}"; do
   dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")

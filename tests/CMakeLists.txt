@@ -40,8 +40,12 @@ add_executable(orca_unit_tests
   cpp/test_torque_output.cc
   cpp/test_tasks.cc
   cpp/test_trajectory.cc
-  cpp/test_finite_differences.cc)
+  cpp/test_finite_differences.cc
+  cpp/test_fuzz_regressions.cc)
 target_link_libraries(orca_unit_tests PRIVATE orca::orca GTest::gtest_main)
+# The fuzz harnesses' loaders and the inputs kept from them (fuzz/).
+target_include_directories(orca_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz)
+target_compile_definitions(orca_unit_tests PRIVATE ORCA_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/../fuzz/regressions")
 target_compile_options(orca_unit_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(orca_unit_tests DISCOVERY_TIMEOUT 60)
 

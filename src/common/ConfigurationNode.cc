@@ -342,11 +342,19 @@ void ConfigurationDocument::checkUnknownKeys()
 {
     auto& d = *document_;
     // Walks the nodes that were read; an unknown key's subtree is not entered.
-    std::function<void(const YAML::Node&, const std::string&)> walk = [&](const YAML::Node& node,
-                                                                         const std::string& path) {
+    // An alias can make a node its own descendant (a: &a [*a]): no
+    // configuration is nested that deep, so the walk stops there and says so.
+    constexpr int kMaxDepth = 64;
+    std::function<void(const YAML::Node&, const std::string&, int)> walk = [&](const YAML::Node& node,
+                                                                              const std::string& path, int depth) {
+        if (depth > kMaxDepth) {
+            d.problems.push_back(path + ": nested more than " + std::to_string(kMaxDepth) +
+                                 " levels deep (an alias inside its own anchor?)");
+            return;
+        }
         if (node.IsSequence()) {
             for (std::size_t i = 0; i < node.size(); ++i)
-                walk(node[i], path + "[" + std::to_string(i) + "]");
+                walk(node[i], path + "[" + std::to_string(i) + "]", depth + 1);
             return;
         }
         if (!node.IsMap())
@@ -360,10 +368,10 @@ void ConfigurationDocument::checkUnknownKeys()
             if (known->second.count(key) == 0)
                 d.problems.push_back(child_path + ": unknown key (expected one of: " + join(known->second) + ")");
             else
-                walk(it->second, child_path);
+                walk(it->second, child_path, depth + 1);
         }
     };
-    walk(*d.root, "");
+    walk(*d.root, "", 0);
 }
 
 const std::vector<std::string>& ConfigurationDocument::problems() const { return document_->problems; }

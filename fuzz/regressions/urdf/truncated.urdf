@@ -1,0 +1,1 @@
+<robot name="r"><link name="a"><visual><geometry><mesh filename="package://nope/x.stl"/></geometry></visual></link><joint
