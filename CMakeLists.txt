@@ -79,6 +79,7 @@ set(ORCA_SOURCES
   src/optim/ReturnCode.cc
   src/robot/PackagePaths.cc
   src/robot/RobotModel.cc
+  src/robot/UrdfTree.cc
   src/task/AngularMomentumTask.cc
   src/task/CartesianTask.cc
   src/task/CoMTask.cc

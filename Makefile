@@ -9,7 +9,7 @@ PREFIX_PATH = $$($(PYTHON) -m orca --cmake-prefix-path)
 # use the orca (and dependencies) of the current Python environment.
 CONFIGURE = cmake -U "*_DIR" -DCMAKE_PREFIX_PATH="$(PREFIX_PATH)"
 
-.PHONY: system-packages install install-test demo demo-cpp test test-cpp test-python bench clean
+.PHONY: system-packages install install-test demo demo-cpp test test-cpp test-python test-sanitizers fuzz bench clean
 
 system-packages:
 	bash scripts/install-system-packages.sh
@@ -38,6 +38,15 @@ test-cpp:
 
 test-python:
 	$(PYTHON) -m pytest tests/python -q
+
+# The C++ tests under ASan and UBSan (about 20 minutes on 2 cores).
+test-sanitizers:
+	BUILD=$(BUILD) bash scripts/test-sanitizers.sh
+
+# The fuzz harnesses for the YAML and URDF loaders, FUZZ_SECONDS each (at once).
+FUZZ_SECONDS ?= 600
+fuzz:
+	bash scripts/fuzz.sh $(FUZZ_SECONDS)
 
 # Benchmarks (Release build, never part of the tests). TSID=1 also runs the
 # scenarios with TSID, built once by bench/build-tsid.sh (about 10 minutes).

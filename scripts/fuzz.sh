@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-600}
-bash scripts/install-system-packages.sh clang-14 libclang-rt-14-dev
+bash scripts/install-system-packages.sh clang-14 libclang-rt-14-dev libomp-14-dev
 # The library's build requirements (pyproject.toml) and the robot descriptions.
 python3 -m pip install -q $(python3 -c "import tomllib; print(' '.join(tomllib.load(open('pyproject.toml', 'rb'))['build-system']['requires']))") example-robot-data
 build=build/fuzz

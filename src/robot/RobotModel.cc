@@ -4,6 +4,8 @@
 #include <orca/common/Error.h>
 #include <orca/robot/RobotModel.h>
 
+#include "robot/UrdfTree.h"
+
 #include <pinocchio/algorithm/center-of-mass.hpp>
 #include <pinocchio/algorithm/centroidal.hpp>
 #include <pinocchio/algorithm/compute-all-terms.hpp>
@@ -137,6 +139,7 @@ void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseT
     auto impl = std::make_unique<Impl>();
     const std::string source = url.empty() ? "the URDF string" : "'" + url + "'";
     try {
+        checkUrdfTree(urdf_xml);
         if (base == BaseType::Floating)
             pinocchio::urdf::buildModelFromXML(urdf_xml, pinocchio::JointModelFreeFlyer(), impl->model);
         else

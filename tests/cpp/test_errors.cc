@@ -38,6 +38,23 @@ TEST(Errors, MalformedUrdf)
     robot::RobotModel robot("r");
     expectError([&] { robot.loadModelFromString("<robot name='x'><link name='a'></robot"); }, {"not a valid URDF"});
     expectError([&] { robot.loadModelFromString("this is not xml"); }, {"not a valid URDF"});
+    const std::string joint = "<joint name='J' type='revolute'><parent link='P'/><child link='C'/>"
+                              "<axis xyz='0 0 1'/><limit effort='1' velocity='1' lower='-1' upper='1'/></joint>";
+    const auto with = [&](const std::string& j, const std::string& p, const std::string& c) {
+        std::string text = joint;
+        text.replace(text.find("'J'"), 3, "'" + j + "'");
+        text.replace(text.find("'P'"), 3, "'" + p + "'");
+        text.replace(text.find("'C'"), 3, "'" + c + "'");
+        return text;
+    };
+    expectError([&] {
+        robot.loadModelFromString("<robot name='x'><link name='a'/><link name='b'/><link name='c'/>" +
+                                  with("ab", "a", "b") + with("cb", "c", "b") + "</robot>");
+    }, {"link 'b' is the child of joints 'ab' and 'cb'", "tree"});
+    expectError([&] {
+        robot.loadModelFromString("<robot name='x'><link name='a'/><link name='b'/>" + with("ab", "a", "b") +
+                                  with("ba", "b", "a") + "</robot>");
+    }, {"come back to it", "tree"});
     EXPECT_FALSE(robot.isInitialized());
     expectError([&] { robot.getMassMatrix(); }, {"loadModelFromFile"});
 }

@@ -157,8 +157,9 @@ TEST_P(JointLimitsFeasibility, QPStaysFeasibleInsideAndAtTheLimitsMovingOutwardA
             << "trial " << trial << ": " << optim::toString(setup.controller.getReturnCode());
         const Eigen::VectorXd& ddq = setup.controller.getJointAccelerationCommand();
         EXPECT_LE(ddq.cwiseAbs().maxCoeff(), kCapacity + 1e-6);
-        if (trial % 3 == 1) // every joint brakes as hard as it can
+        if (trial % 3 == 1) { // every joint brakes as hard as it can
             EXPECT_LT((ddq.array() + kCapacity).abs().maxCoeff(), 1e-5);
+        }
     }
 }
 
