@@ -19,6 +19,25 @@ bool isEquality(double lower, double upper)
     return lower == upper;
 }
 
+/// visit(run, first, size, index) for each piece of the columns `segments`
+/// of X that falls in one run: `first` is where the piece starts among those
+/// columns (a column of the task's or constraint's matrix), `index` where it
+/// starts in the run's target.
+template <class Runs, class Visit>
+void forEachPiece(const Runs& runs, const std::vector<Segment>& segments, Visit visit)
+{
+    int offset = 0;
+    for (const auto& segment : segments) {
+        for (const auto& run : runs) {
+            const int begin = std::max(run.start, segment.start);
+            const int end = std::min(run.start + run.size, segment.start + segment.size);
+            if (begin < end)
+                visit(run, offset + begin - segment.start, end - begin, run.index + begin - run.start);
+        }
+        offset += segment.size;
+    }
+}
+
 /// y -= a x on n entries (written so that the compiler vectorises it).
 void subtractScaled(double* __restrict y, const double* __restrict x, double a, int n)
 {
@@ -95,36 +114,27 @@ void ReducedProblem::mapThroughT(const Matrix& C, const std::vector<Segment>& se
     // row of T_D (and t_D) it is given by.
     out.setZero();
     constant.setZero();
-    int offset = 0;
-    for (const auto& segment : segments) {
-        for (const auto& run : t_runs_) {
-            const int begin = std::max(run.start, segment.start);
-            const int end = std::min(run.start + run.size, segment.start + segment.size);
-            if (begin >= end)
-                continue;
-            const auto columns = C.middleCols(offset + begin - segment.start, end - begin);
-            const int index = run.index + begin - run.start;
-            if (run.copied) {
-                out.middleCols(index, end - begin) += columns;
-                continue;
-            }
-            // Only the nonzero columns of C count (the floating-base rows of
-            // the dynamics touch tau_fb alone among the torques).
-            for (int k = 0; k < end - begin;) {
-                if (columns.col(k).isZero(0.0)) {
-                    ++k;
-                    continue;
-                }
-                int last = k + 1;
-                while (last < end - begin && !columns.col(last).isZero(0.0))
-                    ++last;
-                out.noalias() += columns.middleCols(k, last - k) * T_D_.middleRows(index + k, last - k);
-                constant.noalias() += columns.middleCols(k, last - k) * t_D_.segment(index + k, last - k);
-                k = last;
-            }
+    forEachPiece(t_runs_, segments, [&](const Run& run, int first, int size, int index) {
+        const auto columns = C.middleCols(first, size);
+        if (run.copied) {
+            out.middleCols(index, size) += columns;
+            return;
         }
-        offset += segment.size;
-    }
+        // Only the nonzero columns of C count (the floating-base rows of the
+        // dynamics touch tau_fb alone among the torques).
+        for (int k = 0; k < size;) {
+            if (columns.col(k).isZero(0.0)) {
+                ++k;
+                continue;
+            }
+            int last = k + 1;
+            while (last < size && !columns.col(last).isZero(0.0))
+                ++last;
+            out.noalias() += columns.middleCols(k, last - k) * T_D_.middleRows(index + k, last - k);
+            constant.noalias() += columns.middleCols(k, last - k) * t_D_.segment(index + k, last - k);
+            k = last;
+        }
+    });
 }
 
 template <class Matrix>
@@ -135,24 +145,15 @@ void ReducedProblem::mapThroughP(const Matrix& C, const std::vector<Segment>& se
     // dense rows are multiplied by them (p is 0 on unit rows).
     out.setZero();
     offset_out.setZero();
-    int offset = 0;
-    for (const auto& segment : segments) {
-        for (const auto& run : runs_) {
-            const int begin = std::max(run.start, segment.start);
-            const int end = std::min(run.start + run.size, segment.start + segment.size);
-            if (begin >= end)
-                continue;
-            const auto columns = C.middleCols(offset + begin - segment.start, end - begin);
-            const int index = run.index + begin - run.start;
-            if (run.copied) {
-                out.middleCols(index, end - begin) += columns;
-            } else {
-                out.noalias() += columns * P_dense_.middleRows(index, end - begin);
-                offset_out.noalias() += columns * p_dense_.segment(index, end - begin);
-            }
+    forEachPiece(runs_, segments, [&](const Run& run, int first, int size, int index) {
+        const auto columns = C.middleCols(first, size);
+        if (run.copied) {
+            out.middleCols(index, size) += columns;
+        } else {
+            out.noalias() += columns * P_dense_.middleRows(index, size);
+            offset_out.noalias() += columns * p_dense_.segment(index, size);
         }
-        offset += segment.size;
-    }
+    });
 }
 
 void ReducedProblem::addIdentityTask(double w, const Eigen::VectorXd& W, const Eigen::VectorXd& f,
@@ -162,29 +163,20 @@ void ReducedProblem::addIdentityTask(double w, const Eigen::VectorXd& W, const E
     // are gathered in D (with d = p + f) for H += D' (w W) D, g += D' (w W) d.
     auto& H = reduced_.H_;
     auto& g = reduced_.g_;
-    int dense = 0, offset = 0;
-    for (const auto& segment : segments) {
-        for (const auto& run : runs_) {
-            const int begin = std::max(run.start, segment.start);
-            const int end = std::min(run.start + run.size, segment.start + segment.size);
-            if (begin >= end)
-                continue;
-            const int row = offset + begin - segment.start, rows = end - begin;
-            const int index = run.index + begin - run.start;
-            if (run.copied) {
-                for (int k = 0; k < rows; ++k) {
-                    H(index + k, index + k) += w * W[row + k];
-                    g[index + k] += w * W[row + k] * f[row + k];
-                }
-            } else {
-                D_.middleRows(dense, rows) = P_dense_.middleRows(index, rows);
-                Dd_.segment(dense, rows) = p_dense_.segment(index, rows) + f.segment(row, rows);
-                Dw_.segment(dense, rows) = w * W.segment(row, rows);
-                dense += rows;
+    int dense = 0;
+    forEachPiece(runs_, segments, [&](const Run& run, int row, int rows, int index) {
+        if (run.copied) {
+            for (int k = 0; k < rows; ++k) {
+                H(index + k, index + k) += w * W[row + k];
+                g[index + k] += w * W[row + k] * f[row + k];
             }
+        } else {
+            D_.middleRows(dense, rows) = P_dense_.middleRows(index, rows);
+            Dd_.segment(dense, rows) = p_dense_.segment(index, rows) + f.segment(row, rows);
+            Dw_.segment(dense, rows) = w * W.segment(row, rows);
+            dense += rows;
         }
-        offset += segment.size;
-    }
+    });
     if (dense == 0)
         return;
     const auto D = D_.topRows(dense);
