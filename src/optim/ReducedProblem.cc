@@ -259,12 +259,13 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
             (isEquality(function.lowerBound()[i], function.upperBound()[i]) ? equalities : inequalities) += 1;
         }
     }
-    for (int col = 0; col < size; ++col) {
+    // A column with two different bounds, at least one finite.
+    const auto bounded = [&](int col) {
+        return !isEquality(lb[col], ub[col]) && (std::isfinite(lb[col]) || std::isfinite(ub[col]));
+    };
+    for (int col = 0; col < size; ++col)
         if (isEquality(lb[col], ub[col]))
             ++equalities;
-        else if (std::isfinite(lb[col]) || std::isfinite(ub[col]))
-            ++inequalities;
-    }
     B_.resize(equalities, nz_);
     c_.resize(equalities);
     int row = 0;
@@ -337,8 +338,8 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
     // Inequalities on y: every inequality row, and the bounds of X's columns
     // on dense rows of P. The bounds of the others are bounds of y.
     for (int col = 0; col < size; ++col)
-        if (unit_index_[col] >= 0 && !isEquality(lb[col], ub[col]) && (std::isfinite(lb[col]) || std::isfinite(ub[col])))
-            --inequalities;
+        if (dense_row_[col] >= 0 && bounded(col))
+            ++inequalities;
     auto& A = reduced_.A_;
     auto& lbA = reduced_.lbA_;
     auto& ubA = reduced_.ubA_;
@@ -357,7 +358,7 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
     reduced_.lb_.setConstant(ny, -kInf);
     reduced_.ub_.setConstant(ny, kInf);
     for (int col = 0; col < size; ++col) {
-        if (isEquality(lb[col], ub[col]) || !(std::isfinite(lb[col]) || std::isfinite(ub[col])))
+        if (!bounded(col))
             continue;
         if (unit_index_[col] >= 0) {
             reduced_.lb_[unit_index_[col]] = lb[col];
