@@ -68,7 +68,9 @@ set(ORCA_SOURCES
   src/optim/ControlVariable.cc
   src/optim/ControlVariableMapping.cc
   src/optim/EiquadprogSolver.cc
+  src/optim/GeneralizedProjectors.cc
   src/optim/LevelOptimum.cc
+  src/optim/PriorityView.cc
   src/optim/Problem.cc
   src/optim/ProxQPSolver.cc
   src/optim/QPOASESSolver.cc
@@ -77,6 +79,7 @@ set(ORCA_SOURCES
   src/optim/TorqueOutput.cc
   src/optim/QPSolverImplType.cc
   src/optim/ResolutionStrategy.cc
+  src/optim/TaskPriorities.cc
   src/optim/ReturnCode.cc
   src/robot/PackagePaths.cc
   src/robot/RobotModel.cc

@@ -35,6 +35,7 @@ add_executable(orca_unit_tests
   cpp/test_joint_limits.cc
   cpp/test_lifecycle.cc
   cpp/test_priorities.cc
+  cpp/test_generalized_priorities.cc
   cpp/test_problem.cc
   cpp/test_qp_solver.cc
   cpp/test_reduced_problem.cc

@@ -6,8 +6,10 @@
 #include <orca/task/RegularisationTask.h>
 
 #include "optim/CascadeLevel.h"
+#include "optim/GeneralizedProjectors.h"
 #include "optim/LevelOptimum.h"
 #include "optim/ReducedProblem.h"
+#include "optim/TaskPriorities.h"
 #include "optim/TorqueOutput.h"
 
 #include <algorithm>
@@ -43,9 +45,8 @@ Controller::Controller(std::string name, std::shared_ptr<robot::RobotModel> robo
     if (!robot_ || !robot_->isInitialized())
         throw Error("Controller '" + name_ + "': the robot model must be loaded (loadModelFromFile) before "
                     "building a controller on it");
-    if (strategy == ResolutionStrategy::Generalized)
-        throw Error("Controller '" + name_ + "': resolution strategy " + toString(strategy) +
-                    " is not part of this build; available: OneLevelWeighted, MultiLevelWeighted");
+    task_priorities_ = std::make_unique<TaskPriorities>();
+    projectors_ = std::make_unique<GeneralizedProjectors>();
     levels_.push_back(std::make_unique<CascadeLevel>(solver));
     mapping_ = std::make_shared<ControlVariableMapping>(robot_->getNrOfDegreesOfFreedom(), robot_->isFloatingBase());
 
@@ -126,6 +127,7 @@ void Controller::layoutChanged()
         constraint->resize();
     for (auto& optimum : optima_)
         optimum->follow(mapping_);
+    projectors_->follow(mapping_);
     solution_.setZero(mapping_->getTotalSize());
 }
 
@@ -201,6 +203,8 @@ void Controller::remove(Objects& objects, const std::string& name)
     optima_.erase(std::remove_if(optima_.begin(), optima_.end(),
                                  [&](const auto& optimum) { return &optimum->held() == object; }),
                   optima_.end());
+    task_priorities_->forget(*object);
+    projectors_->forget(*object);
     detach(*keep_alive);
 }
 
@@ -446,6 +450,48 @@ ReturnCode Controller::solveByPriority()
     return ReturnCode::Success;
 }
 
+const task::GenericTask& Controller::prioritisedTask(const std::string& name) const
+{
+    if (strategy_ != ResolutionStrategy::Generalized)
+        throw Error("Controller '" + name_ + "': pairwise task priorities are for the Generalized resolution "
+                    "strategy; this controller's is " + toString(strategy_) + " (use setPriorityLevel)");
+    const auto task = getTask(name);
+    if (task == global_regularisation_)
+        throw Error("Controller '" + name_ + "': the global regularisation has no priority");
+    return *task;
+}
+
+void Controller::setTaskPriority(const std::string& higher, const std::string& lower, double value,
+                                 double transition_duration)
+{
+    const auto& above = prioritisedTask(higher);
+    const auto& below = prioritisedTask(lower);
+    if (&above == &below)
+        throw Error("Controller '" + name_ + "': a priority of task '" + higher + "' over itself");
+    if (!(value >= 0.0 && value <= 1.0))
+        throw Error("Controller '" + name_ + "': priority of '" + higher + "' over '" + lower + "' is " +
+                    std::to_string(value) + ": expected a value in [0, 1]");
+    if (!(transition_duration >= 0.0) || !std::isfinite(transition_duration))
+        throw Error("Controller '" + name_ + "': priority transition duration " +
+                    std::to_string(transition_duration) + ": expected a finite value >= 0 (seconds)");
+    task_priorities_->set(above, below, value, transition_duration);
+}
+
+double Controller::getTaskPriority(const std::string& higher, const std::string& lower) const
+{
+    return task_priorities_->get(prioritisedTask(higher), prioritisedTask(lower));
+}
+
+void Controller::exchangeTaskPriorities(const std::string& a, const std::string& b, double transition_duration)
+{
+    const double a_over_b = getTaskPriority(a, b);
+    const double b_over_a = getTaskPriority(b, a);
+    setTaskPriority(a, b, b_over_a, transition_duration);
+    setTaskPriority(b, a, a_over_b, transition_duration);
+}
+
+bool Controller::priorityTransitionInProgress() const { return task_priorities_->inTransition(); }
+
 LevelOptimum& Controller::optimumOf(const common::TaskBase& object)
 {
     for (auto& optimum : optima_)
@@ -502,9 +548,16 @@ bool Controller::updateTasksAndSolve(double current_time, double dt)
 
     problem_current_ = false;
     solved_levels_ = 0;
-    return_code_ = strategy_ == ResolutionStrategy::MultiLevelWeighted
-                       ? solveByPriority()
-                       : solveLevel(*levels_.front(), active_tasks_, active_constraints_);
+    switch (strategy_) {
+    case ResolutionStrategy::MultiLevelWeighted: return_code_ = solveByPriority(); break;
+    case ResolutionStrategy::Generalized:
+        task_priorities_->advance(dt);
+        return_code_ = solveLevel(*levels_.front(),
+                                  projectors_->see(mapping_, active_tasks_, *global_regularisation_, *task_priorities_),
+                                  active_constraints_);
+        break;
+    default: return_code_ = solveLevel(*levels_.front(), active_tasks_, active_constraints_);
+    }
     if (return_code_ != ReturnCode::Success)
         return false;
     for (auto* constraint : active_constraints_)

@@ -32,6 +32,8 @@ class ReducedProblem;
 class TorqueOutput;
 class LevelOptimum;
 struct CascadeLevel;
+class TaskPriorities;
+class GeneralizedProjectors;
 
 /// The whole-body controller. Each update(t, dt) reads the robot's state,
 /// updates every active task and constraint, assembles the QP on
@@ -56,6 +58,15 @@ struct CascadeLevel;
 /// constraints count at the first level and have their slack held after it.
 /// A task meant only to regularise belongs to the lowest level: held, it
 /// would leave nothing to the levels below.
+///
+/// With ResolutionStrategy::Generalized every ordered pair of tasks on the
+/// accelerations has a priority in [0, 1] (setTaskPriority; by default 1
+/// where the priority levels say so, else 0) that may change over a
+/// transition: one weighted QP, each task seeing the accelerations through
+/// its generalized projector (generalized hierarchical control; see
+/// src/optim/GeneralizedProjectors.h). Priorities 1 give the higher tasks
+/// the result they have alone and the lower ones their null space,
+/// priorities 0 the weighted sum of OneLevelWeighted.
 class Controller {
 public:
     Controller(std::string name, std::shared_ptr<robot::RobotModel> robot,
@@ -160,6 +171,21 @@ public:
     /// The number of QPs the last update solved (its priority levels).
     int getNumberOfSolvedLevels() const { return solved_levels_; }
 
+    /// Generalized: how strictly task `higher` is above task `lower`, in
+    /// [0, 1] (1: `lower` acts only where it leaves `higher` as it would be
+    /// alone; 0: no priority between them, weighted together). Reached from
+    /// the current value over `transition_duration` seconds of updates along
+    /// (1 - cos(pi s)) / 2, so the torque command stays continuous.
+    /// orca::Error for another strategy, an unknown task, the same task
+    /// twice, a value outside [0, 1] or a negative duration.
+    void setTaskPriority(const std::string& higher, const std::string& lower, double value,
+                         double transition_duration = 0.0);
+    /// The current value (during a transition, where it has reached).
+    double getTaskPriority(const std::string& higher, const std::string& lower) const;
+    /// Swaps the priorities of a over b and of b over a, over the duration.
+    void exchangeTaskPriorities(const std::string& a, const std::string& b, double transition_duration);
+    bool priorityTransitionInProgress() const;
+
 private:
     void attach(common::TaskBase& object);
     void detach(common::TaskBase& object);
@@ -191,6 +217,8 @@ private:
                           const std::vector<constraint::GenericConstraint*>& constraints);
     /// MultiLevelWeighted: the cascade, level by level.
     ReturnCode solveByPriority();
+    /// The task named, for the pairwise priorities (checks the strategy).
+    const task::GenericTask& prioritisedTask(const std::string& name) const;
     /// The constraint holding a task (or a soft constraint's slack) at its
     /// level's optimum, made on first use.
     LevelOptimum& optimumOf(const common::TaskBase& object);
@@ -210,6 +238,8 @@ private:
     std::vector<int> priorities_;                  ///< this cycle's levels, highest first
     std::vector<std::unique_ptr<LevelOptimum>> optima_;
     std::vector<LevelOptimum*> held_;              ///< what the levels solved so far hold
+    std::unique_ptr<TaskPriorities> task_priorities_;
+    std::unique_ptr<GeneralizedProjectors> projectors_;
     std::unique_ptr<TorqueOutput> output_;
     Eigen::VectorXd solution_torque_;     ///< this cycle's, before the output stage
     Eigen::VectorXd safe_command_, last_gravity_;

@@ -1,0 +1,96 @@
+#pragma once
+
+#include <orca/optim/ControlVariableMapping.h>
+
+#include "optim/PriorityView.h"
+
+#include <Eigen/Core>
+#include <Eigen/QR>
+
+#include <memory>
+#include <vector>
+
+namespace orca::task {
+class GenericTask;
+}
+
+namespace orca::optim {
+
+class TaskPriorities;
+
+/// The tasks of ResolutionStrategy::Generalized, as its one QP sees them.
+///
+/// Generalized hierarchical control (Liu, Tan, Padois, "Generalized
+/// hierarchical control", Autonomous Robots 40, 2016) gives every ordered
+/// pair of tasks a priority alpha_ij in [0, 1], how strictly task j is above
+/// task i (TaskPriorities), and builds for each task a generalized projector:
+/// stack the rows of every task j with alpha_ij > 0 (W^1/2 E_j on the
+/// generalised acceleration dnu), in order of decreasing alpha_ij, and
+/// orthonormalise them (Gram-Schmidt; a row dependent on those before adds
+/// nothing): rows b_k, each with the alpha of the row it came from. Then
+///     P_i = I - sum_k alpha_k b_k b_k'.
+/// With every alpha 1, P_i is the projector onto the null space of the tasks
+/// above i; with every alpha 0 it is I; in between it shrinks those
+/// directions by 1 - alpha, continuously. Each alpha_ij is taken times the
+/// ramp factor of j, so that a task being activated takes its priority as it
+/// comes in.
+///
+/// How it is realised on the QP. The paper gives each task its own copy of
+/// the acceleration, dnu = sum_i P_i dnu_i, each copy minimising its task
+/// alone. Here the projector acts on what a task sees instead: with dnu_i*
+/// the least acceleration task i asks for, its cost is
+///     w_i || W_i^1/2 E_i P_i (dnu - dnu_i*) ||^2        (PriorityView),
+/// in the one weighted QP on X of OneLevelWeighted, with every constraint
+/// hard and the reduction of the problem as usual. A task blind to the
+/// directions of the tasks above it cannot pull on them: with alpha 1 those
+/// directions are decided by the higher tasks alone, which get their result
+/// alone, and the lower task is optimal in their null space (for a lower
+/// task spanning every joint, exactly the strict hierarchy's result; like the
+/// paper, a lower task does not compensate for what the higher ones move in
+/// its own rows). With every alpha 0 the QP is that of OneLevelWeighted,
+/// which the paper's copies do not reduce to (they would sum each task's
+/// solution alone). In between, a lower task weighs (1 - alpha)^2 in the
+/// directions of a higher one, its target unchanged: the command moves
+/// continuously and monotonically with alpha, so priorities can be exchanged
+/// smoothly. Tasks on other variables than dnu,
+/// and the columns of task rows outside dnu, are seen as they are.
+class GeneralizedProjectors {
+public:
+    /// This cycle's task list for the QP: `tasks`, each task with a task
+    /// above it (an alpha > 0) replaced by its view. No allocation once each
+    /// such task has had its view.
+    const std::vector<task::GenericTask*>& see(const std::shared_ptr<const ControlVariableMapping>& mapping,
+                                               const std::vector<task::GenericTask*>& tasks,
+                                               const task::GenericTask& regularisation,
+                                               const TaskPriorities& priorities);
+    /// After X's layout changed.
+    void follow(const std::shared_ptr<const ControlVariableMapping>& mapping);
+    /// A task left the controller.
+    void forget(const common::TaskBase& task);
+
+private:
+    /// A task on dnu: its rows there and elsewhere, orthonormal rows, projector.
+    struct Prioritised {
+        task::GenericTask* task;
+        Eigen::MatrixXd on_acceleration; ///< W^1/2 E on dnu's columns (rows x nv)
+        Eigen::MatrixXd on_rest;         ///< W^1/2 E on X's other columns
+        Eigen::MatrixXd basis;           ///< orthonormal rows (zero for a dependent one)
+        Eigen::MatrixXd projector;       ///< P, nv x nv
+        Eigen::VectorXd offset;          ///< W^1/2 f
+        Eigen::VectorXd desired;         ///< dnu* = (W^1/2 E_a)^+ (-W^1/2 f)
+        Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> inverse;
+    };
+    void generalizedProjector(int own, Eigen::MatrixXd& P);
+    PriorityView& viewOf(const task::GenericTask& task, const std::shared_ptr<const ControlVariableMapping>& mapping);
+
+    std::vector<Prioritised> prioritised_;
+    std::vector<std::unique_ptr<PriorityView>> views_;
+    std::vector<task::GenericTask*> seen_;
+    Eigen::MatrixXd alpha_; ///< alpha(i, j): how strictly prioritised task j is above i
+    Eigen::MatrixXd stack_, orthonormal_;
+    Eigen::VectorXd row_alpha_, residual_;
+    std::vector<int> order_;
+    int nv_ = 0;
+};
+
+} // namespace orca::optim

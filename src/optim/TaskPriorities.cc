@@ -1,0 +1,79 @@
+#include "optim/TaskPriorities.h"
+
+#include <orca/task/GenericTask.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace orca::optim {
+
+namespace {
+double byLevels(const task::GenericTask& higher, const task::GenericTask& lower)
+{
+    return higher.getPriorityLevel() < lower.getPriorityLevel() ? 1.0 : 0.0;
+}
+} // namespace
+
+const TaskPriorities::Pair* TaskPriorities::find(const task::GenericTask& higher,
+                                                 const task::GenericTask& lower) const
+{
+    for (const auto& pair : pairs_)
+        if (pair.higher == &higher && pair.lower == &lower)
+            return &pair;
+    return nullptr;
+}
+
+TaskPriorities::Pair* TaskPriorities::find(const task::GenericTask& higher, const task::GenericTask& lower)
+{
+    return const_cast<Pair*>(static_cast<const TaskPriorities&>(*this).find(higher, lower));
+}
+
+void TaskPriorities::set(const task::GenericTask& higher, const task::GenericTask& lower, double value,
+                         double duration)
+{
+    const double current = get(higher, lower);
+    Pair* pair = find(higher, lower);
+    if (!pair) {
+        pairs_.push_back({&higher, &lower, current, current, current, 0.0, 0.0});
+        pair = &pairs_.back();
+    }
+    *pair = {&higher, &lower, current, value, duration > 0.0 ? current : value, duration, 0.0};
+}
+
+double TaskPriorities::get(const task::GenericTask& higher, const task::GenericTask& lower) const
+{
+    const Pair* pair = find(higher, lower);
+    return pair ? pair->value : byLevels(higher, lower);
+}
+
+bool TaskPriorities::inTransition() const
+{
+    return std::any_of(pairs_.begin(), pairs_.end(), [](const Pair& p) { return p.value != p.to; });
+}
+
+void TaskPriorities::advance(double dt)
+{
+    for (auto& pair : pairs_) {
+        if (pair.value == pair.to)
+            continue;
+        pair.elapsed += dt;
+        if (pair.elapsed >= pair.duration) {
+            pair.value = pair.to;
+            continue;
+        }
+        const double s = pair.elapsed / pair.duration;
+        pair.value = pair.from + (pair.to - pair.from) * 0.5 * (1.0 - std::cos(M_PI * s));
+    }
+}
+
+void TaskPriorities::forget(const common::TaskBase& task)
+{
+    pairs_.erase(std::remove_if(pairs_.begin(), pairs_.end(),
+                                [&](const Pair& p) {
+                                    return static_cast<const common::TaskBase*>(p.higher) == &task ||
+                                           static_cast<const common::TaskBase*>(p.lower) == &task;
+                                }),
+                 pairs_.end());
+}
+
+} // namespace orca::optim
