@@ -40,6 +40,23 @@ bool onAcceleration(const task::GenericTask& task, int nv)
 }
 } // namespace
 
+void GeneralizedProjectors::leastAcceleration(Prioritised& p)
+{
+    // W^1/2 E_a = L Q with Q's rows orthonormal (zero for a dependent row), so
+    // dnu* = Q' z with z the least-squares solution of L z = -W^1/2 f: from
+    // the normal equations, damped by round-off so that a dependent row's
+    // coordinate (a zero column of L) is 0. No allocation once sized.
+    p.in_basis.noalias() = p.on_acceleration * p.basis.transpose();
+    p.normal.noalias() = p.in_basis.transpose() * p.in_basis;
+    const double damping = 1e-12 * (1.0 + p.normal.diagonal().maxCoeff());
+    p.normal.diagonal().array() += damping;
+    p.factor.compute(p.normal);
+    p.coordinates.noalias() = p.in_basis.transpose() * p.offset;
+    p.factor.solveInPlace(p.coordinates);
+    p.coordinates = -p.coordinates;
+    p.desired.noalias() = p.basis.transpose() * p.coordinates;
+}
+
 void GeneralizedProjectors::generalizedProjector(int own, Eigen::MatrixXd& P)
 {
     // The tasks above `own`, by decreasing alpha (insertion sort: a few
@@ -63,7 +80,9 @@ void GeneralizedProjectors::generalizedProjector(int own, Eigen::MatrixXd& P)
     orthonormaliseRows(stack_.topRows(rows), orthonormal, residual_);
     // P = I - B' A B
     P.setIdentity(nv_, nv_);
-    P.noalias() -= orthonormal.transpose() * row_alpha_.head(rows).asDiagonal() * orthonormal;
+    auto scaled = scaled_.topRows(rows);
+    scaled = row_alpha_.head(rows).asDiagonal() * orthonormal;
+    P.noalias() -= orthonormal.transpose() * scaled;
 }
 
 PriorityView& GeneralizedProjectors::viewOf(const task::GenericTask& task,
@@ -112,15 +131,18 @@ const std::vector<task::GenericTask*>& GeneralizedProjectors::see(
             }
             offset += segment.size;
         }
-        const auto sqrt_weights = norm.getNormWeights().array().sqrt();
-        p.on_acceleration.array().colwise() *= sqrt_weights;
-        p.on_rest.array().colwise() *= sqrt_weights;
+        // Into a vector first: a replicated expression is evaluated into a
+        // temporary (an allocation).
+        p.sqrt_weights = norm.getNormWeights().cwiseSqrt();
+        p.on_acceleration.array().colwise() *= p.sqrt_weights.array();
+        p.on_rest.array().colwise() *= p.sqrt_weights.array();
         p.basis.resize(rows, nv_);
         orthonormaliseRows(p.on_acceleration, p.basis, residual_);
         all_rows += rows;
     }
     stack_.resize(all_rows, nv_);
     orthonormal_.resize(all_rows, nv_);
+    scaled_.resize(all_rows, nv_);
     row_alpha_.resize(all_rows);
 
     alpha_.setZero(count, count);
@@ -139,6 +161,7 @@ const std::vector<task::GenericTask*>& GeneralizedProjectors::see(
             continue;
         }
         const int i = index++;
+        PriorityView& view = viewOf(*task, mapping); // made for every task, so a change of priorities allocates nothing
         if ((alpha_.row(i).array() <= 0.0).all()) {
             seen_.push_back(task);
             continue;
@@ -146,10 +169,8 @@ const std::vector<task::GenericTask*>& GeneralizedProjectors::see(
         Prioritised& p = prioritised_[i];
         generalizedProjector(i, p.projector);
         const auto& norm = task->getEuclidianNorm();
-        p.offset = norm.getNormWeights().array().sqrt() * norm.f().array();
-        p.inverse.compute(p.on_acceleration);
-        p.desired = p.inverse.solve(-p.offset);
-        PriorityView& view = viewOf(*task, mapping);
+        p.offset = p.sqrt_weights.cwiseProduct(norm.f());
+        leastAcceleration(p);
         view.see(p.projector, p.on_acceleration, p.on_rest, p.desired);
         seen_.push_back(&view);
     }

@@ -5,7 +5,7 @@
 #include "optim/PriorityView.h"
 
 #include <Eigen/Core>
-#include <Eigen/QR>
+#include <Eigen/Cholesky>
 
 #include <memory>
 #include <vector>
@@ -76,18 +76,24 @@ private:
         Eigen::MatrixXd on_rest;         ///< W^1/2 E on X's other columns
         Eigen::MatrixXd basis;           ///< orthonormal rows (zero for a dependent one)
         Eigen::MatrixXd projector;       ///< P, nv x nv
+        Eigen::VectorXd sqrt_weights;    ///< W^1/2 (its diagonal)
         Eigen::VectorXd offset;          ///< W^1/2 f
         Eigen::VectorXd desired;         ///< dnu* = (W^1/2 E_a)^+ (-W^1/2 f)
-        Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> inverse;
+        Eigen::MatrixXd in_basis;        ///< L = W^1/2 E_a Q', so W^1/2 E_a = L Q
+        Eigen::MatrixXd normal;          ///< L' L + damping
+        Eigen::VectorXd coordinates;     ///< dnu* = Q' z
+        Eigen::LLT<Eigen::MatrixXd> factor;
     };
     void generalizedProjector(int own, Eigen::MatrixXd& P);
+    /// dnu* of a task, from its orthonormal rows.
+    static void leastAcceleration(Prioritised& p);
     PriorityView& viewOf(const task::GenericTask& task, const std::shared_ptr<const ControlVariableMapping>& mapping);
 
     std::vector<Prioritised> prioritised_;
     std::vector<std::unique_ptr<PriorityView>> views_;
     std::vector<task::GenericTask*> seen_;
     Eigen::MatrixXd alpha_; ///< alpha(i, j): how strictly prioritised task j is above i
-    Eigen::MatrixXd stack_, orthonormal_;
+    Eigen::MatrixXd stack_, orthonormal_, scaled_;
     Eigen::VectorXd row_alpha_, residual_;
     std::vector<int> order_;
     int nv_ = 0;

@@ -147,3 +147,33 @@ TEST(AllocationsByPriority, NonePerCycleAfterTheFirstWithThreeLevels)
     EXPECT_EQ(successes, 200);
     EXPECT_EQ(allocations, 0) << "heap allocations in 200 cycles of three levels";
 }
+
+TEST(AllocationsByPriority, NonePerCycleAfterTheFirstWithGeneralizedPriorities)
+{
+    auto robot = test::loadRobot(test::kTalosUrdf, robot::BaseType::Floating);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    Eigen::Matrix4d base = Eigen::Matrix4d::Identity();
+    base(2, 3) = 1.0;
+    const Eigen::Vector3d gravity(0, 0, -9.81);
+    robot->setRobotState(base, Eigen::VectorXd::Zero(n), math::Vector6d::Zero(), Eigen::VectorXd::Zero(n), gravity);
+    auto controller = test::talosBalanceController(robot, optim::QPSolverImplType::eiquadprog, true,
+                                                   optim::ResolutionStrategy::Generalized);
+    controller->setTaskPriority("com", "posture", 1.0);
+    controller->setTaskPriority("torso", "posture", 0.5);
+    ASSERT_TRUE(controller->update(0.0, 0.001));
+    // An exchange in progress all along: the CoM gets a task above it.
+    controller->exchangeTaskPriorities("com", "posture", 1.0);
+    long allocations = 0;
+    int successes = 0;
+    for (int k = 1; k <= 200; ++k) {
+        const Eigen::VectorXd q = 0.05 * std::sin(0.01 * k) * Eigen::VectorXd::Ones(n);
+        const Eigen::VectorXd qd = Eigen::VectorXd::Constant(n, 0.5 * std::cos(0.01 * k));
+        const long before = test::heap_allocations.load();
+        robot->setRobotState(base, q, math::Vector6d::Zero(), qd, gravity);
+        successes += controller->update(k * 0.001, 0.001) ? 1 : 0;
+        allocations += test::heap_allocations.load() - before;
+    }
+    EXPECT_TRUE(controller->priorityTransitionInProgress());
+    EXPECT_EQ(successes, 200);
+    EXPECT_EQ(allocations, 0) << "heap allocations in 200 cycles with generalized priorities";
+}
