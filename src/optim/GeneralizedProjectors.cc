@@ -161,11 +161,9 @@ const std::vector<task::GenericTask*>& GeneralizedProjectors::see(
             continue;
         }
         const int i = index++;
-        PriorityView& view = viewOf(*task, mapping); // made for every task, so a change of priorities allocates nothing
-        if ((alpha_.row(i).array() <= 0.0).all()) {
-            seen_.push_back(task);
-            continue;
-        }
+        // Every task on dnu through its view, P = I or not: the QP's list of
+        // tasks stays the same when priorities change (nothing to allocate).
+        PriorityView& view = viewOf(*task, mapping);
         Prioritised& p = prioritised_[i];
         generalizedProjector(i, p.projector);
         const auto& norm = task->getEuclidianNorm();

@@ -56,9 +56,9 @@ class TaskPriorities;
 /// and the columns of task rows outside dnu, are seen as they are.
 class GeneralizedProjectors {
 public:
-    /// This cycle's task list for the QP: `tasks`, each task with a task
-    /// above it (an alpha > 0) replaced by its view. No allocation once each
-    /// such task has had its view.
+    /// This cycle's task list for the QP: `tasks`, each task on dnu replaced
+    /// by its view (with P = I for a task nothing is above). No allocation
+    /// after a task's first cycle, whatever the priorities do.
     const std::vector<task::GenericTask*>& see(const std::shared_ptr<const ControlVariableMapping>& mapping,
                                                const std::vector<task::GenericTask*>& tasks,
                                                const task::GenericTask& regularisation,
