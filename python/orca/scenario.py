@@ -25,6 +25,8 @@ plus what the simulation does with it, run in closed loop in MuJoCo.
         - {time: 2.0, activate: [name, ...]}
         - {time: 4.0, deactivate: [name, ...]}
         - {time: 3.0, push: {body: panda_link7, force: [0, 20, 0], duration: 0.1}}
+        - {time: 4.0, exchange_priorities: [hand, posture], duration: 1.0}   # Generalized
+        - {time: 6.0, priority: {higher: hand, lower: posture, value: 0.5}, duration: 1.0}
 
 Every key is checked: a mistake anywhere is reported with its YAML path.
 """
@@ -72,6 +74,9 @@ class Event:
     push_body: str | None = None
     push_force: np.ndarray | None = None
     push_duration: float = 0.0
+    exchange: list = dataclasses.field(default_factory=list)  # two task names
+    priority: tuple | None = None  # (higher, lower, value)
+    transition: float = 0.0
 
 
 class Scenario:
@@ -213,6 +218,21 @@ class Scenario:
             event.push_body = push.getString("body")
             event.push_force = push.getVector("force", 3)
             event.push_duration = push.getDouble("duration", 0.1)
+        event.exchange = node.getStringList("exchange_priorities")
+        if node.has("priority"):
+            priority = node.child("priority")
+            event.priority = (priority.getString("higher"), priority.getString("lower"), priority.getDouble("value"))
+        if event.exchange or event.priority:
+            event.transition = node.getDouble("duration", 0.0)
+            names = list(event.exchange) if event.exchange else list(event.priority[:2])
+            key = "exchange_priorities" if event.exchange else "priority"
+            if len(names) != 2:
+                node.reportError(key, "expected two task names")
+            else:
+                try:  # unknown tasks, or a strategy without pairwise priorities
+                    self.controller.getTaskPriority(*names)
+                except RuntimeError as e:
+                    node.reportError(key, str(e))
         self.events.append(event)
 
     def _has_object(self, name):
@@ -273,6 +293,10 @@ class Scenario:
                         result.contact_switches.append({"time": t, "contact": name,
                                                         "ramp": obj.getRampDuration(),
                                                         "activate": name in event.activate})
+                if event.exchange:
+                    controller.exchangeTaskPriorities(*event.exchange, event.transition)
+                if event.priority:
+                    controller.setTaskPriority(*event.priority, event.transition)
                 if event.push_body:
                     sim.apply_external_force(event.push_body, event.push_force)
                     push_until = t + event.push_duration

@@ -264,6 +264,15 @@ void bindOptim(nb::module_& m)
              "The QP assembled by the last update (its matrices are returned as copies).")
         .def("getNumberOfSolvedLevels", &Controller::getNumberOfSolvedLevels,
              "The number of QPs the last update solved (one per priority level with MultiLevelWeighted).")
+        .def("setTaskPriority", &Controller::setTaskPriority, "higher"_a, "lower"_a, "value"_a,
+             "transition_duration"_a = 0.0,
+             "Generalized: how strictly task `higher` is above task `lower`, in [0, 1] (1 strict, 0 weighted "
+             "together), reached over transition_duration seconds of updates along (1 - cos)/2.")
+        .def("getTaskPriority", &Controller::getTaskPriority, "higher"_a, "lower"_a,
+             "Generalized: the current priority of `higher` over `lower` (by default from the priority levels).")
+        .def("exchangeTaskPriorities", &Controller::exchangeTaskPriorities, "a"_a, "b"_a, "transition_duration"_a,
+             "Generalized: swaps the priorities of a over b and of b over a, over the duration.")
+        .def("priorityTransitionInProgress", &Controller::priorityTransitionInProgress)
         .def("getSolvedProblem", &Controller::getSolvedProblem, nb::rv_policy::reference_internal,
              "The QP the solver got at the last update (the last level's): the reduced one (see setProblemReduction) "
              "or the full one.")

@@ -146,6 +146,19 @@ ControllerConfiguration ControllerConfiguration::fromNode(const ConfigurationNod
             return factory.createConstraint(type, constraint_name, n);
         },
         [&](const std::shared_ptr<constraint::GenericConstraint>& constraint) { controller.addConstraint(constraint); });
+    // Generalized: pairwise priorities over those of the priority levels.
+    for (const ConfigurationNode& pair : node.sequence("task_priorities")) {
+        const std::string higher = pair.getString("higher");
+        const std::string lower = pair.getString("lower");
+        const double value = pair.getDouble("value");
+        if (higher.empty() || lower.empty())
+            continue; // already reported
+        try {
+            controller.setTaskPriority(higher, lower, value);
+        } catch (const Error& e) {
+            pair.reportError("value", e.what());
+        }
+    }
     return config;
 }
 

@@ -467,6 +467,36 @@ def test_priority_levels_from_python():
     assert residuals[orca.optim.ResolutionStrategy.MultiLevelWeighted] < 1e-5
     assert residuals[orca.optim.ResolutionStrategy.OneLevelWeighted] > 1e-2
 
+    # Generalized: the levels give priority 1 (strict); 0 is the weighted sum;
+    # an exchange over a duration swaps them.
+    robot = panda(Q0, np.zeros(NDOF))
+    controller = orca.optim.Controller("c", robot, orca.optim.ResolutionStrategy.Generalized,
+                                       orca.optim.QPSolverImplType.eiquadprog)
+    reach = reach_task(robot)
+    controller.addTask(reach)
+    posture = cpp_posture(Q0 + 0.5)
+    posture.setPriorityLevel(1)
+    controller.addTask(posture)
+    controller.activateTasksAndConstraints()
+    assert controller.getTaskPriority("reach", posture.getName()) == 1.0
+    assert controller.update(0.0, 1e-3)
+    x = controller.getSolution()
+    assert np.linalg.norm(reach.getE() @ x[:NDOF] + reach.getf()) < 1e-5
+    controller.setTaskPriority("reach", posture.getName(), 0.0)
+    assert controller.update(0.0, 1e-3)
+    x = controller.getSolution()
+    weighted = np.linalg.norm(reach.getE() @ x[:NDOF] + reach.getf())
+    assert abs(weighted - residuals[orca.optim.ResolutionStrategy.OneLevelWeighted]) < 1e-6
+    controller.setTaskPriority("reach", posture.getName(), 1.0)
+    controller.exchangeTaskPriorities("reach", posture.getName(), 0.01)
+    assert controller.priorityTransitionInProgress()
+    for k in range(12):
+        controller.update(k * 1e-3, 1e-3)
+    assert not controller.priorityTransitionInProgress()
+    assert controller.getTaskPriority(posture.getName(), "reach") == 1.0
+    with pytest.raises(RuntimeError, match=r"\[0, 1\]"):
+        controller.setTaskPriority("reach", posture.getName(), 1.5)
+
 
 def test_task_lifecycle_and_removal():
     robot = panda()

@@ -183,3 +183,27 @@ def test_a_bad_urdf_is_the_only_problem_reported(tmp_path):
     text = (EXAMPLES / "panda_reach.yaml").read_text().replace("urdf/panda.urdf", "urdf/missing.urdf")
     problems = problems_of(tmp_path, text)
     assert len(problems) == 1 and problems[0].startswith("robot.urdf_url: "), problems
+
+
+def test_panda_priorities_exchange_smoothly_and_the_posture_wins():
+    result = Scenario.from_file(EXAMPLES / "panda_priorities.yaml").run()
+    metrics = result.metrics()
+    assert metrics["solve_failures"] == 0
+    # Hand above posture: the hand reaches its waypoint although they conflict.
+    assert metrics["waypoints"][0]["position_error"] < 2e-3
+    # After the exchange (3 s to 4.5 s) the posture is above: the hand gives way.
+    assert result.position_error[result.time > 5.0, 0].min() > 0.1
+    # The command stays continuous through the exchange.
+    steps = np.abs(np.diff(result.torque, axis=0)).max()
+    assert steps < 1.0, steps
+    assert np.all(np.abs(result.torque) <= result.torque_limit + 1e-9)
+
+
+def test_priority_events_are_checked(tmp_path):
+    text = (EXAMPLES / "panda_priorities.yaml").read_text()
+    problems = problems_of(tmp_path, text.replace("exchange_priorities: [hand, posture]", "exchange_priorities: [hand, elbow]"))
+    assert any("scenario.events[0].exchange_priorities" in p and "elbow" in p for p in problems), problems
+    problems = problems_of(tmp_path, text.replace("resolution_strategy: Generalized", "resolution_strategy: OneLevelWeighted"))
+    assert any("Generalized" in p for p in problems), problems
+    problems = problems_of(tmp_path, text.replace("lower: posture, value: 1.0", "lower: posture, value: 2.0"))
+    assert any("controller.task_priorities[0].value" in p and "[0, 1]" in p for p in problems), problems
