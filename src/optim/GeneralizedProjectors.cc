@@ -169,7 +169,7 @@ const std::vector<task::GenericTask*>& GeneralizedProjectors::see(
         const auto& norm = task->getEuclidianNorm();
         p.offset = p.sqrt_weights.cwiseProduct(norm.f());
         leastAcceleration(p);
-        view.see(p.projector, p.on_acceleration, p.on_rest, p.desired);
+        view.see(p.projector, p.on_acceleration, p.on_rest, p.offset, p.desired);
         seen_.push_back(&view);
     }
     return seen_;

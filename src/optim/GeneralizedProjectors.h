@@ -38,7 +38,7 @@ class TaskPriorities;
 /// How it is realised on the QP. The paper gives each task its own copy of
 /// the acceleration, dnu = sum_i P_i dnu_i, each copy minimising its task
 /// alone. Here the projector acts on what a task sees instead: with dnu_i*
-/// the least acceleration task i asks for, its cost is
+/// the least acceleration task i asks for, its cost is (for a task on dnu)
 ///     w_i || W_i^1/2 E_i P_i (dnu - dnu_i*) ||^2        (PriorityView),
 /// in the one weighted QP on X of OneLevelWeighted, with every constraint
 /// hard and the reduction of the problem as usual. A task blind to the
@@ -52,8 +52,9 @@ class TaskPriorities;
 /// solution alone). In between, a lower task weighs (1 - alpha)^2 in the
 /// directions of a higher one, its target unchanged: the command moves
 /// continuously and monotonically with alpha, so priorities can be exchanged
-/// smoothly. Tasks on other variables than dnu,
-/// and the columns of task rows outside dnu, are seen as they are.
+/// smoothly. Tasks on other variables than dnu (wrenches, torques) take no
+/// part in the priorities, and the columns of task rows outside dnu are seen
+/// as they are.
 class GeneralizedProjectors {
 public:
     /// This cycle's task list for the QP: `tasks`, each task on dnu replaced

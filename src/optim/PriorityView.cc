@@ -22,13 +22,16 @@ void PriorityView::onResize()
 }
 
 void PriorityView::see(const Eigen::MatrixXd& projector, const Eigen::MatrixXd& on_acceleration,
-                       const Eigen::MatrixXd& on_rest, const Eigen::VectorXd& desired)
+                       const Eigen::MatrixXd& on_rest, const Eigen::VectorXd& offset,
+                       const Eigen::VectorXd& desired)
 {
     auto& norm = euclidianNorm();
     const auto nv = projector.rows();
     norm.E().leftCols(nv).noalias() = on_acceleration * projector;
     norm.E().rightCols(on_rest.cols()) = on_rest;
-    norm.f().noalias() = -norm.E().leftCols(nv) * desired;
+    norm.f() = offset;
+    norm.f().noalias() += on_acceleration * desired;
+    norm.f().noalias() -= norm.E().leftCols(nv) * desired;
     setWeight(task_.getEffectiveWeight());
     update(0.0, 0.0); // the cached quadratic cost is stale
 }

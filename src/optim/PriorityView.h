@@ -8,24 +8,25 @@
 
 namespace orca::optim {
 
-/// A task as the Generalized strategy's QP sees it: its distance to the
-/// acceleration it asks for, seen through a projector P (see
-/// GeneralizedProjectors.h), on the whole X:
-///     w || W^1/2 E_a P (dnu - dnu*) + W^1/2 E_r r ||^2,
+/// A task as the Generalized strategy's QP sees it: on the whole X,
+///     w || W^1/2 (E_a P dnu + E_r r + f) + W^1/2 E_a (I - P) dnu* ||^2,
 ///     dnu* = (W^1/2 E_a)^+ (-W^1/2 f)   (the least acceleration it asks for),
-/// E_a the task's columns on dnu, E_r those on the rest r of X, w its
-/// effective weight. With P = I it is the task itself (up to a constant when
-/// E_a has dependent rows). Built by the controller, never added to it.
+/// E_a the task's columns on dnu, E_r those on the rest r of X, P a projector
+/// (see GeneralizedProjectors.h), w the task's effective weight. With P = I
+/// it is the task itself; for a task on dnu alone it is the distance to what
+/// it asks for seen through P, || W^1/2 E_a P (dnu - dnu*) ||^2 (up to a
+/// constant when E_a has dependent rows). Built by the controller, never
+/// added to it.
 class PriorityView : public task::GenericTask {
 public:
     explicit PriorityView(const task::GenericTask& task);
 
     /// Takes X's layout (after it changed).
     void follow(std::shared_ptr<const ControlVariableMapping> mapping);
-    /// This cycle's view: P (nv x nv), W^1/2 E_a, W^1/2 E_r and dnu*.
+    /// This cycle's view: P (nv x nv), W^1/2 E_a, W^1/2 E_r, W^1/2 f and dnu*.
     /// No allocation.
     void see(const Eigen::MatrixXd& projector, const Eigen::MatrixXd& on_acceleration,
-             const Eigen::MatrixXd& on_rest, const Eigen::VectorXd& desired);
+             const Eigen::MatrixXd& on_rest, const Eigen::VectorXd& offset, const Eigen::VectorXd& desired);
     const task::GenericTask& seen() const { return task_; }
 
 protected:
