@@ -26,9 +26,11 @@ namespace orca::bench {
 
 class TalosBalanceBench {
 public:
-    /// levels: 1, or 3 priority levels (MultiLevelWeighted): the CoM, then
-    /// the torso, then the momentum, the posture and the contact forces.
-    explicit TalosBalanceBench(const std::string& yaml_path, optim::QPSolverImplType solver, int levels = 1)
+    /// With another strategy than OneLevelWeighted, three priority levels:
+    /// the CoM, then the torso, then the momentum, the posture and the
+    /// contact forces (Generalized: priorities 1 between them, from the levels).
+    explicit TalosBalanceBench(const std::string& yaml_path, optim::QPSolverImplType solver,
+                               optim::ResolutionStrategy strategy = optim::ResolutionStrategy::OneLevelWeighted)
     {
         // The scenario's controller, on the backend asked for.
         std::ifstream file(yaml_path);
@@ -41,7 +43,7 @@ public:
         yaml = yaml.substr(0, yaml.find("\nscenario:"));
         yaml = std::regex_replace(yaml, std::regex("qp_solver: *\\w+"),
                                   std::string("qp_solver: ") + optim::toString(solver) +
-                                      (levels > 1 ? "\n  resolution_strategy: MultiLevelWeighted" : ""));
+                                      "\n  resolution_strategy: " + optim::toString(strategy));
         auto configuration = common::ControllerConfiguration::fromString(yaml);
         robot = configuration.robot;
         controller = configuration.controller;
@@ -56,7 +58,7 @@ public:
         setState();
         com_start_ = robot->getCenterOfMassPosition();
         com_ = std::dynamic_pointer_cast<task::CoMTask>(controller->getTask("com"));
-        if (levels > 1) {
+        if (strategy != optim::ResolutionStrategy::OneLevelWeighted) {
             controller->getTask("torso")->setPriorityLevel(1);
             for (const char* name : {"momentum", "posture", "contact_forces"})
                 controller->getTask(name)->setPriorityLevel(2);

@@ -3,7 +3,8 @@
 // integrates the torques at 1 kHz, and on Talos balancing on two contacts
 // while its CoM sways (so the state is never frozen).
 //
-//   bench_controller [--cycles N] [--warmup N] [--scenario panda_reach|talos_balance|talos_balance_levels]
+//   bench_controller [--cycles N] [--warmup N]
+//                    [--scenario panda_reach|talos_balance|talos_balance_levels|talos_balance_generalized]
 //                    [--backend proxqp|eiquadprog|qpOASES|tsid]
 #include "HeapAllocationCounter.h"
 #include "PandaReachScenario.h"
@@ -109,8 +110,9 @@ struct PandaReach {
 
 struct TalosBalance {
     bench::TalosBalanceBench scenario;
-    explicit TalosBalance(optim::QPSolverImplType solver, int levels = 1)
-        : scenario(ORCA_EXAMPLES_DIR "/talos_balance.yaml", solver, levels)
+    explicit TalosBalance(optim::QPSolverImplType solver,
+                          optim::ResolutionStrategy strategy = optim::ResolutionStrategy::OneLevelWeighted)
+        : scenario(ORCA_EXAMPLES_DIR "/talos_balance.yaml", solver, strategy)
     {
     }
     void setReference(double t) { scenario.setReference(t); }
@@ -203,14 +205,16 @@ int main(int argc, char** argv)
         }
 #endif
     }
-    {
-        // The same with three priority levels (MultiLevelWeighted): three QPs a cycle.
+    // The same with three priority levels: MultiLevelWeighted (three QPs a
+    // cycle) and Generalized (one QP, each task seen through its projector).
+    for (const auto& [name, strategy] :
+         {std::pair{"talos_balance_levels", optim::ResolutionStrategy::MultiLevelWeighted},
+          std::pair{"talos_balance_generalized", optim::ResolutionStrategy::Generalized}}) {
         for (auto solver : solvers) {
-            if (!wanted("talos_balance_levels", solver))
+            if (!wanted(name, solver))
                 continue;
-            TalosBalance talos(solver, 3);
-            const Timing timing =
-                measure("talos_balance_levels", talos, *talos.scenario.controller, cycles, warmup);
+            TalosBalance talos(solver, strategy);
+            const Timing timing = measure(name, talos, *talos.scenario.controller, cycles, warmup);
             // Over the single level of the same run (measured here if it was not).
             double single = 0.0;
             for (const auto& [what, median] : talos_medians)
@@ -219,12 +223,14 @@ int main(int argc, char** argv)
             if (single == 0.0) {
                 TalosBalance one(solver);
                 single = measure("talos_balance", one, *one.scenario.controller, cycles, warmup).median;
+                talos_medians.emplace_back(optim::toString(solver), single);
             }
-            levels_ratios.emplace_back(optim::toString(solver), timing.median / single);
+            levels_ratios.emplace_back(std::string(optim::toString(strategy)) + ", " + optim::toString(solver),
+                                       timing.median / single);
         }
     }
     if (!levels_ratios.empty()) {
-        std::printf("\nmedian time, three priority levels over one (talos_balance, same run):\n");
+        std::printf("\nmedian time, three priority levels over one level (talos_balance, same run):\n");
         for (const auto& [what, ratio] : levels_ratios)
             std::printf("  %s: %.2f\n", what.c_str(), ratio);
     }

@@ -14,22 +14,32 @@ constexpr double kDependent = 1e-10;
 
 /// Gram-Schmidt on the rows of M, in order, into Q (same shape): each row of Q
 /// is orthonormal to those above it, or zero for a dependent row. Twice
-/// orthogonalised, so that Q stays orthonormal to round-off. No allocation.
+/// orthogonalised, so that Q stays orthonormal to round-off. With L (rows x
+/// rows), also M = L Q, L lower triangular, L_ii = 0 for a dependent row.
+/// No allocation.
 void orthonormaliseRows(const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Ref<Eigen::MatrixXd> Q,
-                        Eigen::VectorXd& residual)
+                        Eigen::VectorXd& residual, Eigen::MatrixXd* L = nullptr)
 {
+    if (L)
+        L->setZero();
     for (Eigen::Index i = 0; i < M.rows(); ++i) {
         residual = M.row(i).transpose();
         const double norm = residual.norm();
         for (int pass = 0; pass < 2; ++pass)
-            for (Eigen::Index j = 0; j < i; ++j)
-                residual -= Q.row(j).dot(residual) * Q.row(j).transpose();
+            for (Eigen::Index j = 0; j < i; ++j) {
+                const double along = Q.row(j).dot(residual);
+                residual -= along * Q.row(j).transpose();
+                if (L)
+                    (*L)(i, j) += along;
+            }
         const double left = residual.norm();
         if (norm == 0.0 || left <= kDependent * norm) {
             Q.row(i).setZero();
             continue;
         }
         Q.row(i) = residual.transpose() / left;
+        if (L)
+            (*L)(i, i) = left;
     }
 }
 
@@ -42,22 +52,18 @@ bool onAcceleration(const task::GenericTask& task, int nv)
 
 void GeneralizedProjectors::leastAcceleration(Prioritised& p)
 {
-    // W^1/2 E_a = L Q with Q's rows orthonormal (zero for a dependent row), so
-    // dnu* = Q' z with z the least-squares solution of L z = -W^1/2 f: from
-    // the normal equations, damped by round-off so that a dependent row's
-    // coordinate (a zero column of L) is 0. No allocation once sized.
-    p.in_basis.noalias() = p.on_acceleration * p.basis.transpose();
-    p.normal.noalias() = p.in_basis.transpose() * p.in_basis;
-    const double damping = 1e-12 * (1.0 + p.normal.diagonal().maxCoeff());
-    p.normal.diagonal().array() += damping;
-    p.factor.compute(p.normal);
-    p.coordinates.noalias() = p.in_basis.transpose() * p.offset;
-    p.factor.solveInPlace(p.coordinates);
-    p.coordinates = -p.coordinates;
-    p.desired.noalias() = p.basis.transpose() * p.coordinates;
+    // W^1/2 E_a = L Q (Gram-Schmidt), so dnu* = Q' z with L z = -W^1/2 f by
+    // forward substitution: the least acceleration meeting the independent
+    // rows (a dependent row, L_ii = 0, takes what the rows before it give).
+    auto& z = p.coordinates;
+    for (Eigen::Index i = 0; i < z.size(); ++i) {
+        const double lii = p.in_basis(i, i);
+        z[i] = lii == 0.0 ? 0.0 : (-p.offset[i] - p.in_basis.row(i).head(i).dot(z.head(i))) / lii;
+    }
+    p.desired.noalias() = p.basis.transpose() * z;
 }
 
-void GeneralizedProjectors::generalizedProjector(int own, Eigen::MatrixXd& P)
+void GeneralizedProjectors::generalizedProjector(int own)
 {
     // The tasks above `own`, by decreasing alpha (insertion sort: a few
     // tasks, and std::stable_sort may allocate).
@@ -69,20 +75,34 @@ void GeneralizedProjectors::generalizedProjector(int own, Eigen::MatrixXd& P)
         for (std::size_t k = order_.size() - 1; k > 0 && alpha_(own, order_[k - 1]) < alpha_(own, order_[k]); --k)
             std::swap(order_[k - 1], order_[k]);
     }
+    Prioritised& p = prioritised_[own];
     int rows = 0; // stack_ has room for every task's rows
     for (const int j : order_) {
         const auto& basis = prioritised_[j].basis;
         stack_.middleRows(rows, basis.rows()) = basis;
-        row_alpha_.segment(rows, basis.rows()).setConstant(alpha_(own, j));
+        p.above_alpha.segment(rows, basis.rows()).setConstant(alpha_(own, j));
         rows += static_cast<int>(basis.rows());
     }
-    auto orthonormal = orthonormal_.topRows(rows);
-    orthonormaliseRows(stack_.topRows(rows), orthonormal, residual_);
-    // P = I - B' A B
-    P.setIdentity(nv_, nv_);
-    auto scaled = scaled_.topRows(rows);
-    scaled = row_alpha_.head(rows).asDiagonal() * orthonormal;
-    P.noalias() -= orthonormal.transpose() * scaled;
+    p.above_rows = rows;
+    orthonormaliseRows(stack_.topRows(rows), p.above.topRows(rows), residual_);
+}
+
+void GeneralizedProjectors::seeThroughProjector(Prioritised& p)
+{
+    // E_a P = E_a - (E_a B') A B, and the view's offset
+    // W^1/2 f + E_a (I - P) dnu* = W^1/2 f + (E_a B' A) (B dnu*).
+    const int k = p.above_rows;
+    const auto B = p.above.topRows(k);
+    auto EBA = p.along_above.leftCols(k);
+    EBA.noalias() = p.on_acceleration * B.transpose();
+    for (int c = 0; c < k; ++c)
+        EBA.col(c) *= p.above_alpha[c];
+    p.seen = p.on_acceleration;
+    p.seen.noalias() -= EBA * B;
+    auto Bd = p.desired_above.head(k);
+    Bd.noalias() = B * p.desired;
+    p.seen_offset = p.offset;
+    p.seen_offset.noalias() += EBA * Bd;
 }
 
 PriorityView& GeneralizedProjectors::viewOf(const task::GenericTask& task,
@@ -136,14 +156,24 @@ const std::vector<task::GenericTask*>& GeneralizedProjectors::see(
         p.sqrt_weights = norm.getNormWeights().cwiseSqrt();
         p.on_acceleration.array().colwise() *= p.sqrt_weights.array();
         p.on_rest.array().colwise() *= p.sqrt_weights.array();
+        p.offset = p.sqrt_weights.cwiseProduct(norm.f());
         p.basis.resize(rows, nv_);
-        orthonormaliseRows(p.on_acceleration, p.basis, residual_);
+        p.in_basis.resize(rows, rows);
+        orthonormaliseRows(p.on_acceleration, p.basis, residual_, &p.in_basis);
         all_rows += rows;
     }
     stack_.resize(all_rows, nv_);
-    orthonormal_.resize(all_rows, nv_);
-    scaled_.resize(all_rows, nv_);
-    row_alpha_.resize(all_rows);
+    for (auto& p : prioritised_) {
+        const auto rows = p.on_acceleration.rows();
+        p.above.resize(all_rows, nv_);
+        p.above_alpha.resize(all_rows);
+        p.along_above.resize(rows, all_rows);
+        p.desired_above.resize(all_rows);
+        p.coordinates.resize(rows);
+        p.desired.resize(nv_);
+        p.seen.resize(rows, nv_);
+        p.seen_offset.resize(rows);
+    }
 
     alpha_.setZero(count, count);
     for (int i = 0; i < count; ++i)
@@ -161,15 +191,19 @@ const std::vector<task::GenericTask*>& GeneralizedProjectors::see(
             continue;
         }
         const int i = index++;
-        // Every task on dnu through its view, P = I or not: the QP's list of
-        // tasks stays the same when priorities change (nothing to allocate).
-        PriorityView& view = viewOf(*task, mapping);
+        // A task with nothing above it is given as it is (its view would be
+        // the task itself, at a higher price). Every buffer is sized above,
+        // so that a change of priorities allocates nothing.
         Prioritised& p = prioritised_[i];
-        generalizedProjector(i, p.projector);
-        const auto& norm = task->getEuclidianNorm();
-        p.offset = p.sqrt_weights.cwiseProduct(norm.f());
+        PriorityView& view = viewOf(*task, mapping);
+        if ((alpha_.row(i).array() <= 0.0).all()) {
+            seen_.push_back(task);
+            continue;
+        }
+        generalizedProjector(i);
         leastAcceleration(p);
-        view.see(p.projector, p.on_acceleration, p.on_rest, p.offset, p.desired);
+        seeThroughProjector(p);
+        view.see(p.seen, p.on_rest, p.seen_offset);
         seen_.push_back(&view);
     }
     return seen_;

@@ -5,7 +5,6 @@
 #include "optim/PriorityView.h"
 
 #include <Eigen/Core>
-#include <Eigen/Cholesky>
 
 #include <memory>
 #include <vector>
@@ -57,9 +56,9 @@ class TaskPriorities;
 /// as they are.
 class GeneralizedProjectors {
 public:
-    /// This cycle's task list for the QP: `tasks`, each task on dnu replaced
-    /// by its view (with P = I for a task nothing is above). No allocation
-    /// after a task's first cycle, whatever the priorities do.
+    /// This cycle's task list for the QP: `tasks`, each task on dnu with a
+    /// task above it replaced by its view. No allocation after a task's first
+    /// cycle, whatever the priorities do.
     const std::vector<task::GenericTask*>& see(const std::shared_ptr<const ControlVariableMapping>& mapping,
                                                const std::vector<task::GenericTask*>& tasks,
                                                const task::GenericTask& regularisation,
@@ -70,32 +69,39 @@ public:
     void forget(const common::TaskBase& task);
 
 private:
-    /// A task on dnu: its rows there and elsewhere, orthonormal rows, projector.
+    /// A task on dnu: its rows there and elsewhere, and how it sees dnu.
     struct Prioritised {
         task::GenericTask* task;
-        Eigen::MatrixXd on_acceleration; ///< W^1/2 E on dnu's columns (rows x nv)
+        Eigen::MatrixXd on_acceleration; ///< W^1/2 E_a (rows x nv)
         Eigen::MatrixXd on_rest;         ///< W^1/2 E on X's other columns
-        Eigen::MatrixXd basis;           ///< orthonormal rows (zero for a dependent one)
-        Eigen::MatrixXd projector;       ///< P, nv x nv
         Eigen::VectorXd sqrt_weights;    ///< W^1/2 (its diagonal)
         Eigen::VectorXd offset;          ///< W^1/2 f
+        Eigen::MatrixXd basis;           ///< Q: orthonormal rows (zero for a dependent one)
+        Eigen::MatrixXd in_basis;        ///< L: W^1/2 E_a = L Q
+        Eigen::VectorXd coordinates;     ///< z: dnu* = Q' z
         Eigen::VectorXd desired;         ///< dnu* = (W^1/2 E_a)^+ (-W^1/2 f)
-        Eigen::MatrixXd in_basis;        ///< L = W^1/2 E_a Q', so W^1/2 E_a = L Q
-        Eigen::MatrixXd normal;          ///< L' L + damping
-        Eigen::VectorXd coordinates;     ///< dnu* = Q' z
-        Eigen::LLT<Eigen::MatrixXd> factor;
+        Eigen::MatrixXd above;           ///< B: the orthonormal rows above it (first above_rows)
+        Eigen::VectorXd above_alpha;     ///< A: their alphas
+        int above_rows = 0;
+        Eigen::MatrixXd along_above;     ///< E_a B' A
+        Eigen::VectorXd desired_above;   ///< B dnu*
+        Eigen::MatrixXd seen;            ///< W^1/2 E_a P
+        Eigen::VectorXd seen_offset;     ///< the view's offset
     };
-    void generalizedProjector(int own, Eigen::MatrixXd& P);
+    /// B and A of task `own`: P = I - B' A B.
+    void generalizedProjector(int own);
     /// dnu* of a task, from its orthonormal rows.
     static void leastAcceleration(Prioritised& p);
+    /// The view's rows and offset.
+    static void seeThroughProjector(Prioritised& p);
     PriorityView& viewOf(const task::GenericTask& task, const std::shared_ptr<const ControlVariableMapping>& mapping);
 
     std::vector<Prioritised> prioritised_;
     std::vector<std::unique_ptr<PriorityView>> views_;
     std::vector<task::GenericTask*> seen_;
     Eigen::MatrixXd alpha_; ///< alpha(i, j): how strictly prioritised task j is above i
-    Eigen::MatrixXd stack_, orthonormal_, scaled_;
-    Eigen::VectorXd row_alpha_, residual_;
+    Eigen::MatrixXd stack_;
+    Eigen::VectorXd residual_;
     std::vector<int> order_;
     int nv_ = 0;
 };

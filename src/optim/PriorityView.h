@@ -15,18 +15,18 @@ namespace orca::optim {
 /// (see GeneralizedProjectors.h), w the task's effective weight. With P = I
 /// it is the task itself; for a task on dnu alone it is the distance to what
 /// it asks for seen through P, || W^1/2 E_a P (dnu - dnu*) ||^2 (up to a
-/// constant when E_a has dependent rows). Built by the controller, never
-/// added to it.
+/// constant when E_a has dependent rows), written on dnu alone. Built by the
+/// controller, never added to it.
 class PriorityView : public task::GenericTask {
 public:
     explicit PriorityView(const task::GenericTask& task);
 
     /// Takes X's layout (after it changed).
     void follow(std::shared_ptr<const ControlVariableMapping> mapping);
-    /// This cycle's view: P (nv x nv), W^1/2 E_a, W^1/2 E_r, W^1/2 f and dnu*.
-    /// No allocation.
-    void see(const Eigen::MatrixXd& projector, const Eigen::MatrixXd& on_acceleration,
-             const Eigen::MatrixXd& on_rest, const Eigen::VectorXd& offset, const Eigen::VectorXd& desired);
+    /// This cycle's view: W^1/2 E_a P, W^1/2 E_r and its offset
+    /// W^1/2 f + W^1/2 E_a (I - P) dnu* (GeneralizedProjectors computes
+    /// them). No allocation.
+    void see(const Eigen::MatrixXd& seen_on_acceleration, const Eigen::MatrixXd& on_rest, const Eigen::VectorXd& offset);
     const task::GenericTask& seen() const { return task_; }
 
 protected:
