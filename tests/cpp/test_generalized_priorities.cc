@@ -1,9 +1,10 @@
 // Generalized priorities (ResolutionStrategy::Generalized): one QP on one
 // acceleration copy per task, the copies projected by generalized
 // projectors. Checked against the strict cascade (priority 1), the weighted
-// sum (priority 0), and for a smooth torque command while two tasks exchange
-// their priorities.
+// sum (priority 0), for a smooth torque command while two tasks exchange
+// their priorities, and for the dynamics and the contacts on Talos.
 #include "ConflictingPanda.h"
+#include "TalosBalanceController.h"
 #include "TestRobots.h"
 
 #include <orca/orca.h>
@@ -152,4 +153,48 @@ TEST(GeneralizedPriorities, BadPrioritiesAreRefused)
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("Generalized"), std::string::npos) << e.what();
     }
+}
+
+TEST_P(GeneralizedPriorities, TalosKeepsTheDynamicsAndTheContactsUnderPartialPriorities)
+{
+    auto robot = test::loadRobot(test::kTalosUrdf, robot::BaseType::Floating);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    Eigen::Matrix4d base = Eigen::Matrix4d::Identity();
+    base(2, 3) = 1.0;
+    robot->setRobotState(base, Eigen::VectorXd::Zero(n), math::Vector6d::Zero(), 0.1 * Eigen::VectorXd::Ones(n),
+                         Eigen::Vector3d(0, 0, -9.81));
+    const auto solve = [&](optim::ResolutionStrategy strategy) {
+        auto controller = test::talosBalanceController(robot, GetParam(), true, strategy);
+        if (strategy == kGeneralized) {
+            // The CoM strictly above the torso and the posture, the torso half above the posture.
+            controller->setTaskPriority("com", "torso", 1.0);
+            controller->setTaskPriority("com", "posture", 1.0);
+            controller->setTaskPriority("torso", "posture", 0.5);
+        }
+        EXPECT_TRUE(controller->update(0.0, kDt)) << optim::toString(controller->getReturnCode());
+        const auto& mapping = controller->getControlVariableMapping();
+        const Eigen::VectorXd& x = controller->getSolution();
+        const int nv = robot->getGeneralisedVelocitySize();
+        const Eigen::VectorXd dnu = x.segment(mapping.getIndex(optim::ControlVariable::GeneralisedAcceleration), nv);
+        const Eigen::VectorXd tau = x.segment(mapping.getIndex(optim::ControlVariable::GeneralisedTorque), nv);
+        // M dnu + C + G = S tau + sum J' w, tau_fb = 0, and the feet held still.
+        Eigen::VectorXd rhs = tau;
+        for (const std::string foot : {"left_sole_link", "right_sole_link"}) {
+            auto contact = std::dynamic_pointer_cast<constraint::Contact>(controller->getConstraint(foot));
+            const Eigen::MatrixXd J = robot->getFrameFreeFloatingJacobian(foot);
+            rhs += J.transpose() * contact->getWrench();
+            EXPECT_LT((J * dnu + robot->getFrameBiasAcc(foot)).norm(), 1e-6) << foot;
+            const auto& w = contact->getWrench();
+            EXPECT_GE(w[2], 10.0 - 1e-6) << foot;
+            EXPECT_LE(std::hypot(w[0], w[1]), 0.6 * w[2] + 1e-6) << foot;
+        }
+        const Eigen::VectorXd lhs = robot->getMassMatrix() * dnu + robot->getGeneralizedBiasForces();
+        EXPECT_LT((lhs - rhs).norm(), 1e-6 * (1.0 + lhs.norm()));
+        EXPECT_LT(tau.head(6).norm(), 1e-9);
+        return Eigen::VectorXd(dnu);
+    };
+    // The priorities change the motion (the posture gives way to the others).
+    const Eigen::VectorXd weighted = solve(optim::ResolutionStrategy::OneLevelWeighted);
+    const Eigen::VectorXd prioritised = solve(kGeneralized);
+    EXPECT_GT((weighted - prioritised).norm(), 1e-3);
 }
