@@ -1,6 +1,5 @@
-// Generalized priorities (ResolutionStrategy::Generalized): one QP on one
-// acceleration copy per task, the copies projected by generalized
-// projectors. Checked against the strict cascade (priority 1), the weighted
+// Generalized priorities (ResolutionStrategy::Generalized): one weighted QP,
+// each task seeing the accelerations through its generalized projector. Checked against the strict cascade (priority 1), the weighted
 // sum (priority 0), for a smooth torque command while two tasks exchange
 // their priorities, and for the dynamics and the contacts on Talos.
 #include "ConflictingPanda.h"
