@@ -53,6 +53,8 @@ bool TaskPriorities::inTransition() const
 
 void TaskPriorities::advance(double dt)
 {
+    if (!(std::isfinite(dt) && dt > 0.0))
+        return; // as the lifecycle ramps: a bad period does not move them
     for (auto& pair : pairs_) {
         if (pair.value == pair.to)
             continue;

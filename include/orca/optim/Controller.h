@@ -182,7 +182,8 @@ public:
                          double transition_duration = 0.0);
     /// The current value (during a transition, where it has reached).
     double getTaskPriority(const std::string& higher, const std::string& lower) const;
-    /// Swaps the priorities of a over b and of b over a, over the duration.
+    /// Swaps the priorities of a over b and of b over a (their current
+    /// values), over the duration.
     void exchangeTaskPriorities(const std::string& a, const std::string& b, double transition_duration);
     bool priorityTransitionInProgress() const;
 
