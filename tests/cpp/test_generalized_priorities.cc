@@ -1,7 +1,9 @@
 // Generalized priorities (ResolutionStrategy::Generalized): one weighted QP,
-// each task seeing the accelerations through its generalized projector. Checked against the strict cascade (priority 1), the weighted
-// sum (priority 0), for a smooth torque command while two tasks exchange
-// their priorities, and for the dynamics and the contacts on Talos.
+// each task seeing the accelerations through its generalized projector.
+// Checked against the strict cascade (priority 1), the weighted sum
+// (priority 0), for a smooth torque command while two tasks exchange their
+// priorities, and for the dynamics and the contacts on Talos.
+#include "BalanceChecks.h"
 #include "ConflictingPanda.h"
 #include "TalosBalanceController.h"
 #include "TestRobots.h"
@@ -171,26 +173,7 @@ TEST_P(GeneralizedPriorities, TalosKeepsTheDynamicsAndTheContactsUnderPartialPri
             controller->setTaskPriority("torso", "posture", 0.5);
         }
         EXPECT_TRUE(controller->update(0.0, kDt)) << optim::toString(controller->getReturnCode());
-        const auto& mapping = controller->getControlVariableMapping();
-        const Eigen::VectorXd& x = controller->getSolution();
-        const int nv = robot->getGeneralisedVelocitySize();
-        const Eigen::VectorXd dnu = x.segment(mapping.getIndex(optim::ControlVariable::GeneralisedAcceleration), nv);
-        const Eigen::VectorXd tau = x.segment(mapping.getIndex(optim::ControlVariable::GeneralisedTorque), nv);
-        // M dnu + C + G = S tau + sum J' w, tau_fb = 0, and the feet held still.
-        Eigen::VectorXd rhs = tau;
-        for (const std::string foot : {"left_sole_link", "right_sole_link"}) {
-            auto contact = std::dynamic_pointer_cast<constraint::Contact>(controller->getConstraint(foot));
-            const Eigen::MatrixXd J = robot->getFrameFreeFloatingJacobian(foot);
-            rhs += J.transpose() * contact->getWrench();
-            EXPECT_LT((J * dnu + robot->getFrameBiasAcc(foot)).norm(), 1e-6) << foot;
-            const auto& w = contact->getWrench();
-            EXPECT_GE(w[2], 10.0 - 1e-6) << foot;
-            EXPECT_LE(std::hypot(w[0], w[1]), 0.6 * w[2] + 1e-6) << foot;
-        }
-        const Eigen::VectorXd lhs = robot->getMassMatrix() * dnu + robot->getGeneralizedBiasForces();
-        EXPECT_LT((lhs - rhs).norm(), 1e-6 * (1.0 + lhs.norm()));
-        EXPECT_LT(tau.head(6).norm(), 1e-9);
-        return Eigen::VectorXd(dnu);
+        return test::expectBalanceConsistent(*controller, *robot);
     };
     // The priorities change the motion (the posture gives way to the others).
     const Eigen::VectorXd weighted = solve(optim::ResolutionStrategy::OneLevelWeighted);

@@ -4,6 +4,7 @@
 // closed form of a least-squares problem under an equality (the
 // pseudo-inverse), and against the dynamics and the contacts on Talos.
 #include "ConflictingPanda.h"
+#include "BalanceChecks.h"
 #include "TalosBalanceController.h"
 #include "TestRobots.h"
 
@@ -85,26 +86,8 @@ TEST_P(Priorities, ThreeLevelsOnTalosKeepTheDynamicsAndTheContacts)
         << optim::toString(controller->getReturnCode()) << " at level " << controller->getNumberOfSolvedLevels();
     EXPECT_EQ(controller->getNumberOfSolvedLevels(), 3);
 
-    const auto& mapping = controller->getControlVariableMapping();
+    test::expectBalanceConsistent(*controller, *robot);
     const Eigen::VectorXd& x = controller->getSolution();
-    const int nv = robot->getGeneralisedVelocitySize();
-    const Eigen::VectorXd dnu = x.segment(mapping.getIndex(optim::ControlVariable::GeneralisedAcceleration), nv);
-    const Eigen::VectorXd tau = x.segment(mapping.getIndex(optim::ControlVariable::GeneralisedTorque), nv);
-    // M dnu + C + G = S tau + sum J' w, tau_fb = 0, and the feet held still.
-    Eigen::VectorXd rhs = tau;
-    for (const std::string foot : {"left_sole_link", "right_sole_link"}) {
-        auto contact = std::dynamic_pointer_cast<constraint::Contact>(controller->getConstraint(foot));
-        const Eigen::MatrixXd J = robot->getFrameFreeFloatingJacobian(foot);
-        rhs += J.transpose() * contact->getWrench();
-        const Eigen::VectorXd foot_acceleration = J * dnu + robot->getFrameBiasAcc(foot);
-        EXPECT_LT(foot_acceleration.norm(), 1e-6) << foot;
-        const auto& w = contact->getWrench();
-        EXPECT_GE(w[2], 10.0 - 1e-6) << foot; // the minimum normal force
-        EXPECT_LE(std::hypot(w[0], w[1]), 0.6 * w[2] + 1e-6) << foot;
-    }
-    const Eigen::VectorXd lhs = robot->getMassMatrix() * dnu + robot->getGeneralizedBiasForces();
-    EXPECT_LT((lhs - rhs).norm(), 1e-6 * (1.0 + lhs.norm()));
-    EXPECT_LT(tau.head(6).norm(), 1e-9);
 
     // The CoM, alone at the first level, reaches what it reaches solved alone.
     auto alone = test::talosBalanceController(robot, GetParam(), true, optim::ResolutionStrategy::MultiLevelWeighted);
