@@ -159,7 +159,6 @@ const std::vector<task::GenericTask*>& GeneralizedProjectors::see(
         p.offset = p.sqrt_weights.cwiseProduct(norm.f());
         p.basis.resize(rows, nv_);
         p.in_basis.resize(rows, rows);
-        orthonormaliseRows(p.on_acceleration, p.basis, residual_, &p.in_basis);
         all_rows += rows;
     }
     stack_.resize(all_rows, nv_);
@@ -181,6 +180,13 @@ const std::vector<task::GenericTask*>& GeneralizedProjectors::see(
             if (i != j)
                 alpha_(i, j) = std::clamp(priorities.get(*prioritised_[j].task, *prioritised_[i].task), 0.0, 1.0) *
                                prioritised_[j].task->getRampFactor();
+    // Orthonormal rows for the tasks above or below another (the others are
+    // given as they are and project nothing).
+    for (int i = 0; i < count; ++i) {
+        Prioritised& p = prioritised_[i];
+        if ((alpha_.row(i).array() > 0.0).any() || (alpha_.col(i).array() > 0.0).any())
+            orthonormaliseRows(p.on_acceleration, p.basis, residual_, &p.in_basis);
+    }
 
     // Every task as it is, but those with a task above them: their view.
     seen_.clear();
