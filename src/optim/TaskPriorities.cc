@@ -32,12 +32,11 @@ void TaskPriorities::set(const task::GenericTask& higher, const task::GenericTas
                          double duration)
 {
     const double current = get(higher, lower);
-    Pair* pair = find(higher, lower);
-    if (!pair) {
-        pairs_.push_back({&higher, &lower, current, current, current, 0.0, 0.0});
-        pair = &pairs_.back();
-    }
-    *pair = {&higher, &lower, current, value, duration > 0.0 ? current : value, duration, 0.0};
+    const Pair updated{&higher, &lower, current, value, duration > 0.0 ? current : value, duration, 0.0};
+    if (Pair* pair = find(higher, lower))
+        *pair = updated;
+    else
+        pairs_.push_back(updated);
 }
 
 double TaskPriorities::get(const task::GenericTask& higher, const task::GenericTask& lower) const
