@@ -1,7 +1,9 @@
 #pragma once
 
 // What every solution of the Talos balance controller must satisfy, whatever
-// its tasks and priorities.
+// its tasks and priorities, and a state to check it at.
+#include "TestRobots.h"
+
 #include <orca/orca.h>
 
 #include <gtest/gtest.h>
@@ -10,6 +12,18 @@
 #include <string>
 
 namespace orca::test {
+
+/// Talos, floating, its base 1 m up, every joint at 0 and moving at 0.1 rad/s.
+inline std::shared_ptr<robot::RobotModel> movingTalos()
+{
+    auto robot = loadRobot(kTalosUrdf, robot::BaseType::Floating);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    Eigen::Matrix4d base = Eigen::Matrix4d::Identity();
+    base(2, 3) = 1.0;
+    robot->setRobotState(base, Eigen::VectorXd::Zero(n), math::Vector6d::Zero(), 0.1 * Eigen::VectorXd::Ones(n),
+                         Eigen::Vector3d(0, 0, -9.81));
+    return robot;
+}
 
 /// M dnu + C + G = S tau + sum J' w, tau_fb = 0, both feet held still, the
 /// minimum normal force (10 N) and friction (0.6) at the controller's last

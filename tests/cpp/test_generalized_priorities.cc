@@ -158,12 +158,7 @@ TEST(GeneralizedPriorities, BadPrioritiesAreRefused)
 
 TEST_P(GeneralizedPriorities, TalosKeepsTheDynamicsAndTheContactsUnderPartialPriorities)
 {
-    auto robot = test::loadRobot(test::kTalosUrdf, robot::BaseType::Floating);
-    const int n = robot->getNrOfDegreesOfFreedom();
-    Eigen::Matrix4d base = Eigen::Matrix4d::Identity();
-    base(2, 3) = 1.0;
-    robot->setRobotState(base, Eigen::VectorXd::Zero(n), math::Vector6d::Zero(), 0.1 * Eigen::VectorXd::Ones(n),
-                         Eigen::Vector3d(0, 0, -9.81));
+    auto robot = test::movingTalos();
     const auto solve = [&](optim::ResolutionStrategy strategy) {
         auto controller = test::talosBalanceController(robot, GetParam(), true, strategy);
         if (strategy == kGeneralized) {

@@ -67,12 +67,7 @@ TEST_P(Priorities, TheFirstLevelIsSolvedAsIfAloneAndTheSecondIsOptimalUnderIt)
 
 TEST_P(Priorities, ThreeLevelsOnTalosKeepTheDynamicsAndTheContacts)
 {
-    auto robot = test::loadRobot(test::kTalosUrdf, robot::BaseType::Floating);
-    const int n = robot->getNrOfDegreesOfFreedom();
-    Eigen::Matrix4d base = Eigen::Matrix4d::Identity();
-    base(2, 3) = 1.0;
-    robot->setRobotState(base, Eigen::VectorXd::Zero(n), math::Vector6d::Zero(), 0.1 * Eigen::VectorXd::Ones(n),
-                         Eigen::Vector3d(0, 0, -9.81));
+    auto robot = test::movingTalos();
     auto controller = test::talosBalanceController(robot, GetParam(), true, optim::ResolutionStrategy::MultiLevelWeighted);
     controller->getTask("com")->setPriorityLevel(0);
     controller->getTask("torso")->setPriorityLevel(1);
