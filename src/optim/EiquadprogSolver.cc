@@ -54,6 +54,21 @@ bool holds(const Eigen::MatrixXd& C, const Eigen::VectorXd& c0, const Eigen::Vec
 }
 } // namespace
 
+/// Rows [source, source + size) of A to rows [target, target + size).
+struct RowRun {
+    int source, size, target;
+};
+
+void appendRow(std::vector<RowRun>& runs, int source, int target)
+{
+    if (!runs.empty() && runs.back().source + runs.back().size == source &&
+        runs.back().target + runs.back().size == target) {
+        ++runs.back().size;
+        return;
+    }
+    runs.push_back({source, 1, target});
+}
+
 /// Whether CE x + ce0 = 0 has no solution: rank [CE ce0] > rank CE (on the
 /// failure path only: it allocates).
 bool equalitiesContradict(const Eigen::MatrixXd& CE, const Eigen::VectorXd& ce0)
@@ -72,7 +87,9 @@ struct EiquadprogSolver::Impl {
     Eigen::MatrixXd CE, CI;
     Eigen::VectorXd ce0, ci0, x;
     Eigen::VectorXd residual_eq, residual_in, size_eq, size_in; // one each, so none is resized
-    std::vector<int> ce_rows, ci_rows; // the row of A behind each row; in CI, +-(row + 1) for the side
+    // Consecutive rows of A that go, in order, to consecutive rows of CE
+    // (equalities) or of CI (lower sides, then upper sides): copied as blocks.
+    std::vector<RowRun> ce_runs, lower_runs, upper_runs;
 };
 
 EiquadprogSolver::EiquadprogSolver()
@@ -122,48 +139,47 @@ ReturnCode EiquadprogSolver::solveWithinBudget(const Problem& problem)
     }
     d.x.resize(n);
 
-    // Which row of A (and with which sign) each row of CE and CI is; the
-    // matrices are then filled column by column, as they are stored.
+    // CI: the finite lower sides of the inequality rows (a x - lb >= 0), then
+    // their finite upper sides (-a x + ub >= 0), then the variable bounds.
+    // Rows of A are copied in runs, as column-major blocks.
     int ie = 0, ii = 0;
-    d.ce_rows.clear();
-    d.ci_rows.clear();
+    d.ce_runs.clear();
+    d.lower_runs.clear();
+    d.upper_runs.clear();
+    for (auto* runs : {&d.ce_runs, &d.lower_runs, &d.upper_runs})
+        runs->reserve(m); // at most one run per row: allocates in the first cycle only
     for (int i = 0; i < m; ++i) {
         if (lbA[i] == ubA[i]) {
-            d.ce_rows.push_back(i);
+            appendRow(d.ce_runs, i, ie);
             d.ce0[ie++] = -lbA[i];
-            continue;
-        }
-        if (isPresent(lbA[i])) {
-            d.ci_rows.push_back(i + 1);
+        } else if (isPresent(lbA[i])) {
+            appendRow(d.lower_runs, i, ii);
             d.ci0[ii++] = -lbA[i];
         }
-        if (isPresent(ubA[i])) {
-            d.ci_rows.push_back(-(i + 1));
+    }
+    for (int i = 0; i < m; ++i) {
+        if (lbA[i] != ubA[i] && isPresent(ubA[i])) {
+            appendRow(d.upper_runs, i, ii);
             d.ci0[ii++] = ubA[i];
         }
     }
-    for (int j = 0; j < n; ++j) {
-        const auto column = A.col(j);
-        for (int k = 0; k < ie; ++k)
-            d.CE(k, j) = column[d.ce_rows[k]];
-        for (int k = 0; k < ii; ++k) {
-            const int row = d.ci_rows[k];
-            d.CI(k, j) = row > 0 ? column[row - 1] : -column[-row - 1];
-        }
-    }
+    for (const auto& run : d.ce_runs)
+        d.CE.middleRows(run.target, run.size) = A.middleRows(run.source, run.size);
+    for (const auto& run : d.lower_runs)
+        d.CI.middleRows(run.target, run.size) = A.middleRows(run.source, run.size);
+    for (const auto& run : d.upper_runs)
+        d.CI.middleRows(run.target, run.size) = -A.middleRows(run.source, run.size);
+    d.CI.bottomRows(d.CI.rows() - ii).setZero();
     for (int i = 0; i < n; ++i) {
         if (isPresent(lb[i])) {
-            d.CI.row(ii).setZero();
             d.CI(ii, i) = 1.0;
             d.ci0[ii++] = -lb[i];
         }
         if (isPresent(ub[i])) {
-            d.CI.row(ii).setZero();
             d.CI(ii, i) = -1.0;
             d.ci0[ii++] = ub[i];
         }
     }
-    d.CI.bottomRows(d.CI.rows() - ii).setZero();
     d.ci0.tail(d.ci0.size() - ii).setOnes();
 
     EiquadprogFast_status status;

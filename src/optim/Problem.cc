@@ -119,9 +119,21 @@ void Problem::addSoftRows(double w, const Eigen::Ref<const Eigen::MatrixXd>& M,
     }
 }
 
+namespace {
+/// Whether every entry is finite: x * 0 is 0 for a finite x and NaN for an
+/// infinite or NaN one, and a sum is a vectorised reduction (Eigen's
+/// allFinite() tests entry by entry).
+template <class Derived>
+bool allFinite(const Eigen::DenseBase<Derived>& m)
+{
+    return (m.derived().array() * 0.0).sum() == 0.0;
+}
+} // namespace
+
 bool Problem::isFinite() const
 {
-    return H_.allFinite() && g_.allFinite() && A_.allFinite() && !lbA_.hasNaN() && !ubA_.hasNaN() && !lb_.hasNaN() &&
+    // Bounds may be infinite (absent), never NaN.
+    return allFinite(H_) && allFinite(g_) && allFinite(A_) && !lbA_.hasNaN() && !ubA_.hasNaN() && !lb_.hasNaN() &&
            !ub_.hasNaN();
 }
 

@@ -143,29 +143,46 @@ template <class Matrix>
 void ReducedProblem::mapThroughP(const Matrix& C, const std::vector<Segment>& segments,
                                  Eigen::Ref<Eigen::MatrixXd> out, Eigen::Ref<Eigen::VectorXd> offset_out) const
 {
-    // C's columns on unit rows of P are copied to their column of y; those on
-    // dense rows are multiplied by them (p is 0 on unit rows).
+    // C's columns on unit rows of P are copied to their column of y (p is 0
+    // there). Those on dense rows are gathered as long as their rows of P
+    // follow each other (dense rows are numbered in the order of X's
+    // columns, so a segment's are consecutive), then multiplied by those
+    // rows in one product rather than one small product per piece.
     out.setZero();
     offset_out.setZero();
+    int gathered = 0, first_dense = 0;
+    const auto multiply = [&]() {
+        if (gathered == 0)
+            return;
+        const auto G = gather_.topLeftCorner(C.rows(), gathered);
+        out.noalias() += G * P_dense_.middleRows(first_dense, gathered);
+        offset_out.noalias() += G * p_dense_.segment(first_dense, gathered);
+        gathered = 0;
+    };
     forEachPiece(runs_, segments, [&](const Run& run, int first, int size, int index) {
         const auto columns = C.middleCols(first, size);
         if (run.copied) {
             out.middleCols(index, size) += columns;
-        } else {
-            out.noalias() += columns * P_dense_.middleRows(index, size);
-            offset_out.noalias() += columns * p_dense_.segment(index, size);
+            return;
         }
+        if (gathered > 0 && index != first_dense + gathered)
+            multiply();
+        if (gathered == 0)
+            first_dense = index;
+        gather_.block(0, gathered, C.rows(), size) = columns;
+        gathered += size;
     });
+    multiply();
 }
 
 void ReducedProblem::addIdentityTask(double w, const Eigen::VectorXd& W, const Eigen::VectorXd& f,
                                      const std::vector<Segment>& segments)
 {
-    // A unit row e_j adds w W_r to H_jj and w W_r f_r to g_j; the dense rows
-    // are gathered in D (with d = p + f) for H += D' (w W) D, g += D' (w W) d.
+    // A unit row e_j adds w W_r to H_jj and w W_r f_r to g_j. A dense row k
+    // of P adds w W_r (P_k' P_k, P_k' (p_k + f_r)): its weight and target are
+    // summed over the tasks here, the products made once (addDenseRows).
     auto& H = reduced_.H_;
     auto& g = reduced_.g_;
-    int dense = 0;
     forEachPiece(runs_, segments, [&](const Run& run, int row, int rows, int index) {
         if (run.copied) {
             for (int k = 0; k < rows; ++k) {
@@ -173,21 +190,34 @@ void ReducedProblem::addIdentityTask(double w, const Eigen::VectorXd& W, const E
                 g[index + k] += w * W[row + k] * f[row + k];
             }
         } else {
-            D_.middleRows(dense, rows) = P_dense_.middleRows(index, rows);
-            Dd_.segment(dense, rows) = p_dense_.segment(index, rows) + f.segment(row, rows);
-            Dw_.segment(dense, rows) = w * W.segment(row, rows);
-            dense += rows;
+            dense_weight_.segment(index, rows) += w * W.segment(row, rows);
+            dense_target_.segment(index, rows) += w * W.segment(row, rows).cwiseProduct(f.segment(row, rows));
         }
     });
-    if (dense == 0)
-        return;
-    const auto D = D_.topRows(dense);
-    const auto ny = D.cols();
-    Dd_.head(dense).array() *= Dw_.head(dense).array();
-    g.head(ny).noalias() += D.transpose() * Dd_.head(dense);
-    auto WD = WD_.topRows(dense); // (w W)^1/2 D, for the lower triangle of H
-    WD.noalias() = Dw_.head(dense).cwiseSqrt().asDiagonal() * D;
-    H.topLeftCorner(ny, ny).selfadjointView<Eigen::Lower>().rankUpdate(WD.transpose());
+}
+
+int ReducedProblem::addDenseRows(int first_row)
+{
+    // sum_k omega_k (P_k' P_k, P_k' p_k) + P_k' phi_k, with omega the summed
+    // weights and phi the summed w W f of the dense rows: g here, and the
+    // rows sqrt(omega_k) P_k into R (rows of P that are zero, tau_fb = 0,
+    // add nothing and are left out).
+    const auto ny = P_dense_.cols();
+    auto& g = reduced_.g_;
+    dense_target_ += dense_weight_.cwiseProduct(p_dense_);
+    g.head(ny).noalias() += P_dense_.transpose() * dense_target_;
+    weighted_rows_.clear();
+    for (int k = 0; k < P_dense_.rows(); ++k)
+        if (dense_weight_[k] != 0.0 && !P_dense_.row(k).isZero(0.0))
+            weighted_rows_.push_back(k);
+    const int rows = static_cast<int>(weighted_rows_.size());
+    for (Eigen::Index j = 0; j < ny; ++j) {
+        const auto column = P_dense_.col(j);
+        auto out = R_.col(j).segment(first_row, rows);
+        for (int i = 0; i < rows; ++i)
+            out[i] = std::sqrt(dense_weight_[weighted_rows_[i]]) * column[weighted_rows_[i]];
+    }
+    return rows;
 }
 
 template <class Visit>
@@ -301,22 +331,31 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
     const int slacks = Problem::countSlackVariables(constraints);
     reduced_.slacks_ = slacks;
 
-    // The cost on y (then the slacks of the soft constraints), task by task,
-    // in buffers sized for the largest task.
+    // The cost on y (then the slacks of the soft constraints): g task by
+    // task, H = R' R with R the rows sqrt(w W) E P of every task stacked,
+    // in one rank update (its lower triangle).
+    // mapThroughP's buffer: as many rows as the largest task or constraint.
+    int largest = 0;
+    for (const auto* task : tasks)
+        largest = std::max(largest, task->getEuclidianNorm().rows());
+    for (const auto* c : constraints)
+        largest = std::max(largest, c->getConstraintFunction().rows());
+    gather_.resize(largest, P_dense_.rows());
+
     auto& H = reduced_.H_;
     auto& g = reduced_.g_;
     H.setZero(ny + slacks, ny + slacks);
     g.setZero(ny + slacks);
-    int largest = 0;
+    int general_rows = 0;
     for (const auto* task : tasks)
-        largest = std::max(largest, task->getEuclidianNorm().rows());
-    EP_.resize(largest, ny);
-    WEP_.resize(largest, ny);
-    Ep_.resize(largest);
-    D_.resize(P_dense_.rows(), ny);
-    WD_.resize(P_dense_.rows(), ny);
-    Dd_.resize(P_dense_.rows());
-    Dw_.resize(P_dense_.rows());
+        if (!task->getEuclidianNorm().isIdentity())
+            general_rows += task->getEuclidianNorm().rows();
+    R_.resize(general_rows + P_dense_.rows(), ny);
+    Ep_.resize(general_rows);
+    dense_weight_.setZero(P_dense_.rows());
+    dense_target_.setZero(P_dense_.rows());
+    weighted_rows_.reserve(P_dense_.rows());
+    int r_rows = 0;
     for (const auto* task : tasks) {
         const double w = task->getEffectiveWeight();
         if (w == 0.0 || ny == 0) // with no y left, the cost is a constant
@@ -327,17 +366,20 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
             continue;
         }
         const int rows = norm.rows();
-        auto EP = EP_.topRows(rows);
-        auto WEP = WEP_.topRows(rows);
-        auto Ep = Ep_.head(rows);
+        auto EP = R_.middleRows(r_rows, rows);
+        auto Ep = Ep_.segment(r_rows, rows);
         mapThroughP(norm.E(), task->getSegments(), EP, Ep);
         Ep += norm.f();
-        // H += w (EP)' W (EP) (its lower triangle), g += w (EP)' W (Ep + f)
+        // g += w (EP)' W (Ep + f), then R's rows (w W)^1/2 EP
         Ep.array() *= norm.getNormWeights().array();
         g.head(ny).noalias() += w * EP.transpose() * Ep;
-        WEP.noalias() = norm.getNormWeights().cwiseSqrt().asDiagonal() * EP;
-        H.topLeftCorner(ny, ny).selfadjointView<Eigen::Lower>().rankUpdate(WEP.transpose(), w);
+        EP = (w * norm.getNormWeights()).cwiseSqrt().asDiagonal() * EP;
+        r_rows += rows;
     }
+    if (ny > 0)
+        r_rows += addDenseRows(r_rows);
+    if (r_rows > 0)
+        H.topLeftCorner(ny, ny).selfadjointView<Eigen::Lower>().rankUpdate(R_.topRows(r_rows).transpose());
 
     // Inequalities on y: every inequality row, and the bounds of X's columns
     // on dense rows of P. The bounds of the others are bounds of y.

@@ -110,9 +110,13 @@ private:
     void mapThroughP(const Matrix& C, const std::vector<Segment>& segments, Eigen::Ref<Eigen::MatrixXd> out,
                      Eigen::Ref<Eigen::VectorXd> offset) const;
     /// H += w P_S' W P_S, g += w P_S' W (p_S + f), with S the columns of X
-    /// of `segments` (a task whose E is the identity).
+    /// of `segments` (a task whose E is the identity): directly on unit rows
+    /// of P, through dense_weight_ and dense_target_ on dense ones.
     void addIdentityTask(double w, const Eigen::VectorXd& W, const Eigen::VectorXd& f,
                          const std::vector<Segment>& segments);
+    /// The identity tasks' part on dense rows: g, and their weighted rows in
+    /// R from `first_row`; returns how many.
+    int addDenseRows(int first_row);
 
     std::vector<Determining> determining_;
     // Per column of X: its index in z (-1 if determined), or the row of T_D.
@@ -142,8 +146,11 @@ private:
     Eigen::VectorXd pD_, p_dense_, p_;
     mutable Eigen::VectorXd x_dense_;
 
-    Eigen::MatrixXd EP_, WEP_, D_, WD_, SP_;
-    Eigen::VectorXd Ep_, Dd_, Dw_, Sp_;
+    Eigen::MatrixXd R_, SP_; ///< R: the tasks' weighted rows on y, H = R' R
+    Eigen::VectorXd Ep_, Sp_;
+    Eigen::VectorXd dense_weight_, dense_target_; ///< per dense row of P: sum of w W, of w W f
+    std::vector<int> weighted_rows_;
+    mutable Eigen::MatrixXd gather_; ///< mapThroughP's columns of C on dense rows of P
     Problem reduced_;
 };
 
