@@ -4,7 +4,6 @@
 
 #include <eiquadprog/eiquadprog-fast.hpp>
 
-#include <Eigen/Cholesky>
 #include <Eigen/QR>
 
 #include <algorithm>
@@ -54,6 +53,36 @@ bool holds(const Eigen::MatrixXd& C, const Eigen::VectorXd& c0, const Eigen::Vec
 }
 } // namespace
 
+/// y -= a x on n entries (written so that the compiler vectorises it).
+void subtractScaled(double* __restrict y, const double* __restrict x, double a, Eigen::Index n)
+{
+    for (Eigen::Index i = 0; i < n; ++i)
+        y[i] -= a * x[i];
+}
+
+/// Whether H is positive definite: its Cholesky factorisation H = L L'
+/// (in L) finds every pivot > 0 (a NaN fails too). In plain column
+/// operations: at the controller's sizes (n of 10 to 40) Eigen's blocked
+/// factorisation costs several times its arithmetic.
+bool isPositiveDefinite(const Eigen::MatrixXd& H, Eigen::MatrixXd& L)
+{
+    const Eigen::Index n = H.rows();
+    L = H; // its lower triangle becomes L, column by column (right-looking)
+    for (Eigen::Index k = 0; k < n; ++k) {
+        const double pivot = L(k, k);
+        if (!(pivot > 0.0))
+            return false;
+        const double l_kk = std::sqrt(pivot);
+        L(k, k) = l_kk;
+        double* column = &L(k, k);
+        for (Eigen::Index i = 1; i < n - k; ++i)
+            column[i] /= l_kk;
+        for (Eigen::Index j = k + 1; j < n; ++j)
+            subtractScaled(&L(j, j), &L(j, k), L(j, k), n - j);
+    }
+    return true;
+}
+
 /// Rows [source, source + size) of A to rows [target, target + size).
 struct RowRun {
     int source, size, target;
@@ -83,7 +112,7 @@ bool equalitiesContradict(const Eigen::MatrixXd& CE, const Eigen::VectorXd& ce0)
 
 struct EiquadprogSolver::Impl {
     eiquadprog::solvers::EiquadprogFast qp;
-    Eigen::LLT<Eigen::MatrixXd> llt;
+    Eigen::MatrixXd L; ///< H's Cholesky factor, for the check
     Eigen::MatrixXd CE, CI;
     Eigen::VectorXd ce0, ci0, x;
     Eigen::VectorXd residual_eq, residual_in, size_eq, size_in; // one each, so none is resized
@@ -188,8 +217,10 @@ ReturnCode EiquadprogSolver::solveWithinBudget(const Problem& problem)
         // Hessian that is not positive definite it would return a finite but
         // wrong "optimum". Its factor is private, so this is a second
         // Cholesky factorisation, the price of never reporting such a result.
-        d.llt.compute(H);
-        if (d.llt.info() != Eigen::Success)
+        // (Handing it the inverse factor instead, is_inverse_provided_,
+        // would spare its factorisation but allocates a temporary in every
+        // solve, and eiquadprog 1.3 then starts from +H^-1 g.)
+        if (!isPositiveDefinite(H, d.L))
             return ReturnCode::NumericalFailure;
         d.qp.setMaxIter(iteration_budget_);
         status = d.qp.solve_quadprog(H, problem.getGradient(), d.CE, d.ce0, d.CI, d.ci0, d.x);

@@ -70,6 +70,13 @@ void ReducedProblem::appendColumn(std::vector<Run>& runs, int column, bool copie
 
 void ReducedProblem::classifyColumns(int size)
 {
+    // The layout depends on the size and the determining blocks only: made
+    // again when they change, and T_D's entries outside the determining
+    // constraints' columns stay 0 from one cycle to the next.
+    if (size == classified_size_)
+        return;
+    classified_size_ = size;
+    p_layout_stale_ = true;
     free_index_.assign(size, 0);
     determined_row_.assign(size, -1);
     int d = 0;
@@ -495,6 +502,7 @@ void ReducedProblem::choosePartition()
         }
     }
     chosen_conditioning_ = -1.0; // recorded by the next factorisation
+    p_layout_stale_ = true;
 }
 
 bool ReducedProblem::factorisePartition()
@@ -590,33 +598,43 @@ void ReducedProblem::buildP(int size)
     pD_ = t_D_;
     pD_.noalias() += T_D_pivot_ * z0_pivot_;
 
-    unit_index_.assign(size, -1);
-    dense_row_.assign(size, -1);
-    runs_.clear();
-    P_dense_.resize(r + nd, ny);
-    p_dense_.resize(r + nd);
-    p_.setZero(size);
-    int dense = 0;
-    for (int col = 0; col < size; ++col) {
-        const int fi = free_index_[col];
-        if (fi >= 0 && y_index_[fi] >= 0) {
-            unit_index_[col] = y_index_[fi];
-            appendColumn(runs_, col, true, unit_index_[col]);
-            continue;
+    if (p_layout_stale_) {
+        // Which rows of P are unit rows, and where each dense row comes from:
+        // a pivot (its row of -K) or a determined column (its row of PD).
+        unit_index_.assign(size, -1);
+        dense_row_.assign(size, -1);
+        dense_source_.clear();
+        runs_.clear();
+        for (int col = 0; col < size; ++col) {
+            const int fi = free_index_[col];
+            if (fi >= 0 && y_index_[fi] >= 0) {
+                unit_index_[col] = y_index_[fi];
+                appendColumn(runs_, col, true, unit_index_[col]);
+                continue;
+            }
+            dense_row_[col] = static_cast<int>(dense_source_.size());
+            dense_source_.push_back(fi >= 0 ? pivot_index_[fi] : -1 - determined_row_[col]);
+            appendColumn(runs_, col, false, dense_row_[col]);
         }
-        if (fi >= 0) {
-            const int k = pivot_index_[fi];
-            P_dense_.row(dense) = -K_.row(k);
-            p_dense_[dense] = z0_pivot_[k];
-        } else {
-            const int d = determined_row_[col];
-            P_dense_.row(dense) = PD_.row(d);
-            p_dense_[dense] = pD_[d];
-        }
-        p_[col] = p_dense_[dense];
-        dense_row_[col] = dense;
-        appendColumn(runs_, col, false, dense++);
+        p_layout_stale_ = false;
     }
+    const int dense_rows = static_cast<int>(dense_source_.size());
+    P_dense_.resize(dense_rows, ny);
+    p_dense_.resize(dense_rows);
+    for (int k = 0; k < dense_rows; ++k) {
+        const int source = dense_source_[k];
+        if (source >= 0) {
+            P_dense_.row(k) = -K_.row(source);
+            p_dense_[k] = z0_pivot_[source];
+        } else {
+            P_dense_.row(k) = PD_.row(-1 - source);
+            p_dense_[k] = pD_[-1 - source];
+        }
+    }
+    p_.setZero(size);
+    for (int col = 0; col < size; ++col)
+        if (dense_row_[col] >= 0)
+            p_[col] = p_dense_[dense_row_[col]];
 }
 
 ReturnCode ReducedProblem::checkDeterminedSolution() const

@@ -60,7 +60,11 @@ public:
     };
 
     /// The blocks eliminated explicitly; their constraints must be active.
-    void setDetermining(std::vector<Determining> determining) { determining_ = std::move(determining); }
+    void setDetermining(std::vector<Determining> determining)
+    {
+        determining_ = std::move(determining);
+        classified_size_ = -1;
+    }
     const std::vector<Determining>& getDetermining() const { return determining_; }
 
     /// Builds the reduced problem from the active tasks and constraints.
@@ -141,6 +145,11 @@ private:
     // X = P y + p: per column of X, its index in y (unit row) or its row of
     // the dense rows P_dense_, p_dense_ (both in the order of X's columns).
     std::vector<int> unit_index_, dense_row_;
+    /// Per dense row: the pivot it is (its index in pivots_), or -1 - d for
+    /// the determined column of row d of T_D.
+    std::vector<int> dense_source_;
+    int classified_size_ = -1;    ///< the size of X classifyColumns last saw
+    bool p_layout_stale_ = true;  ///< the partition or the classification changed
     std::vector<Run> runs_;
     Eigen::MatrixXd T_D_pivot_, PD_, P_dense_;
     Eigen::VectorXd pD_, p_dense_, p_;
