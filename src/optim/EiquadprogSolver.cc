@@ -1,5 +1,7 @@
 #include "optim/EiquadprogSolver.h"
 
+#include "math/SubtractScaled.h"
+
 #include <orca/optim/Problem.h>
 
 #include <eiquadprog/eiquadprog-fast.hpp>
@@ -51,15 +53,6 @@ bool holds(const Eigen::MatrixXd& C, const Eigen::VectorXd& c0, const Eigen::Vec
     }
     return true;
 }
-} // namespace
-
-/// y -= a x on n entries (written so that the compiler vectorises it).
-void subtractScaled(double* __restrict y, const double* __restrict x, double a, Eigen::Index n)
-{
-    for (Eigen::Index i = 0; i < n; ++i)
-        y[i] -= a * x[i];
-}
-
 /// Whether H is positive definite: its Cholesky factorisation H = L L'
 /// (in L) finds every pivot > 0 (a NaN fails too). In plain column
 /// operations: at the controller's sizes (n of 10 to 40) Eigen's blocked
@@ -78,7 +71,7 @@ bool isPositiveDefinite(const Eigen::MatrixXd& H, Eigen::MatrixXd& L)
         for (Eigen::Index i = 1; i < n - k; ++i)
             column[i] /= l_kk;
         for (Eigen::Index j = k + 1; j < n; ++j)
-            subtractScaled(&L(j, j), &L(j, k), L(j, k), n - j);
+            math::subtractScaled(&L(j, j), &L(j, k), L(j, k), n - j);
     }
     return true;
 }
@@ -97,6 +90,8 @@ void appendRow(std::vector<RowRun>& runs, int source, int target)
     }
     runs.push_back({source, 1, target});
 }
+
+} // namespace
 
 /// Whether CE x + ce0 = 0 has no solution: rank [CE ce0] > rank CE (on the
 /// failure path only: it allocates).

@@ -1,5 +1,7 @@
 #include "optim/ReducedProblem.h"
 
+#include "math/SubtractScaled.h"
+
 #include <orca/constraint/GenericConstraint.h>
 #include <orca/task/GenericTask.h>
 
@@ -38,13 +40,6 @@ void forEachPiece(const Runs& runs, const std::vector<Segment>& segments, Visit 
         }
         offset += segment.size;
     }
-}
-
-/// y -= a x on n entries (written so that the compiler vectorises it).
-void subtractScaled(double* __restrict y, const double* __restrict x, double a, int n)
-{
-    for (int i = 0; i < n; ++i)
-        y[i] -= a * x[i];
 }
 } // namespace
 
@@ -543,7 +538,7 @@ bool ReducedProblem::factorisePartition()
         for (int i = k + 1; i < r; ++i) {
             const double factor = M(i, k) / pivot;
             if (factor != 0.0)
-                subtractScaled(&M(i, k + 1), &M(k, k + 1), factor, columns - k - 1);
+                math::subtractScaled(&M(i, k + 1), &M(k, k + 1), factor, columns - k - 1);
         }
     }
     for (int k = r - 1; k >= 0; --k) {
@@ -553,7 +548,7 @@ bool ReducedProblem::factorisePartition()
             row[j] /= pivot;
         for (int i = 0; i < k; ++i)
             if (M(i, k) != 0.0)
-                subtractScaled(&M(i, r), row, M(i, k), ny + 1);
+                math::subtractScaled(&M(i, r), row, M(i, k), ny + 1);
     }
     const auto solution = M.rightCols(ny + 1);
     // A partition kept from earlier cycles must stay about as well
