@@ -114,8 +114,15 @@ ReturnCode ProxQPSolver::solveWithinBudget(const Problem& problem)
             model.u = d.u;
             model.l_box = d.l_box;
             model.u_box = d.u_box;
+            // The equilibration (Ruiz scaling) computed by init() is kept,
+            // as ProxQP does by default: any fixed scaling leaves the
+            // solution unchanged, and the problem moves little from one
+            // cycle to the next, while computing it again costs about a
+            // quarter of a Talos cycle. A new structure calls init() again.
             const proxsuite::optional<dense::VecRef<double>> unchanged = proxsuite::nullopt;
-            d.qp->update(H, unchanged, d.A_eq, unchanged, d.C_in, unchanged, unchanged, unchanged, unchanged, true);
+            const bool update_preconditioner = false;
+            d.qp->update(H, unchanged, d.A_eq, unchanged, d.C_in, unchanged, unchanged, unchanged, unchanged,
+                         update_preconditioner);
         }
         d.qp->results.z.setZero();
         // Its outer iterations are bounded by the iteration budget. ProxQP
