@@ -8,9 +8,10 @@
 
 #include <pinocchio/algorithm/center-of-mass.hpp>
 #include <pinocchio/algorithm/centroidal.hpp>
-#include <pinocchio/algorithm/compute-all-terms.hpp>
+#include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
+#include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody/data.hpp>
 #include <pinocchio/multibody/model.hpp>
 #include <pinocchio/parsers/urdf.hpp>
@@ -72,36 +73,64 @@ struct RobotModel::Impl {
     bool valid = true;
     std::string state_error; ///< why the last state was refused
 
-    // The centroidal momentum matrix comes with computeAllTerms (its ccrba);
-    // its rate at dnu = 0 is one more pass over the same state, done only
-    // when a task asks for it.
+    double total_mass = 0.0;
+    Eigen::VectorXd zero_acceleration;
+
+    // The centre of mass and the centroidal momentum are one more pass over
+    // the same state each, done only when a task asks for them.
+    bool com_dirty = true;
     Eigen::MatrixXd Ag;
     math::Vector6d momentum, momentum_bias_rate;
     bool centroidal_dirty = true;
 
-    void computeCentroidal()
-    {
-        // computeAllTerms left the accelerations at dnu = 0 in data: the
-        // momentum's rate from them is dAg nu.
-        momentum_bias_rate = pinocchio::computeCentroidalMomentumTimeVariation(model, *data).toVector();
-        Ag = data->Ag;
-        momentum = data->hg.toVector();
-        centroidal_dirty = false;
-    }
-
     void compute()
     {
-        pinocchio::computeAllTerms(model, *data, q, v);
+        // What every controller reads, in two passes: the CRBA in the world
+        // convention gives the joint placements, the world-frame joint
+        // Jacobians (data.J), M and the centroidal momentum matrix data.Ag; the
+        // RNEA at dnu = 0 gives the bias forces and the joint velocities.
+        // (computeAllTerms would add the energies, dJ and dAg, unused here.)
+        pinocchio::crba(model, *data, q, pinocchio::Convention::WORLD);
+        pinocchio::rnea(model, *data, q, v, zero_acceleration);
+        // The RNEA leaves the accelerations with gravity (a_gf); the frames'
+        // bias accelerations and the CoM's read them without (data.a). The
+        // two differ by gravity seen from each joint: a = a_gf + oMi^-1 g.
+        data->a[0].setZero();
+        for (pinocchio::JointIndex i = 1; i < static_cast<pinocchio::JointIndex>(model.njoints); ++i)
+            data->a[i] = data->a_gf[i] + data->oMi[i].actInv(model.gravity);
         pinocchio::updateFramePlacements(model, *data);
         M = data->M;
         M.triangularView<Eigen::StrictlyLower>() = M.transpose().triangularView<Eigen::StrictlyLower>();
-        bias = data->nle;
-        gravity_torques = data->g;
-        // computeAllTerms left the accelerations at dnu = 0 in data: the CoM's
-        // acceleration from them is its bias (dJcom nu).
-        pinocchio::centerOfMass(model, *data, pinocchio::ACCELERATION, false);
-        com_jacobian = data->Jcom;
+        bias = data->tau;
+        // The linear rows of data.Ag are each joint's contribution to the
+        // linear momentum: the CoM Jacobian once divided by the mass, and
+        // (with gravity g) the gravity torques -Ag_lin' g.
+        const auto Ag_linear = data->Ag.topRows<3>();
+        gravity_torques.noalias() = -Ag_linear.transpose() * model.gravity.linear();
+        com_jacobian = Ag_linear / total_mass;
         dirty = false;
+        com_dirty = true;
+        centroidal_dirty = true;
+    }
+
+    void computeCenterOfMass()
+    {
+        // Position, velocity and acceleration at dnu = 0 (its bias), from
+        // the placements, velocities and accelerations compute() left.
+        pinocchio::centerOfMass(model, *data, pinocchio::ACCELERATION, false);
+        com_dirty = false;
+    }
+
+    void computeCentroidal()
+    {
+        // The momentum and its rate at dnu = 0 (dAg nu) from the velocities
+        // and the accelerations at dnu = 0 compute() left (it also writes
+        // the CoM, the same point); the CRBA's data.Ag is the centroidal
+        // momentum matrix.
+        momentum_bias_rate = pinocchio::computeCentroidalMomentumTimeVariation(model, *data).toVector();
+        momentum = data->hg.toVector();
+        Ag = data->Ag;
+        centroidal_dirty = false;
     }
 };
 
@@ -185,6 +214,9 @@ void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseT
     impl->data.emplace(model);
     impl->q = pinocchio::neutral(model);
     impl->v.setZero(model.nv);
+    impl->zero_acceleration.setZero(model.nv);
+    for (pinocchio::JointIndex i = 1; i < static_cast<pinocchio::JointIndex>(model.njoints); ++i)
+        impl->total_mass += model.inertias[i].mass();
     impl->joint_pos.setZero(ndof);
     for (int i = 0; i < ndof; ++i)
         if (!impl->unbounded[i])
@@ -342,11 +374,19 @@ const Eigen::VectorXd& RobotModel::getJointTorqueMax() const { return loaded("ge
 const Eigen::MatrixXd& RobotModel::getMassMatrix() const { return computed().M; }
 const Eigen::VectorXd& RobotModel::getGeneralizedBiasForces() const { return computed().bias; }
 const Eigen::VectorXd& RobotModel::getGeneralizedGravityTorques() const { return computed().gravity_torques; }
-double RobotModel::getTotalMass() const { return computed().data->mass[0]; }
-Eigen::Vector3d RobotModel::getCenterOfMassPosition() const { return computed().data->com[0]; }
-Eigen::Vector3d RobotModel::getCenterOfMassVelocity() const { return computed().data->vcom[0]; }
+double RobotModel::getTotalMass() const { return loaded("getTotalMass").total_mass; }
+Eigen::Vector3d RobotModel::getCenterOfMassPosition() const { return centerOfMass().data->com[0]; }
+Eigen::Vector3d RobotModel::getCenterOfMassVelocity() const { return centerOfMass().data->vcom[0]; }
 const Eigen::MatrixXd& RobotModel::getCenterOfMassJacobian() const { return computed().com_jacobian; }
-Eigen::Vector3d RobotModel::getCenterOfMassBiasAcc() const { return computed().data->acom[0]; }
+Eigen::Vector3d RobotModel::getCenterOfMassBiasAcc() const { return centerOfMass().data->acom[0]; }
+
+const RobotModel::Impl& RobotModel::centerOfMass() const
+{
+    auto& impl = const_cast<Impl&>(computed());
+    if (impl.com_dirty)
+        impl.computeCenterOfMass();
+    return impl;
+}
 
 const RobotModel::Impl& RobotModel::centroidal() const
 {

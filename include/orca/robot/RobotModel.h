@@ -125,6 +125,7 @@ private:
     void load(const std::string& urdf_xml, const std::string& url, BaseType base);
     const Impl& computed() const;
     const Impl& centroidal() const;
+    const Impl& centerOfMass() const;
     const Impl& loaded(const char* what) const;
 
     std::string name_;
