@@ -1,7 +1,5 @@
 #include "optim/EiquadprogSolver.h"
 
-#include "math/SubtractScaled.h"
-
 #include <orca/optim/Problem.h>
 
 #include <eiquadprog/eiquadprog-fast.hpp>
@@ -32,46 +30,59 @@ bool isPresent(double bound)
 // about 1e-11 there on the controller's problems, a skipped row order one.
 constexpr double kFeasibilityTolerance = 1e-6;
 
-/// Whether C x + c0 == 0 (equality) or >= 0 holds at x, within the tolerance.
-bool holds(const Eigen::MatrixXd& C, const Eigen::VectorXd& c0, const Eigen::VectorXd& x, bool equality,
-           Eigen::VectorXd& residual, Eigen::VectorXd& row_size)
+/// Whether lb <= a x <= ub holds at x, within the tolerance relative to the
+/// size of the terms, |a| max|x| + |bound|.
+bool sideHolds(double ax, double bound, double terms, bool lower)
 {
-    if (C.rows() == 0)
+    if (!isPresent(bound))
         return true;
-    residual = c0;
-    residual.noalias() += C * x;
-    // The size of each row's terms, sum_j |C_ij| max|x| + |c0_i|, summed
-    // column by column (C is column-major).
-    row_size = c0.cwiseAbs();
+    const double tolerance = kFeasibilityTolerance * (1.0 + terms + std::abs(bound));
+    return lower ? ax - bound >= -tolerance : bound - ax >= -tolerance;
+}
+
+/// Whether every row of the problem (lbA <= A x <= ubA, lb <= x <= ub)
+/// holds at x: checked on the problem's own rows rather than on eiquadprog's
+/// CE and CI, which repeat each two-sided row.
+bool holds(const Problem& problem, const Eigen::VectorXd& x, Eigen::VectorXd& Ax, Eigen::VectorXd& row_size)
+{
+    const auto& A = problem.getConstraintMatrix();
+    const auto& lbA = problem.getLowerBound();
+    const auto& ubA = problem.getUpperBound();
+    const auto& lb = problem.getVariableLowerBound();
+    const auto& ub = problem.getVariableUpperBound();
     const double x_max = x.size() > 0 ? x.cwiseAbs().maxCoeff() : 0.0;
-    for (Eigen::Index j = 0; j < C.cols(); ++j)
-        row_size += x_max * C.col(j).cwiseAbs();
-    for (Eigen::Index i = 0; i < C.rows(); ++i) {
-        const double tolerance = kFeasibilityTolerance * (1.0 + row_size[i]);
-        if (equality ? !(std::abs(residual[i]) <= tolerance) : !(residual[i] >= -tolerance))
+    Ax.noalias() = A * x;
+    // sum_j |A_ij|, column by column (A is column-major)
+    row_size.setZero(A.rows());
+    for (Eigen::Index j = 0; j < A.cols(); ++j)
+        row_size += A.col(j).cwiseAbs();
+    for (Eigen::Index i = 0; i < A.rows(); ++i) {
+        const double terms = x_max * row_size[i];
+        if (!sideHolds(Ax[i], lbA[i], terms, true) || !sideHolds(Ax[i], ubA[i], terms, false))
             return false;
     }
+    for (Eigen::Index i = 0; i < x.size(); ++i)
+        if (!sideHolds(x[i], lb[i], x_max, true) || !sideHolds(x[i], ub[i], x_max, false))
+            return false;
     return true;
 }
 /// Whether H is positive definite: its Cholesky factorisation H = L L'
-/// (in L) finds every pivot > 0 (a NaN fails too). In plain column
-/// operations: at the controller's sizes (n of 10 to 40) Eigen's blocked
-/// factorisation costs several times its arithmetic.
+/// (in L) finds every pivot > 0 (a NaN fails too). Column by column, each
+/// from the ones before in one matrix-vector product: at the controller's
+/// sizes (n of 10 to 40) Eigen's blocked LLT costs several times this.
 bool isPositiveDefinite(const Eigen::MatrixXd& H, Eigen::MatrixXd& L)
 {
     const Eigen::Index n = H.rows();
-    L = H; // its lower triangle becomes L, column by column (right-looking)
-    for (Eigen::Index k = 0; k < n; ++k) {
-        const double pivot = L(k, k);
+    L = H; // its lower triangle becomes L
+    for (Eigen::Index j = 0; j < n; ++j) {
+        // L(j:n, j) = (H(j:n, j) - L(j:n, 0:j) L(j, 0:j)') / L(j, j)
+        const auto row = L.row(j).head(j);
+        auto column = L.col(j).tail(n - j);
+        column.noalias() -= L.bottomLeftCorner(n - j, j) * row.transpose();
+        const double pivot = column[0];
         if (!(pivot > 0.0))
             return false;
-        const double l_kk = std::sqrt(pivot);
-        L(k, k) = l_kk;
-        double* column = &L(k, k);
-        for (Eigen::Index i = 1; i < n - k; ++i)
-            column[i] /= l_kk;
-        for (Eigen::Index j = k + 1; j < n; ++j)
-            math::subtractScaled(&L(j, j), &L(j, k), L(j, k), n - j);
+        column /= std::sqrt(pivot);
     }
     return true;
 }
@@ -110,7 +121,7 @@ struct EiquadprogSolver::Impl {
     Eigen::MatrixXd L; ///< H's Cholesky factor, for the check
     Eigen::MatrixXd CE, CI;
     Eigen::VectorXd ce0, ci0, x;
-    Eigen::VectorXd residual_eq, residual_in, size_eq, size_in; // one each, so none is resized
+    Eigen::VectorXd Ax, row_size; // for the check of the result
     // Consecutive rows of A that go, in order, to consecutive rows of CE
     // (equalities) or of CI (lower sides, then upper sides): copied as blocks.
     std::vector<RowRun> ce_runs, lower_runs, upper_runs;
@@ -226,8 +237,7 @@ ReturnCode EiquadprogSolver::solveWithinBudget(const Problem& problem)
     iterations_ = d.qp.getIteratios();
     switch (status) {
     case EIQUADPROG_FAST_OPTIMAL:
-        if (!d.x.allFinite() || !holds(d.CE, d.ce0, d.x, true, d.residual_eq, d.size_eq) ||
-            !holds(d.CI, d.ci0, d.x, false, d.residual_in, d.size_in))
+        if (!d.x.allFinite() || !holds(problem, d.x, d.Ax, d.row_size))
             return ReturnCode::NumericalFailure;
         solution_ = d.x;
         return ReturnCode::Success;
