@@ -66,12 +66,12 @@ void ReducedProblem::appendColumn(std::vector<Run>& runs, int column, bool copie
 void ReducedProblem::classifyColumns(int size)
 {
     // The layout depends on the size and the determining blocks only: made
-    // again when they change, and T_D's entries outside the determining
-    // constraints' columns stay 0 from one cycle to the next.
+    // again when they change.
     if (size == classified_size_)
         return;
     classified_size_ = size;
     p_layout_stale_ = true;
+    substitution_segments_.clear(); // T_D is zeroed below
     free_index_.assign(size, 0);
     determined_row_.assign(size, -1);
     int d = 0;
@@ -91,6 +91,23 @@ void ReducedProblem::classifyColumns(int size)
 
 void ReducedProblem::buildSubstitution()
 {
+    // Each cycle writes the determining constraints' columns of T_D; the
+    // others stay 0 unless those columns change (X keeping its size).
+    bool same_columns = substitution_segments_.size() == determining_.size();
+    for (std::size_t b = 0; same_columns && b < determining_.size(); ++b) {
+        const auto& now = determining_[b].constraint->getSegments();
+        const auto& before = substitution_segments_[b];
+        same_columns = now.size() == before.size() &&
+                       std::equal(now.begin(), now.end(), before.begin(), [](const Segment& x, const Segment& y) {
+                           return x.start == y.start && x.size == y.size;
+                       });
+    }
+    if (!same_columns) {
+        T_D_.setZero();
+        substitution_segments_.clear();
+        for (const auto& block : determining_)
+            substitution_segments_.push_back(block.constraint->getSegments());
+    }
     // Row k of a block: X[col_k] + sum_{free j} C(k, j) X[j] = b_k, so
     // X[col_k] = b_k - sum_j C(k, j) z_j.
     for (const auto& block : determining_) {

@@ -94,10 +94,13 @@ struct RobotModel::Impl {
         pinocchio::rnea(model, *data, q, v, zero_acceleration);
         // The RNEA leaves the accelerations with gravity (a_gf); the frames'
         // bias accelerations and the CoM's read them without (data.a). The
-        // two differ by gravity seen from each joint: a = a_gf + oMi^-1 g.
+        // two differ by gravity seen from each joint, a = a_gf + oMi^-1 g,
+        // which (gravity has no angular part) is a rotation of g.
         data->a[0].setZero();
-        for (pinocchio::JointIndex i = 1; i < static_cast<pinocchio::JointIndex>(model.njoints); ++i)
-            data->a[i] = data->a_gf[i] + data->oMi[i].actInv(model.gravity);
+        for (pinocchio::JointIndex i = 1; i < static_cast<pinocchio::JointIndex>(model.njoints); ++i) {
+            data->a[i] = data->a_gf[i];
+            data->a[i].linear().noalias() += data->oMi[i].rotation().transpose() * model.gravity.linear();
+        }
         pinocchio::updateFramePlacements(model, *data);
         M = data->M;
         M.triangularView<Eigen::StrictlyLower>() = M.transpose().triangularView<Eigen::StrictlyLower>();
