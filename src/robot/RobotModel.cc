@@ -440,7 +440,8 @@ void RobotModel::getFrameFreeFloatingJacobian(int frame_index, Eigen::Ref<Eigen:
 math::Vector6d RobotModel::getFrameBiasAcc(int frame_index) const
 {
     const auto& impl = computed();
-    // computeAllTerms ran with dnu = 0, so this is dJ nu (classical, not spatial).
+    // The accelerations in data are those at dnu = 0 (compute()): this is
+    // dJ nu (classical, not spatial).
     return pinocchio::getFrameClassicalAcceleration(impl.model, *impl.data, frame_index,
                                                     pinocchio::LOCAL_WORLD_ALIGNED)
         .toVector();
