@@ -350,9 +350,6 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
     const int slacks = Problem::countSlackVariables(constraints);
     reduced_.slacks_ = slacks;
 
-    // The cost on y (then the slacks of the soft constraints): g task by
-    // task, H = R' R with R the rows sqrt(w W) E P of every task stacked,
-    // in one rank update (its lower triangle).
     // mapThroughP's buffer: as many rows as the largest task or constraint.
     int largest = 0;
     for (const auto* task : tasks)
@@ -361,6 +358,9 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
         largest = std::max(largest, c->getConstraintFunction().rows());
     gather_.resize(largest, P_dense_.rows());
 
+    // The cost on y (then the slacks of the soft constraints): g task by
+    // task, H = R' R with R the rows sqrt(w W) E P of every task stacked,
+    // in one rank update (its lower triangle).
     auto& H = reduced_.H_;
     auto& g = reduced_.g_;
     H.setZero(ny + slacks, ny + slacks);

@@ -128,8 +128,8 @@ private:
     std::vector<Run> t_runs_; ///< X = T z + t, run by run
     int nz_ = 0;
     Eigen::MatrixXd T_D_; ///< X[determined] = T_D z + t_D
-    std::vector<std::vector<Segment>> substitution_segments_; ///< the columns T_D was last written on
     Eigen::VectorXd t_D_;
+    std::vector<std::vector<Segment>> substitution_segments_; ///< the columns T_D was last written on
     Eigen::VectorXd x_lb_, x_ub_; ///< the variable bounds on X, intersected
     Eigen::MatrixXd B_;
     Eigen::VectorXd c_;
