@@ -230,11 +230,13 @@ int ReducedProblem::addDenseRows(int first_row)
         if (dense_weight_[k] != 0.0 && !P_dense_.row(k).isZero(0.0))
             weighted_rows_.push_back(k);
     const int rows = static_cast<int>(weighted_rows_.size());
+    for (int i = 0; i < rows; ++i) // the square roots once, not once per column
+        weighted_scale_[i] = std::sqrt(dense_weight_[weighted_rows_[i]]);
     for (Eigen::Index j = 0; j < ny; ++j) {
         const auto column = P_dense_.col(j);
         auto out = R_.col(j).segment(first_row, rows);
         for (int i = 0; i < rows; ++i)
-            out[i] = std::sqrt(dense_weight_[weighted_rows_[i]]) * column[weighted_rows_[i]];
+            out[i] = weighted_scale_[i] * column[weighted_rows_[i]];
     }
     return rows;
 }
@@ -372,6 +374,7 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
     R_.resize(general_rows + P_dense_.rows(), ny);
     Ep_.resize(general_rows);
     dense_weight_.setZero(P_dense_.rows());
+    weighted_scale_.resize(P_dense_.rows());
     dense_target_.setZero(P_dense_.rows());
     weighted_rows_.reserve(P_dense_.rows());
     int r_rows = 0;
