@@ -101,7 +101,6 @@ struct RobotModel::Impl {
             data->a[i] = data->a_gf[i];
             data->a[i].linear().noalias() += data->oMi[i].rotation().transpose() * model.gravity.linear();
         }
-        pinocchio::updateFramePlacements(model, *data);
         M = data->M;
         M.triangularView<Eigen::StrictlyLower>() = M.transpose().triangularView<Eigen::StrictlyLower>();
         bias = data->tau;
@@ -426,7 +425,12 @@ int RobotModel::getFrameIndex(const std::string& frame) const
 
 Eigen::Matrix4d RobotModel::getTransform(int frame_index) const
 {
-    return computed().data->oMf[frame_index].toHomogeneousMatrix();
+    // The placement of that frame only (Talos has some 120 frames, a task or
+    // a contact reads a few); the frame Jacobians and velocities read the
+    // joint placements directly.
+    const auto& impl = computed();
+    return (impl.data->oMi[impl.model.frames[frame_index].parentJoint] * impl.model.frames[frame_index].placement)
+        .toHomogeneousMatrix();
 }
 
 void RobotModel::getFrameFreeFloatingJacobian(int frame_index, Eigen::Ref<Eigen::MatrixXd> J) const
