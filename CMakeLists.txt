@@ -75,6 +75,7 @@ set(ORCA_SOURCES
   src/optim/ProxQPSolver.cc
   src/optim/QPOASESSolver.cc
   src/optim/QPSolver.cc
+  src/optim/EqualityPartition.cc
   src/optim/ReducedProblem.cc
   src/optim/TorqueOutput.cc
   src/optim/QPSolverImplType.cc

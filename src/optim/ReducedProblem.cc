@@ -1,7 +1,5 @@
 #include "optim/ReducedProblem.h"
 
-#include "math/SubtractScaled.h"
-
 #include <orca/constraint/GenericConstraint.h>
 #include <orca/task/GenericTask.h>
 
@@ -13,10 +11,6 @@ namespace orca::optim {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Equalities that disagree by more than this (relative) have no common solution.
-constexpr double kInconsistency = 1e-9;
-// Relative to the largest pivot: smaller pivots of the partition's LU are zero.
-constexpr double kRankThreshold = 1e-10;
 
 bool isEquality(double lower, double upper)
 {
@@ -345,10 +339,12 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
         }
     }
 
-    if (!partition())
+    if (!partition_.solve(B_, c_))
         return ReturnCode::PrimalInfeasible;
+    if (partition_.rechosen())
+        p_layout_stale_ = true;
     buildP(size);
-    const int ny = static_cast<int>(y_columns_.size());
+    const int ny = static_cast<int>(partition_.free().size());
     const int slacks = Problem::countSlackVariables(constraints);
     reduced_.slacks_ = slacks;
 
@@ -463,155 +459,26 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
     return ReturnCode::Success;
 }
 
-bool ReducedProblem::partition()
-{
-    const auto m = static_cast<std::size_t>(B_.rows());
-    const bool same_layout = rows_.size() + other_rows_.size() == m &&
-                             pivot_index_.size() == static_cast<std::size_t>(nz_) && pivots_.size() <= m;
-    if (!same_layout || !factorisePartition()) {
-        choosePartition();
-        if (!factorisePartition() && chosen_conditioning_ < 0.0)
-            return false; // B1 singular even so
-    }
-    // Every row of B z0 = c must hold, the rows left out included.
-    residual_.resize(B_.rows());
-    residual_ = -c_;
-    for (std::size_t k = 0; k < pivots_.size(); ++k)
-        residual_ += B_.col(pivots_[k]) * z0_pivot_[k];
-    return B_.rows() == 0 ||
-           residual_.cwiseAbs().maxCoeff() <= kInconsistency * (1.0 + c_.cwiseAbs().maxCoeff());
-}
-
-void ReducedProblem::choosePartition()
-{
-    rows_.clear();
-    other_rows_.clear();
-    pivots_.clear();
-    y_columns_.clear();
-    pivot_index_.assign(nz_, -1);
-    y_index_.assign(nz_, -1);
-    const int m = static_cast<int>(B_.rows());
-    int rank = 0;
-    if (m > 0) {
-        // Pivots below 1e-10 of the largest are round-off: rows that are
-        // combinations of others up to rounding (a held task's rows outside
-        // its selection, say) must not count, or the rank would flicker.
-        choice_lu_.setThreshold(kRankThreshold);
-        choice_lu_.compute(B_); // P B Q = L U
-        rank = static_cast<int>(choice_lu_.rank());
-        // Row i of B is row P(i) of P B; column j of B Q is column Q(j) of B.
-        const auto& row_order = choice_lu_.permutationP().indices();
-        for (int i = 0; i < m; ++i)
-            (row_order[i] < rank ? rows_ : other_rows_).push_back(i);
-        const auto& column_order = choice_lu_.permutationQ().indices();
-        for (int j = 0; j < rank; ++j)
-            pivot_index_[column_order[j]] = 0;
-    }
-    for (int k = 0; k < nz_; ++k) {
-        if (pivot_index_[k] >= 0) {
-            pivot_index_[k] = static_cast<int>(pivots_.size());
-            pivots_.push_back(k);
-        } else {
-            y_index_[k] = static_cast<int>(y_columns_.size());
-            y_columns_.push_back(k);
-        }
-    }
-    chosen_conditioning_ = -1.0; // recorded by the next factorisation
-    p_layout_stale_ = true;
-}
-
-bool ReducedProblem::factorisePartition()
-{
-    const int r = static_cast<int>(pivots_.size());
-    const int ny = static_cast<int>(y_columns_.size());
-    // [B1 | B2 c1] by Gaussian elimination with row pivoting, then back
-    // substitution: [I | K z0_pivot]. Row operations on a row-major copy,
-    // in plain loops: at these sizes (r of about 18) Eigen's blocked LU and
-    // triangular solves cost several times the arithmetic.
-    auto& M = elimination_;
-    const int columns = r + ny + 1;
-    M.resize(r, columns);
-    for (int i = 0; i < r; ++i) {
-        for (int k = 0; k < r; ++k)
-            M(i, k) = B_(rows_[i], pivots_[k]);
-        for (int k = 0; k < ny; ++k)
-            M(i, r + k) = B_(rows_[i], y_columns_[k]);
-        M(i, r + ny) = c_[rows_[i]];
-    }
-    K_.resize(r, ny);
-    z0_pivot_.resize(r);
-    if (r == 0)
-        return true;
-    double smallest = kInf, largest = 0.0;
-    for (int k = 0; k < r; ++k) {
-        int p = k;
-        for (int i = k + 1; i < r; ++i)
-            if (std::abs(M(i, k)) > std::abs(M(p, k)))
-                p = i;
-        if (p != k)
-            M.row(k).swap(M.row(p));
-        const double pivot = M(k, k);
-        smallest = std::min(smallest, std::abs(pivot));
-        largest = std::max(largest, std::abs(pivot));
-        if (!(smallest > 0.0))
-            return false;
-        for (int i = k + 1; i < r; ++i) {
-            const double factor = M(i, k) / pivot;
-            if (factor != 0.0)
-                math::subtractScaled(&M(i, k + 1), &M(k, k + 1), factor, columns - k - 1);
-        }
-    }
-    for (int k = r - 1; k >= 0; --k) {
-        double* row = &M(k, r);
-        const double pivot = M(k, k);
-        for (int j = 0; j < ny + 1; ++j)
-            row[j] /= pivot;
-        for (int i = 0; i < k; ++i)
-            if (M(i, k) != 0.0)
-                math::subtractScaled(&M(i, r), row, M(i, k), ny + 1);
-    }
-    const auto solution = M.rightCols(ny + 1);
-    // A partition kept from earlier cycles must stay about as well
-    // conditioned as when it was chosen.
-    const double conditioning = smallest / largest;
-    if (chosen_conditioning_ < 0.0)
-        chosen_conditioning_ = conditioning;
-    else if (!(conditioning >= 0.1 * chosen_conditioning_))
-        return false;
-    K_ = solution.leftCols(ny);
-    z0_pivot_ = solution.col(ny);
-    // The rows left out must stay combinations of the others: B_o N = 0.
-    if (other_rows_.empty())
-        return true;
-    const double tolerance = kInconsistency * (1.0 + B_.cwiseAbs().maxCoeff());
-    for (const int i : other_rows_) {
-        for (int k = 0; k < ny; ++k) {
-            double value = B_(i, y_columns_[k]);
-            for (int j = 0; j < r; ++j)
-                value -= B_(i, pivots_[j]) * K_(j, k);
-            if (!(std::abs(value) <= tolerance))
-                return false;
-        }
-    }
-    return true;
-}
-
 void ReducedProblem::buildP(int size)
 {
     // z = z0 + N y: z_y = y, z_pivot = z0_pivot - K y; the determined
     // columns X_D = T_D z + t_D = PD y + pD with PD = T_D,y - T_D,pivot K.
-    const int r = static_cast<int>(pivots_.size());
-    const int ny = static_cast<int>(y_columns_.size());
+    const auto& pivots = partition_.pivots();
+    const auto& y_columns = partition_.free();
+    const auto& K = partition_.K();
+    const auto& z0_pivot = partition_.z0Pivot();
+    const int r = static_cast<int>(pivots.size());
+    const int ny = static_cast<int>(y_columns.size());
     const int nd = static_cast<int>(T_D_.rows());
     T_D_pivot_.resize(nd, r);
     PD_.resize(nd, ny);
     for (int k = 0; k < r; ++k)
-        T_D_pivot_.col(k) = T_D_.col(pivots_[k]);
+        T_D_pivot_.col(k) = T_D_.col(pivots[k]);
     for (int k = 0; k < ny; ++k)
-        PD_.col(k) = T_D_.col(y_columns_[k]);
-    PD_.noalias() -= T_D_pivot_ * K_;
+        PD_.col(k) = T_D_.col(y_columns[k]);
+    PD_.noalias() -= T_D_pivot_ * K;
     pD_ = t_D_;
-    pD_.noalias() += T_D_pivot_ * z0_pivot_;
+    pD_.noalias() += T_D_pivot_ * z0_pivot;
 
     if (p_layout_stale_) {
         // Which rows of P are unit rows, and where each dense row comes from:
@@ -622,13 +489,13 @@ void ReducedProblem::buildP(int size)
         runs_.clear();
         for (int col = 0; col < size; ++col) {
             const int fi = free_index_[col];
-            if (fi >= 0 && y_index_[fi] >= 0) {
-                unit_index_[col] = y_index_[fi];
+            if (fi >= 0 && partition_.freeIndex()[fi] >= 0) {
+                unit_index_[col] = partition_.freeIndex()[fi];
                 appendColumn(runs_, col, true, unit_index_[col]);
                 continue;
             }
             dense_row_[col] = static_cast<int>(dense_source_.size());
-            dense_source_.push_back(fi >= 0 ? pivot_index_[fi] : -1 - determined_row_[col]);
+            dense_source_.push_back(fi >= 0 ? partition_.pivotIndex()[fi] : -1 - determined_row_[col]);
             appendColumn(runs_, col, false, dense_row_[col]);
         }
         p_layout_stale_ = false;
@@ -639,8 +506,8 @@ void ReducedProblem::buildP(int size)
     for (int k = 0; k < dense_rows; ++k) {
         const int source = dense_source_[k];
         if (source >= 0) {
-            P_dense_.row(k) = -K_.row(source);
-            p_dense_[k] = z0_pivot_[source];
+            P_dense_.row(k) = -K.row(source);
+            p_dense_[k] = z0_pivot[source];
         } else {
             P_dense_.row(k) = PD_.row(-1 - source);
             p_dense_[k] = pD_[-1 - source];

@@ -4,8 +4,9 @@
 #include <orca/optim/Problem.h>
 #include <orca/optim/ReturnCode.h>
 
+#include "optim/EqualityPartition.h"
+
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 #include <vector>
 
@@ -25,17 +26,11 @@ namespace orca::optim {
 ///    tau_j = (C + G)_j + M_j dnu - J_j' w; tau_fb = 0 likewise. With z the
 ///    remaining variables (accelerations and wrenches),  X = T z + t.
 /// 2. Variable partition. The other equalities (the floating-base rows of the
-///    dynamics, contacts holding frames still, ...) read B z = c on z. An LU
-///    factorisation with complete pivoting picks r independent rows of B and
-///    r pivot variables such that the r x r block B1 of those rows and
-///    columns is well conditioned (r, the rank of B: redundant equalities are
-///    fine). With y the other variables of z and B2 their columns,
-///        z_pivot = B1^-1 c1 - K y,   K = B1^-1 B2,
+///    dynamics, contacts holding frames still, ...) read B z = c on z.
+///    EqualityPartition picks r pivot variables among z (r, the rank of B)
+///    and gives them from the others, y:  z_pivot = z0_pivot - K y,
 ///    so z = z0 + N y with N = [-K; I] (rows in the order of z) and
-///    z0 = [B1^-1 c1; 0]. The choice is kept from cycle to cycle, so that y
-///    keeps its meaning (a warm start stays warm), and made again when the
-///    layout changes, when B1 becomes ten times worse conditioned than when
-///    it was chosen, or when the rows left out stop following the others.
+///    z0 = [z0_pivot; 0]; y keeps its meaning from cycle to cycle.
 /// 3. The QP on y: X = P y + p, P = T N, p = T z0 + t. A row of P is either
 ///    a unit row (a variable of y, with p = 0) or a dense row (a pivot or a
 ///    determined variable), so that a task's ||E x + f||^2_W becomes
@@ -102,11 +97,6 @@ private:
     template <class Visit>
     void forEachRowBlock(const std::vector<constraint::GenericConstraint*>& constraints, bool equalities,
                          Visit visit) const;
-    /// Step 2: K and z0 from B z = c, choosing the partition again when
-    /// needed. False when the equalities contradict each other.
-    bool partition();
-    void choosePartition();
-    bool factorisePartition();
     /// Step 3: the rows of P and p, and the runs of X's columns.
     void buildP(int size);
     /// out = C P and offset = C p on the columns `segments` of X.
@@ -134,14 +124,7 @@ private:
     Eigen::MatrixXd B_;
     Eigen::VectorXd c_;
 
-    // The partition of z: B1 = B(rows_, pivots_), B2 = B(rows_, y_columns_).
-    std::vector<int> rows_, other_rows_, pivots_, y_columns_;
-    std::vector<int> y_index_, pivot_index_; ///< per variable of z: its index in y, or in pivots_ (else -1)
-    double chosen_conditioning_ = 0.0; ///< min/max |U_ii| of B1 when chosen
-    Eigen::FullPivLU<Eigen::MatrixXd> choice_lu_;
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> elimination_; ///< [B1 | B2 c1]
-    Eigen::MatrixXd K_;
-    Eigen::VectorXd z0_pivot_, residual_;
+    EqualityPartition partition_; ///< of z: its pivots and y
 
     // X = P y + p: per column of X, its index in y (unit row) or its row of
     // the dense rows P_dense_, p_dense_ (both in the order of X's columns).
