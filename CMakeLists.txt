@@ -68,14 +68,16 @@ set(ORCA_SOURCES
   src/optim/ControlVariable.cc
   src/optim/ControlVariableMapping.cc
   src/optim/EiquadprogSolver.cc
+  src/optim/EqualityPartition.cc
   src/optim/GeneralizedProjectors.cc
+  src/optim/HeldOptimum.cc
   src/optim/LevelOptimum.cc
+  src/optim/LevelReduction.cc
   src/optim/PriorityView.cc
   src/optim/Problem.cc
   src/optim/ProxQPSolver.cc
   src/optim/QPOASESSolver.cc
   src/optim/QPSolver.cc
-  src/optim/EqualityPartition.cc
   src/optim/ReducedProblem.cc
   src/optim/TorqueOutput.cc
   src/optim/QPSolverImplType.cc

@@ -7,6 +7,7 @@
 
 #include "optim/CascadeLevel.h"
 #include "optim/GeneralizedProjectors.h"
+#include "optim/HeldOptimum.h"
 #include "optim/LevelOptimum.h"
 #include "optim/ReducedProblem.h"
 #include "optim/TaskPriorities.h"
@@ -47,6 +48,7 @@ Controller::Controller(std::string name, std::shared_ptr<robot::RobotModel> robo
                     "building a controller on it");
     task_priorities_ = std::make_unique<TaskPriorities>();
     projectors_ = std::make_unique<GeneralizedProjectors>();
+    held_optimum_ = std::make_unique<HeldOptimum>();
     levels_.push_back(std::make_unique<CascadeLevel>(solver));
     mapping_ = std::make_shared<ControlVariableMapping>(robot_->getNrOfDegreesOfFreedom(), robot_->isFloatingBase());
 
@@ -353,8 +355,11 @@ const Problem& Controller::getProblem() const
 
 const Problem& Controller::getSolvedProblem() const
 {
-    const auto& last = *levels_[std::max(solved_levels_, 1) - 1];
-    return reduce_ ? last.reduced.problem() : last.full;
+    const int solved = std::max(solved_levels_, 1);
+    const auto& last = *levels_[solved - 1];
+    if (!reduce_)
+        return last.full;
+    return solved == 1 ? last.reduced.problem() : last.lower.problem();
 }
 
 const QPSolver& Controller::getSolver() const { return *levels_.front()->solver; }
@@ -411,7 +416,12 @@ ReturnCode Controller::solveByPriority()
         levels_.back()->reduced.setDetermining(first.reduced.getDetermining());
     }
 
+    // On the reduced problem, the first level eliminates every equality
+    // constraint and the levels below work on its variables v, holding the
+    // levels above as equalities on v (HeldOptimum, LevelReduction). On the
+    // full problem, each level holds them as constraints on X (LevelOptimum).
     held_.clear();
+    auto& first_reduced = levels_.front()->reduced;
     for (std::size_t k = 0; k < priorities_.size(); ++k) {
         auto& level = *levels_[k];
         if (k > 0) {
@@ -423,6 +433,14 @@ ReturnCode Controller::solveByPriority()
         for (auto* task : active_tasks_)
             if (task == global_regularisation_.get() || task->getPriorityLevel() == priorities_[k])
                 level.tasks.push_back(task);
+        if (reduce_ && k > 0) {
+            held_optimum_->holdTasks(first_reduced, levels_[k - 1]->tasks, global_regularisation_.get());
+            held_optimum_->holdAt(reduced_solution_);
+            const ReturnCode code = solveLowerLevel(level);
+            if (code != ReturnCode::Success)
+                return code;
+            continue;
+        }
         // Every hard constraint; the soft ones at the first level, then with
         // their slack held; the tasks of the levels above at their optimum,
         // all taken at the last level's solution.
@@ -443,10 +461,43 @@ ReturnCode Controller::solveByPriority()
         const ReturnCode code = solveLevel(level, level.tasks, level.constraints);
         if (code != ReturnCode::Success)
             return code;
+        if (reduce_) {
+            const Problem& problem = first_reduced.problem();
+            if (problem.getNumberOfVariables() == 0)
+                return ReturnCode::Success; // the equalities determine X: no level below can change it
+            reduced_solution_ = level.solver->getPrimalSolution();
+            held_optimum_->clear(problem.getNumberOfVariables());
+            held_optimum_->holdSlacks(first_reduced, level.constraints);
+            continue;
+        }
         for (const auto* task : level.tasks)
             if (task != global_regularisation_.get())
                 held_.push_back(&optimumOf(*task));
     }
+    if (reduce_ && priorities_.size() > 1)
+        first_reduced.recover(reduced_solution_, solution_);
+    return ReturnCode::Success;
+}
+
+ReturnCode Controller::solveLowerLevel(CascadeLevel& level)
+{
+    ++solved_levels_;
+    auto& first = levels_.front()->reduced;
+    first.buildCost(level.tasks, level.lower.hessian(), level.lower.gradient());
+    ReturnCode code = level.lower.build(first.problem(), held_optimum_->G(), held_optimum_->h(), reduced_solution_);
+    if (code != ReturnCode::Success)
+        return code;
+    const Problem& problem = level.lower.problem();
+    if (!problem.isFinite() && findNonFiniteInput())
+        return ReturnCode::InvalidInput;
+    if (problem.getNumberOfVariables() == 0) {
+        // The levels above determine v, and v* satisfies them: it stays.
+        return ReturnCode::Success;
+    }
+    code = level.solver->solve(problem);
+    if (code != ReturnCode::Success)
+        return code;
+    level.lower.recover(level.solver->getPrimalSolution(), reduced_solution_);
     return ReturnCode::Success;
 }
 

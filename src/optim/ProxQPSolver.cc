@@ -131,14 +131,30 @@ ReturnCode ProxQPSolver::solveWithinBudget(const Problem& problem)
         // start), and stops between two rounds once the time is up.
         const int round = time_budget_ > 0.0 ? std::min(kOuterIterationsPerRound, iteration_budget_)
                                              : iteration_budget_;
-        for (int used = 0;;) {
-            d.qp->settings.max_iter = std::min(round, iteration_budget_ - used);
-            d.qp->solve();
-            used += static_cast<int>(d.qp->results.info.iter_ext);
-            iterations_ += static_cast<int>(d.qp->results.info.iter);
-            if (d.qp->results.info.status != QPSolverOutput::PROXQP_MAX_ITER_REACHED || used >= iteration_budget_)
-                break;
-            if (time_budget_ > 0.0 && elapsed() >= time_budget_)
+        int used = 0;
+        const auto solve = [&]() {
+            for (;;) {
+                d.qp->settings.max_iter = std::min(round, iteration_budget_ - used);
+                d.qp->solve();
+                used += static_cast<int>(d.qp->results.info.iter_ext);
+                iterations_ += static_cast<int>(d.qp->results.info.iter);
+                if (d.qp->results.info.status != QPSolverOutput::PROXQP_MAX_ITER_REACHED || used >= iteration_budget_)
+                    return true;
+                if (time_budget_ > 0.0 && elapsed() >= time_budget_)
+                    return false;
+            }
+        };
+        if (!solve())
+            return ReturnCode::TimeBudgetExceeded;
+        // A warm start from the last cycle can mislead ProxQP's
+        // infeasibility test (seen on a lower level of a cascade, whose
+        // problem is feasible by construction): before reporting it, one
+        // more solve from no initial guess, within what is left of the budgets.
+        if (d.qp->results.info.status == QPSolverOutput::PROXQP_PRIMAL_INFEASIBLE && used < iteration_budget_) {
+            d.qp->settings.initial_guess = InitialGuessStatus::NO_INITIAL_GUESS;
+            const bool in_time = solve();
+            d.qp->settings.initial_guess = InitialGuessStatus::WARM_START_WITH_PREVIOUS_RESULT;
+            if (!in_time)
                 return ReturnCode::TimeBudgetExceeded;
         }
     } catch (const std::exception&) {

@@ -161,6 +161,8 @@ void ReducedProblem::mapThroughP(const Matrix& C, const std::vector<Segment>& se
     // follow each other (dense rows are numbered in the order of X's
     // columns, so a segment's are consecutive), then multiplied by those
     // rows in one product rather than one small product per piece.
+    if (gather_.rows() < C.rows() || gather_.cols() < P_dense_.rows())
+        gather_.resize(std::max(gather_.rows(), C.rows()), std::max(gather_.cols(), P_dense_.rows()));
     out.setZero();
     offset_out.setZero();
     int gathered = 0, first_dense = 0;
@@ -189,13 +191,11 @@ void ReducedProblem::mapThroughP(const Matrix& C, const std::vector<Segment>& se
 }
 
 void ReducedProblem::addIdentityTask(double w, const Eigen::VectorXd& W, const Eigen::VectorXd& f,
-                                     const std::vector<Segment>& segments)
+                                     const std::vector<Segment>& segments, Eigen::MatrixXd& H, Eigen::VectorXd& g)
 {
     // A unit row e_j adds w W_r to H_jj and w W_r f_r to g_j. A dense row k
     // of P adds w W_r (P_k' P_k, P_k' (p_k + f_r)): its weight and target are
     // summed over the tasks here, the products made once (addDenseRows).
-    auto& H = reduced_.H_;
-    auto& g = reduced_.g_;
     forEachPiece(runs_, segments, [&](const Run& run, int row, int rows, int index) {
         if (run.copied) {
             for (int k = 0; k < rows; ++k) {
@@ -209,14 +209,13 @@ void ReducedProblem::addIdentityTask(double w, const Eigen::VectorXd& W, const E
     });
 }
 
-int ReducedProblem::addDenseRows(int first_row)
+int ReducedProblem::addDenseRows(int first_row, Eigen::VectorXd& g)
 {
     // sum_k omega_k (P_k' P_k, P_k' p_k) + P_k' phi_k, with omega the summed
     // weights and phi the summed w W f of the dense rows: g here, and the
     // rows sqrt(omega_k) P_k into R (rows of P that are zero, tau_fb = 0,
     // add nothing and are left out).
     const auto ny = P_dense_.cols();
-    auto& g = reduced_.g_;
     dense_target_ += dense_weight_.cwiseProduct(p_dense_);
     g.head(ny).noalias() += P_dense_.transpose() * dense_target_;
     weighted_rows_.clear();
@@ -348,56 +347,7 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
     const int slacks = Problem::countSlackVariables(constraints);
     reduced_.slacks_ = slacks;
 
-    // mapThroughP's buffer: as many rows as the largest task or constraint.
-    int largest = 0;
-    for (const auto* task : tasks)
-        largest = std::max(largest, task->getEuclidianNorm().rows());
-    for (const auto* c : constraints)
-        largest = std::max(largest, c->getConstraintFunction().rows());
-    gather_.resize(largest, P_dense_.rows());
-
-    // The cost on y (then the slacks of the soft constraints): g task by
-    // task, H = R' R with R the rows sqrt(w W) E P of every task stacked,
-    // in one rank update (its lower triangle).
-    auto& H = reduced_.H_;
-    auto& g = reduced_.g_;
-    H.setZero(ny + slacks, ny + slacks);
-    g.setZero(ny + slacks);
-    int general_rows = 0;
-    for (const auto* task : tasks)
-        if (!task->getEuclidianNorm().isIdentity())
-            general_rows += task->getEuclidianNorm().rows();
-    R_.resize(general_rows + P_dense_.rows(), ny);
-    Ep_.resize(general_rows);
-    dense_weight_.setZero(P_dense_.rows());
-    weighted_scale_.resize(P_dense_.rows());
-    dense_target_.setZero(P_dense_.rows());
-    weighted_rows_.reserve(P_dense_.rows());
-    int r_rows = 0;
-    for (const auto* task : tasks) {
-        const double w = task->getEffectiveWeight();
-        if (w == 0.0 || ny == 0) // with no y left, the cost is a constant
-            continue;
-        const auto& norm = task->getEuclidianNorm();
-        if (norm.isIdentity()) {
-            addIdentityTask(w, norm.getNormWeights(), norm.f(), task->getSegments());
-            continue;
-        }
-        const int rows = norm.rows();
-        auto EP = R_.middleRows(r_rows, rows);
-        auto Ep = Ep_.segment(r_rows, rows);
-        mapThroughP(norm.E(), task->getSegments(), EP, Ep);
-        Ep += norm.f();
-        // g += w (EP)' W (Ep + f), then R's rows (w W)^1/2 EP
-        Ep.array() *= norm.getNormWeights().array();
-        g.head(ny).noalias() += w * EP.transpose() * Ep;
-        EP = (w * norm.getNormWeights()).cwiseSqrt().asDiagonal() * EP;
-        r_rows += rows;
-    }
-    if (ny > 0)
-        r_rows += addDenseRows(r_rows);
-    if (r_rows > 0)
-        H.topLeftCorner(ny, ny).selfadjointView<Eigen::Lower>().rankUpdate(R_.topRows(r_rows).transpose());
+    buildCost(tasks, reduced_.H_, reduced_.g_);
 
     // Inequalities on y: every inequality row, and the bounds of X's columns
     // on dense rows of P. The bounds of the others are bounds of y.
@@ -454,9 +404,65 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
         mapThroughP(function.C(), c->getSegments(), SP, Sp);
         reduced_.addSoftRows(c->getSoftWeight(), SP, Sp, function, row, slack);
     }
-    // Only the lower triangle of the tasks' part was accumulated: H is symmetric.
-    H.triangularView<Eigen::StrictlyUpper>() = H.transpose();
     return ReturnCode::Success;
+}
+
+void ReducedProblem::buildCost(const std::vector<task::GenericTask*>& tasks, Eigen::MatrixXd& H, Eigen::VectorXd& g)
+{
+    // g task by task, H = R' R with R the rows sqrt(w W) E P of every task
+    // stacked, in one rank update (its lower triangle). The slacks of the
+    // soft constraints get no cost here.
+    const auto ny = P_dense_.cols();
+    const auto dense_rows = P_dense_.rows();
+    const int slacks = reduced_.slacks_;
+    H.setZero(ny + slacks, ny + slacks);
+    g.setZero(ny + slacks);
+    int general_rows = 0;
+    for (const auto* task : tasks)
+        if (!task->getEuclidianNorm().isIdentity())
+            general_rows += task->getEuclidianNorm().rows();
+    // The levels of a cascade have different tasks on the same y: the
+    // buffers only grow, so that alternating levels do not reallocate them.
+    if (R_.rows() < general_rows + dense_rows || R_.cols() != ny)
+        R_.resize(std::max<Eigen::Index>(R_.rows(), general_rows + dense_rows), ny);
+    if (Ep_.size() < general_rows)
+        Ep_.resize(general_rows);
+    dense_weight_.setZero(dense_rows);
+    weighted_scale_.resize(dense_rows);
+    dense_target_.setZero(dense_rows);
+    weighted_rows_.reserve(dense_rows);
+    int r_rows = 0;
+    for (const auto* task : tasks) {
+        const double w = task->getEffectiveWeight();
+        if (w == 0.0 || ny == 0) // with no y left, the cost is a constant
+            continue;
+        const auto& norm = task->getEuclidianNorm();
+        if (norm.isIdentity()) {
+            addIdentityTask(w, norm.getNormWeights(), norm.f(), task->getSegments(), H, g);
+            continue;
+        }
+        const int rows = norm.rows();
+        auto EP = R_.middleRows(r_rows, rows);
+        auto Ep = Ep_.segment(r_rows, rows);
+        mapThroughP(norm.E(), task->getSegments(), EP, Ep);
+        Ep += norm.f();
+        // g += w (EP)' W (Ep + f), then R's rows (w W)^1/2 EP
+        Ep.array() *= norm.getNormWeights().array();
+        g.head(ny).noalias() += w * EP.transpose() * Ep;
+        EP = (w * norm.getNormWeights()).cwiseSqrt().asDiagonal() * EP;
+        r_rows += rows;
+    }
+    if (ny > 0)
+        r_rows += addDenseRows(r_rows, g);
+    if (r_rows > 0)
+        H.topLeftCorner(ny, ny).selfadjointView<Eigen::Lower>().rankUpdate(R_.topRows(r_rows).transpose());
+    H.triangularView<Eigen::StrictlyUpper>() = H.transpose();
+}
+
+void ReducedProblem::mapToReduced(const Eigen::MatrixXd& C, const std::vector<Segment>& segments,
+                                  Eigen::Ref<Eigen::MatrixXd> out, Eigen::Ref<Eigen::VectorXd> offset) const
+{
+    mapThroughP(C, segments, out, offset);
 }
 
 void ReducedProblem::buildP(int size)

@@ -74,6 +74,16 @@ public:
     /// X = P y + p (y: the solution of problem(), its slacks left out).
     void recover(const Eigen::VectorXd& y, Eigen::VectorXd& x) const;
 
+    /// The cost of `tasks` on problem()'s variables (y, then the slacks, at
+    /// no cost): H = sum w (EP)' W EP, g = sum w (EP)' W (Ep + f). build()
+    /// makes problem()'s with it; a lower priority level makes its own on the
+    /// same variables (LevelReduction). Allocates only when sizes grow.
+    void buildCost(const std::vector<task::GenericTask*>& tasks, Eigen::MatrixXd& H, Eigen::VectorXd& g);
+    /// out = C P and offset = C p for a matrix C on the columns `segments` of
+    /// X: its rows on problem()'s y.
+    void mapToReduced(const Eigen::MatrixXd& C, const std::vector<Segment>& segments,
+                      Eigen::Ref<Eigen::MatrixXd> out, Eigen::Ref<Eigen::VectorXd> offset) const;
+
 private:
     /// Consecutive columns of X mapped alike, to consecutive indices: copied
     /// (to columns of z, or of y) or multiplied (by rows of T_D, or of P_dense_).
@@ -107,10 +117,10 @@ private:
     /// of `segments` (a task whose E is the identity): directly on unit rows
     /// of P, through dense_weight_ and dense_target_ on dense ones.
     void addIdentityTask(double w, const Eigen::VectorXd& W, const Eigen::VectorXd& f,
-                         const std::vector<Segment>& segments);
+                         const std::vector<Segment>& segments, Eigen::MatrixXd& H, Eigen::VectorXd& g);
     /// The identity tasks' part on dense rows: g, and their weighted rows in
     /// R from `first_row`; returns how many.
-    int addDenseRows(int first_row);
+    int addDenseRows(int first_row, Eigen::VectorXd& g);
 
     std::vector<Determining> determining_;
     // Per column of X: its index in z (-1 if determined), or the row of T_D.

@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 using namespace orca;
 using test::ConflictingPanda;
 using test::residual;
@@ -91,4 +93,52 @@ TEST_P(Priorities, ThreeLevelsOnTalosKeepTheDynamicsAndTheContacts)
     ASSERT_TRUE(alone->update(0.0, kDt));
     const auto& com = *controller->getTask("com");
     EXPECT_LT(std::abs(residual(com, x).norm() - residual(*alone->getTask("com"), alone->getSolution()).norm()), 1e-6);
+}
+
+// On the reduced problem the levels below the first work on the first
+// level's variables, the levels above held as equalities on them
+// (LevelReduction); on the full problem each level holds them as constraints
+// on X (LevelOptimum). Two constructions, one cascade: the same X, cycle
+// after cycle, with soft constraints (their slacks held) among the levels.
+TEST_P(Priorities, TheReducedCascadeGivesTheFullCascadesSolution)
+{
+    auto robot = test::movingTalos();
+    const int n = robot->getNrOfDegreesOfFreedom();
+    std::mt19937 rng(7);
+    const auto cascade = [&](bool reduce) {
+        auto c = test::talosBalanceController(robot, GetParam(), reduce, optim::ResolutionStrategy::MultiLevelWeighted);
+        c->getTask("torso")->setPriorityLevel(1);
+        for (const std::string name : {"momentum", "posture", "wrenches"})
+            c->getTask(name)->setPriorityLevel(2);
+        c->getConstraint("torque_limits")->makeSoft(1e5);
+        c->getConstraint("position_limits")->makeSoft(1e3);
+        if (GetParam() == optim::QPSolverImplType::proxqp)
+            c->getSolver().setIterationBudget(100000);
+        return c;
+    };
+    auto full = cascade(false);
+    auto reduced = cascade(true);
+    Eigen::Matrix4d base = Eigen::Matrix4d::Identity();
+    base(2, 3) = 1.0;
+    for (int cycle = 0; cycle < 10; ++cycle) {
+        robot->setRobotState(base, test::randomVector(n, rng, 0.02), Eigen::VectorXd::Zero(6),
+                             test::randomVector(n, rng, 0.1), Eigen::Vector3d(0, 0, -9.81));
+        ASSERT_TRUE(full->update(0.001 * cycle, kDt)) << optim::toString(full->getReturnCode()) << " cycle " << cycle;
+        ASSERT_TRUE(reduced->update(0.001 * cycle, kDt))
+            << optim::toString(reduced->getReturnCode()) << " at level " << reduced->getNumberOfSolvedLevels()
+            << " cycle " << cycle;
+        EXPECT_EQ(reduced->getNumberOfSolvedLevels(), 3);
+        const Eigen::VectorXd& x = full->getSolution();
+        const Eigen::VectorXd& xr = reduced->getSolution();
+        if (GetParam() == optim::QPSolverImplType::eiquadprog) {
+            EXPECT_LT((xr - x).norm(), 1e-8 * (1.0 + x.norm())) << "cycle " << cycle;
+        } else {
+            // The iterative backends stop at a tolerance: level by level, as
+            // good a residual of each level's tasks.
+            for (const std::string name : {"com", "torso"})
+                EXPECT_NEAR(residual(*reduced->getTask(name), xr).norm(), residual(*full->getTask(name), x).norm(),
+                            1e-5 * (1.0 + residual(*full->getTask(name), x).norm()))
+                    << name << " cycle " << cycle;
+        }
+    }
 }

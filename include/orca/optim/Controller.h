@@ -31,6 +31,7 @@ namespace orca::optim {
 class ReducedProblem;
 class TorqueOutput;
 class LevelOptimum;
+class HeldOptimum;
 struct CascadeLevel;
 class TaskPriorities;
 class GeneralizedProjectors;
@@ -218,6 +219,9 @@ private:
                           const std::vector<constraint::GenericConstraint*>& constraints);
     /// MultiLevelWeighted: the cascade, level by level.
     ReturnCode solveByPriority();
+    /// A level below the first, on the first level's reduced problem with the
+    /// levels above held (LevelReduction); the result into reduced_solution_.
+    ReturnCode solveLowerLevel(CascadeLevel& level);
     /// The task named, for the pairwise priorities (checks the strategy).
     const task::GenericTask& prioritisedTask(const std::string& name) const;
     /// The constraint holding a task (or a soft constraint's slack) at its
@@ -239,6 +243,8 @@ private:
     std::vector<int> priorities_;                  ///< this cycle's levels, highest first
     std::vector<std::unique_ptr<LevelOptimum>> optima_;
     std::vector<LevelOptimum*> held_;              ///< what the levels solved so far hold
+    std::unique_ptr<HeldOptimum> held_optimum_;    ///< the same, on the reduced problem's v
+    Eigen::VectorXd reduced_solution_;             ///< v: the last level's solution on it
     std::unique_ptr<TaskPriorities> task_priorities_;
     std::unique_ptr<GeneralizedProjectors> projectors_;
     std::unique_ptr<TorqueOutput> output_;

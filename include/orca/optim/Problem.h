@@ -51,6 +51,7 @@ public:
 
 private:
     friend class ReducedProblem; // fills a Problem on the reduced variables
+    friend class LevelReduction; // and one on a lower level's
 
     /// The inequality rows of the soft constraints: one slack variable each.
     static int countSlackVariables(const std::vector<constraint::GenericConstraint*>& constraints);
