@@ -13,8 +13,10 @@ class GenericTask;
 namespace orca::optim {
 
 /// What a solved priority level leaves to the levels below it
-/// (MultiLevelWeighted): a constraint holding one of its objects at the
-/// value it has at the last level's solution x*, on the object's columns.
+/// (MultiLevelWeighted on the full problem; on the reduced one, HeldOptimum
+/// holds the same rows on the reduced variables): a constraint holding one
+/// of its objects at the value it has at the last level's solution x*, on
+/// the object's columns.
 /// - a task:  W^1/2 E x = W^1/2 E x*  (its residual stays what it was; rows
 ///   of weight 0, outside a selection, hold nothing);
 /// - a soft constraint, its slack fixed:  lb + s* <= C x <= ub + s*, with
