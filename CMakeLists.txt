@@ -115,6 +115,32 @@ target_link_libraries(orca
           qpOASES::qpOASES yaml-cpp::yaml-cpp ${CMAKE_DL_LIBS})
 set_target_properties(orca PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
+# The dense arithmetic of the control loop (the reduction of the QP, its
+# eliminations, the solvers' interfaces, the rigid-body algorithms) with AVX2
+# and FMA when the machine building the library has them: a fifth fewer
+# instructions per Talos cycle. (The tasks' small fixed-size algebra gains
+# nothing, and GCC 12 then warns on Eigen's unreachable 4-wide paths.)
+# Eigen keeps the 16-byte alignment and the plain malloc of the SSE2 code it
+# shares objects with (Pinocchio's libraries, the Python module, a user's
+# program): left to itself it would align its heap blocks for AVX by its own
+# scheme, which code built without AVX cannot free.
+# -DORCA_NATIVE_ARITHMETIC=OFF builds a library for any x86-64.
+include(CheckCXXSourceRuns)
+set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
+check_cxx_source_runs([[
+int main() { __builtin_cpu_init(); return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") ? 0 : 1; }
+]] ORCA_MACHINE_HAS_AVX2_FMA)
+unset(CMAKE_REQUIRED_FLAGS)
+option(ORCA_NATIVE_ARITHMETIC "Build the library with AVX2 and FMA (the building machine has them)"
+       ${ORCA_MACHINE_HAS_AVX2_FMA})
+if(ORCA_NATIVE_ARITHMETIC)
+  set(orca_dense_sources ${ORCA_SOURCES})
+  list(FILTER orca_dense_sources INCLUDE REGEX "^src/optim/|^src/robot/RobotModel.cc$")
+  set_source_files_properties(${orca_dense_sources} PROPERTIES
+    COMPILE_OPTIONS "-mavx2;-mfma"
+    COMPILE_DEFINITIONS "EIGEN_MAX_ALIGN_BYTES=16;EIGEN_MALLOC_ALREADY_ALIGNED=1")
+endif()
+
 if(ORCA_SANITIZE)
   # Under ASan, Eigen stops trusting malloc's alignment and frees with its own
   # scheme, which would not match the objects allocated inside the
