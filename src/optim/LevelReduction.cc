@@ -5,6 +5,25 @@
 
 namespace orca::optim {
 
+namespace {
+/// out = the columns `columns` of M, in that order (an Eigen indexed view
+/// would allocate a copy of the indices).
+void gatherColumns(const Eigen::MatrixXd& M, const std::vector<int>& columns, Eigen::MatrixXd& out)
+{
+    out.resize(M.rows(), static_cast<Eigen::Index>(columns.size()));
+    for (std::size_t k = 0; k < columns.size(); ++k)
+        out.col(static_cast<Eigen::Index>(k)) = M.col(columns[k]);
+}
+
+/// out = the rows `rows` of M, in that order.
+void gatherRows(const Eigen::MatrixXd& M, const std::vector<int>& rows, Eigen::MatrixXd& out)
+{
+    out.resize(static_cast<Eigen::Index>(rows.size()), M.cols());
+    for (std::size_t k = 0; k < rows.size(); ++k)
+        out.row(static_cast<Eigen::Index>(k)) = M.row(rows[k]);
+}
+} // namespace
+
 ReturnCode LevelReduction::build(const Problem& first, const Eigen::Ref<const Eigen::MatrixXd>& G,
                                  const Eigen::Ref<const Eigen::VectorXd>& h, const Eigen::VectorXd& v_star)
 {
@@ -14,25 +33,16 @@ ReturnCode LevelReduction::build(const Problem& first, const Eigen::Ref<const Ei
     const auto& pivots = partition_.pivots();
     const auto& K = partition_.K();
     const auto& v0 = partition_.z0Pivot();
-    const int n = first.getNumberOfVariables();
     const int nu = static_cast<int>(free.size());
     const int r = static_cast<int>(pivots.size());
 
     // H N = H_free - H_pivot K, then N' H N = (H N)_free - K' (H N)_pivot.
-    pivot_columns_.resize(n, r);
-    for (int i = 0; i < r; ++i)
-        pivot_columns_.col(i) = H_.col(pivots[i]);
-    HN_.resize(n, nu);
-    for (int k = 0; k < nu; ++k)
-        HN_.col(k) = H_.col(free[k]);
+    gatherColumns(H_, pivots, pivot_columns_);
+    gatherColumns(H_, free, HN_);
     HN_.noalias() -= pivot_columns_ * K;
     auto& H = reduced_.H_;
-    H.resize(nu, nu);
-    for (int k = 0; k < nu; ++k)
-        H.row(k) = HN_.row(free[k]);
-    pivot_rows_.resize(r, nu);
-    for (int i = 0; i < r; ++i)
-        pivot_rows_.row(i) = HN_.row(pivots[i]);
+    gatherRows(HN_, free, H);
+    gatherRows(HN_, pivots, pivot_rows_);
     H.noalias() -= K.transpose() * pivot_rows_;
     H.triangularView<Eigen::StrictlyUpper>() = H.transpose(); // symmetric to the last bit
 
@@ -61,9 +71,7 @@ ReturnCode LevelReduction::build(const Problem& first, const Eigen::Ref<const Ei
     const int rows = m + static_cast<int>(bounded_pivots_.size());
     auto& Au = reduced_.A_;
     Au.resize(rows, nu);
-    A_pivot_columns_.resize(m, r);
-    for (int i = 0; i < r; ++i)
-        A_pivot_columns_.col(i) = A.col(pivots[i]);
+    gatherColumns(A, pivots, A_pivot_columns_);
     for (int k = 0; k < nu; ++k)
         Au.col(k).head(m) = A.col(free[k]);
     Au.topRows(m).noalias() -= A_pivot_columns_ * K;
