@@ -1,28 +1,14 @@
 #include "optim/LevelReduction.h"
 
+#include "math/Gather.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace orca::optim {
 
-namespace {
-/// out = the columns `columns` of M, in that order (an Eigen indexed view
-/// would allocate a copy of the indices).
-void gatherColumns(const Eigen::MatrixXd& M, const std::vector<int>& columns, Eigen::MatrixXd& out)
-{
-    out.resize(M.rows(), static_cast<Eigen::Index>(columns.size()));
-    for (std::size_t k = 0; k < columns.size(); ++k)
-        out.col(static_cast<Eigen::Index>(k)) = M.col(columns[k]);
-}
-
-/// out = the rows `rows` of M, in that order.
-void gatherRows(const Eigen::MatrixXd& M, const std::vector<int>& rows, Eigen::MatrixXd& out)
-{
-    out.resize(static_cast<Eigen::Index>(rows.size()), M.cols());
-    for (std::size_t k = 0; k < rows.size(); ++k)
-        out.row(static_cast<Eigen::Index>(k)) = M.row(rows[k]);
-}
-} // namespace
+using math::gatherColumns;
+using math::gatherRows;
 
 ReturnCode LevelReduction::build(const Problem& first, const Eigen::Ref<const Eigen::MatrixXd>& G,
                                  const Eigen::Ref<const Eigen::VectorXd>& h, const Eigen::VectorXd& v_star)

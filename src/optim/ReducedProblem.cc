@@ -1,5 +1,7 @@
 #include "optim/ReducedProblem.h"
 
+#include "math/Gather.h"
+
 #include <orca/constraint/GenericConstraint.h>
 #include <orca/task/GenericTask.h>
 
@@ -473,15 +475,9 @@ void ReducedProblem::buildP(int size)
     const auto& y_columns = partition_.free();
     const auto& K = partition_.K();
     const auto& z0_pivot = partition_.z0Pivot();
-    const int r = static_cast<int>(pivots.size());
     const int ny = static_cast<int>(y_columns.size());
-    const int nd = static_cast<int>(T_D_.rows());
-    T_D_pivot_.resize(nd, r);
-    PD_.resize(nd, ny);
-    for (int k = 0; k < r; ++k)
-        T_D_pivot_.col(k) = T_D_.col(pivots[k]);
-    for (int k = 0; k < ny; ++k)
-        PD_.col(k) = T_D_.col(y_columns[k]);
+    math::gatherColumns(T_D_, pivots, T_D_pivot_);
+    math::gatherColumns(T_D_, y_columns, PD_);
     PD_.noalias() -= T_D_pivot_ * K;
     pD_ = t_D_;
     pD_.noalias() += T_D_pivot_ * z0_pivot;
