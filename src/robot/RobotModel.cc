@@ -11,7 +11,6 @@
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
-#include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody/data.hpp>
 #include <pinocchio/multibody/model.hpp>
 #include <pinocchio/parsers/urdf.hpp>
@@ -74,7 +73,6 @@ struct RobotModel::Impl {
     std::string state_error; ///< why the last state was refused
 
     double total_mass = 0.0;
-    Eigen::VectorXd zero_acceleration;
 
     // The centre of mass and the centroidal momentum are one more pass over
     // the same state each, done only when a task asks for them.
@@ -87,23 +85,14 @@ struct RobotModel::Impl {
     {
         // What every controller reads, in two passes: the CRBA in the world
         // convention gives the joint placements, the world-frame joint
-        // Jacobians (data.J), M and the centroidal momentum matrix data.Ag; the
-        // RNEA at dnu = 0 gives the bias forces and the joint velocities.
+        // Jacobians (data.J), M and the centroidal momentum matrix data.Ag;
+        // computeBiasForces gives the bias forces and the joint velocities
+        // and accelerations at dnu = 0 from what the CRBA left.
         // (computeAllTerms would add the energies, dJ and dAg, unused here.)
         pinocchio::crba(model, *data, q, pinocchio::Convention::WORLD);
-        pinocchio::rnea(model, *data, q, v, zero_acceleration);
-        // The RNEA leaves the accelerations with gravity (a_gf); the frames'
-        // bias accelerations and the CoM's read them without (data.a). The
-        // two differ by gravity seen from each joint, a = a_gf + oMi^-1 g,
-        // which (gravity has no angular part) is a rotation of g.
-        data->a[0].setZero();
-        for (pinocchio::JointIndex i = 1; i < static_cast<pinocchio::JointIndex>(model.njoints); ++i) {
-            data->a[i] = data->a_gf[i];
-            data->a[i].linear().noalias() += data->oMi[i].rotation().transpose() * model.gravity.linear();
-        }
+        computeBiasForces();
         M = data->M;
         M.triangularView<Eigen::StrictlyLower>() = M.transpose().triangularView<Eigen::StrictlyLower>();
-        bias = data->tau;
         // The linear rows of data.Ag are each joint's contribution to the
         // linear momentum: the CoM Jacobian once divided by the mass, and
         // (with gravity g) the gravity torques -Ag_lin' g.
@@ -113,6 +102,57 @@ struct RobotModel::Impl {
         dirty = false;
         com_dirty = true;
         centroidal_dirty = true;
+    }
+
+    /// The recursive Newton-Euler algorithm at dnu = 0, on the placements
+    /// and the world-frame joint columns J_i of data.J the CRBA computed,
+    /// so that no joint is evaluated twice. Every joint load() accepts
+    /// (revolute, continuous, prismatic, the free flyer) has a motion
+    /// subspace constant in its own frame and no bias acceleration of its
+    /// own, so in the world frame, with J_i dq_i joint i's motion,
+    ///     ov_i = ov_parent + J_i dq_i,  oa_i = oa_parent + ov_parent x J_i dq_i
+    /// (d/dt J_i = ov_i x J_i). In body i's frame, where the frames'
+    /// functions read them, v_i = oMi^-1 ov_i and a_i = oMi^-1 oa_i (a
+    /// spatial acceleration, without gravity); the body's force is
+    ///     f_i = I_i (a_i - g_i) + v_i x* I_i v_i  (g_i: gravity in its frame),
+    /// and going back to the root, of_parent += of_i (of_i = oMi f_i) and
+    /// (C + G)_i = J_i' of_i.
+    void computeBiasForces()
+    {
+        auto& d = *data;
+        const auto joint_motion = [&](pinocchio::JointIndex i) -> pinocchio::Motion {
+            const int first = model.joints[i].idx_v();
+            if (model.joints[i].nv() == 1)
+                return pinocchio::Motion(d.J.col(first) * v[first]);
+            return pinocchio::Motion(d.J.middleCols<6>(first) * v.segment<6>(first));
+        };
+        d.ov[0].setZero();
+        d.oa[0].setZero();
+        d.v[0].setZero();
+        d.a[0].setZero();
+        const auto njoints = static_cast<pinocchio::JointIndex>(model.njoints);
+        for (pinocchio::JointIndex i = 1; i < njoints; ++i) {
+            const pinocchio::JointIndex parent = model.parents[i];
+            const pinocchio::Motion motion = joint_motion(i);
+            d.ov[i] = d.ov[parent] + motion;
+            d.oa[i] = d.oa[parent] + d.ov[parent].cross(motion);
+            d.v[i] = d.oMi[i].actInv(d.ov[i]);
+            d.a[i] = d.oMi[i].actInv(d.oa[i]);
+            pinocchio::Motion a_gravity = d.a[i];
+            a_gravity.linear().noalias() -= d.oMi[i].rotation().transpose() * model.gravity.linear();
+            const auto& inertia = model.inertias[i];
+            d.of[i] = d.oMi[i].act(pinocchio::Force(inertia * a_gravity + d.v[i].cross(inertia * d.v[i])));
+        }
+        for (pinocchio::JointIndex i = njoints - 1; i > 0; --i) {
+            const int first = model.joints[i].idx_v();
+            if (model.joints[i].nv() == 1)
+                bias[first] = d.J.col(first).dot(d.of[i].toVector());
+            else
+                bias.segment<6>(first).noalias() = d.J.middleCols<6>(first).transpose() * d.of[i].toVector();
+            const pinocchio::JointIndex parent = model.parents[i];
+            if (parent > 0)
+                d.of[parent] += d.of[i];
+        }
     }
 
     void computeCenterOfMass()
@@ -216,7 +256,7 @@ void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseT
     impl->data.emplace(model);
     impl->q = pinocchio::neutral(model);
     impl->v.setZero(model.nv);
-    impl->zero_acceleration.setZero(model.nv);
+    impl->bias.setZero(model.nv);
     for (pinocchio::JointIndex i = 1; i < static_cast<pinocchio::JointIndex>(model.njoints); ++i)
         impl->total_mass += model.inertias[i].mass();
     impl->joint_pos.setZero(ndof);
