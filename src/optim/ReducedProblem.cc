@@ -13,6 +13,9 @@ namespace orca::optim {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Up to this many variables on y, the cost's H = R'R is made coefficient by
+// coefficient rather than by Eigen's blocked rank update.
+constexpr Eigen::Index kSmallProblem = 16;
 
 bool isEquality(double lower, double upper)
 {
@@ -160,9 +163,10 @@ void ReducedProblem::mapThroughP(const Matrix& C, const std::vector<Segment>& se
 {
     // C's columns on unit rows of P are copied to their column of y (p is 0
     // there). Those on dense rows are gathered as long as their rows of P
-    // follow each other (dense rows are numbered in the order of X's
-    // columns, so a segment's are consecutive), then multiplied by those
-    // rows in one product rather than one small product per piece.
+    // follow each other (the pivots' in the order of z, then the determined
+    // columns' in the order of T_D, so a segment's mostly are), then
+    // multiplied by those rows in one product rather than one small product
+    // per piece.
     if (gather_.rows() < C.rows() || gather_.cols() < P_dense_.rows())
         gather_.resize(std::max(gather_.rows(), C.rows()), std::max(gather_.cols(), P_dense_.rows()));
     out.setZero();
@@ -456,9 +460,31 @@ void ReducedProblem::buildCost(const std::vector<task::GenericTask*>& tasks, Eig
     }
     if (ny > 0)
         r_rows += addDenseRows(r_rows, g);
-    if (r_rows > 0)
-        H.topLeftCorner(ny, ny).selfadjointView<Eigen::Lower>().rankUpdate(R_.topRows(r_rows).transpose());
-    H.triangularView<Eigen::StrictlyUpper>() = H.transpose();
+    if (r_rows == 0)
+        return;
+    const auto R = R_.topRows(r_rows);
+    auto Hy = H.topLeftCorner(ny, ny);
+    if (ny <= kSmallProblem) {
+        // Each coefficient of the lower triangle as a plain dot product of
+        // two columns of R: at these sizes Eigen's blocked rank update
+        // spends most of its time packing.
+        const Eigen::Index depth = R.rows();
+        for (Eigen::Index j = 0; j < ny; ++j) {
+            const double* column_j = &R(0, j);
+            for (Eigen::Index i = j; i < ny; ++i) {
+                const double* column_i = &R(0, i);
+                double sum = 0.0;
+                for (Eigen::Index k = 0; k < depth; ++k)
+                    sum += column_i[k] * column_j[k];
+                Hy(i, j) += sum;
+                if (i != j)
+                    Hy(j, i) += sum;
+            }
+        }
+        return;
+    }
+    Hy.selfadjointView<Eigen::Lower>().rankUpdate(R.transpose());
+    Hy.triangularView<Eigen::StrictlyUpper>() = Hy.transpose();
 }
 
 void ReducedProblem::mapToReduced(const Eigen::MatrixXd& C, const std::vector<Segment>& segments,
@@ -471,23 +497,35 @@ void ReducedProblem::buildP(int size)
 {
     // z = z0 + N y: z_y = y, z_pivot = z0_pivot - K y; the determined
     // columns X_D = T_D z + t_D = PD y + pD with PD = T_D,y - T_D,pivot K.
+    // The dense rows of P are the pivots' (-K, z0_pivot), then the determined
+    // columns' (PD, pD): two blocks, written in place.
     const auto& pivots = partition_.pivots();
     const auto& y_columns = partition_.free();
     const auto& K = partition_.K();
     const auto& z0_pivot = partition_.z0Pivot();
     const int ny = static_cast<int>(y_columns.size());
-    math::gatherColumns(T_D_, pivots, T_D_pivot_);
-    math::gatherColumns(T_D_, y_columns, PD_);
-    PD_.noalias() -= T_D_pivot_ * K;
-    pD_ = t_D_;
-    pD_.noalias() += T_D_pivot_ * z0_pivot;
+    const int r = static_cast<int>(pivots.size());
+    const auto determined = T_D_.rows();
+    P_dense_.resize(r + determined, ny);
+    p_dense_.resize(r + determined);
+    P_dense_.topRows(r) = -K;
+    p_dense_.head(r) = z0_pivot;
+    auto PD = P_dense_.bottomRows(determined);
+    auto pD = p_dense_.tail(determined);
+    for (int k = 0; k < ny; ++k)
+        PD.col(k) = T_D_.col(y_columns[k]);
+    pD = t_D_;
+    if (r > 0) {
+        math::gatherColumns(T_D_, pivots, T_D_pivot_);
+        PD.noalias() -= T_D_pivot_ * K;
+        pD.noalias() += T_D_pivot_ * z0_pivot;
+    }
 
     if (p_layout_stale_) {
-        // Which rows of P are unit rows, and where each dense row comes from:
-        // a pivot (its row of -K) or a determined column (its row of PD).
+        // Which rows of P are unit rows (their index in y), and which dense
+        // row each other column of X has.
         unit_index_.assign(size, -1);
         dense_row_.assign(size, -1);
-        dense_source_.clear();
         runs_.clear();
         for (int col = 0; col < size; ++col) {
             const int fi = free_index_[col];
@@ -496,24 +534,10 @@ void ReducedProblem::buildP(int size)
                 appendColumn(runs_, col, true, unit_index_[col]);
                 continue;
             }
-            dense_row_[col] = static_cast<int>(dense_source_.size());
-            dense_source_.push_back(fi >= 0 ? partition_.pivotIndex()[fi] : -1 - determined_row_[col]);
+            dense_row_[col] = fi >= 0 ? partition_.pivotIndex()[fi] : r + determined_row_[col];
             appendColumn(runs_, col, false, dense_row_[col]);
         }
         p_layout_stale_ = false;
-    }
-    const int dense_rows = static_cast<int>(dense_source_.size());
-    P_dense_.resize(dense_rows, ny);
-    p_dense_.resize(dense_rows);
-    for (int k = 0; k < dense_rows; ++k) {
-        const int source = dense_source_[k];
-        if (source >= 0) {
-            P_dense_.row(k) = -K.row(source);
-            p_dense_[k] = z0_pivot[source];
-        } else {
-            P_dense_.row(k) = PD_.row(-1 - source);
-            p_dense_[k] = pD_[-1 - source];
-        }
     }
     p_.setZero(size);
     for (int col = 0; col < size; ++col)

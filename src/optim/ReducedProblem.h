@@ -137,16 +137,14 @@ private:
     EqualityPartition partition_; ///< of z: its pivots and y
 
     // X = P y + p: per column of X, its index in y (unit row) or its row of
-    // the dense rows P_dense_, p_dense_ (both in the order of X's columns).
+    // the dense rows P_dense_, p_dense_: the pivots' (in the order of the
+    // partition's pivots), then the determined columns' (those of T_D).
     std::vector<int> unit_index_, dense_row_;
-    /// Per dense row: the pivot it is (its index in pivots_), or -1 - d for
-    /// the determined column of row d of T_D.
-    std::vector<int> dense_source_;
     int classified_size_ = -1;    ///< the size of X classifyColumns last saw
     bool p_layout_stale_ = true;  ///< the partition or the classification changed
     std::vector<Run> runs_;
-    Eigen::MatrixXd T_D_pivot_, PD_, P_dense_;
-    Eigen::VectorXd pD_, p_dense_, p_;
+    Eigen::MatrixXd T_D_pivot_, P_dense_;
+    Eigen::VectorXd p_dense_, p_;
     mutable Eigen::VectorXd x_dense_;
 
     Eigen::MatrixXd R_, SP_; ///< R: the tasks' weighted rows on y, H = R' R
