@@ -219,23 +219,26 @@ int ReducedProblem::addDenseRows(int first_row, Eigen::VectorXd& g)
 {
     // sum_k omega_k (P_k' P_k, P_k' p_k) + P_k' phi_k, with omega the summed
     // weights and phi the summed w W f of the dense rows: g here, and the
-    // rows sqrt(omega_k) P_k into R (rows of P that are zero, tau_fb = 0,
-    // add nothing and are left out).
+    // rows sqrt(omega_k) P_k into R, copied by runs of consecutive weighted
+    // rows (a zero row of P, tau_fb = 0, adds nothing if a task weights it).
     const auto ny = P_dense_.cols();
+    const auto dense_rows = P_dense_.rows();
     dense_target_ += dense_weight_.cwiseProduct(p_dense_);
     g.head(ny).noalias() += P_dense_.transpose() * dense_target_;
-    weighted_rows_.clear();
-    for (int k = 0; k < P_dense_.rows(); ++k)
-        if (dense_weight_[k] != 0.0 && !P_dense_.row(k).isZero(0.0))
-            weighted_rows_.push_back(k);
-    const int rows = static_cast<int>(weighted_rows_.size());
-    for (int i = 0; i < rows; ++i) // the square roots once, not once per column
-        weighted_scale_[i] = std::sqrt(dense_weight_[weighted_rows_[i]]);
-    for (Eigen::Index j = 0; j < ny; ++j) {
-        const auto column = P_dense_.col(j);
-        auto out = R_.col(j).segment(first_row, rows);
-        for (int i = 0; i < rows; ++i)
-            out[i] = weighted_scale_[i] * column[weighted_rows_[i]];
+    int rows = 0;
+    for (Eigen::Index k = 0; k < dense_rows;) {
+        if (dense_weight_[k] == 0.0) {
+            ++k;
+            continue;
+        }
+        Eigen::Index end = k + 1;
+        while (end < dense_rows && dense_weight_[end] != 0.0)
+            ++end;
+        const auto run = end - k;
+        R_.block(first_row + rows, 0, run, ny).noalias() =
+            dense_weight_.segment(k, run).cwiseSqrt().asDiagonal() * P_dense_.middleRows(k, run);
+        rows += static_cast<int>(run);
+        k = end;
     }
     return rows;
 }
@@ -434,9 +437,7 @@ void ReducedProblem::buildCost(const std::vector<task::GenericTask*>& tasks, Eig
     if (Ep_.size() < general_rows)
         Ep_.resize(general_rows);
     dense_weight_.setZero(dense_rows);
-    weighted_scale_.resize(dense_rows);
     dense_target_.setZero(dense_rows);
-    weighted_rows_.reserve(dense_rows);
     int r_rows = 0;
     for (const auto* task : tasks) {
         const double w = task->getEffectiveWeight();

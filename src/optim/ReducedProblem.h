@@ -150,8 +150,6 @@ private:
     Eigen::MatrixXd R_, SP_; ///< R: the tasks' weighted rows on y, H = R' R
     Eigen::VectorXd Ep_, Sp_;
     Eigen::VectorXd dense_weight_, dense_target_; ///< per dense row of P: sum of w W, of w W f
-    std::vector<int> weighted_rows_; ///< the dense rows with a weight, and sqrt of it:
-    Eigen::VectorXd weighted_scale_;
     mutable Eigen::MatrixXd gather_; ///< mapThroughP's columns of C on dense rows of P
     Problem reduced_;
 };
