@@ -319,6 +319,9 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
     const auto bounded = [&](int col) {
         return !isEquality(lb[col], ub[col]) && (std::isfinite(lb[col]) || std::isfinite(ub[col]));
     };
+    // A bounded column on a dense row of P (once buildP has made it): that
+    // row, with the bounds less p, becomes an inequality.
+    const auto boundedOnDenseRow = [&](int col) { return dense_row_[col] >= 0 && bounded(col); };
     for (int col = 0; col < size; ++col)
         if (isEquality(lb[col], ub[col]))
             ++equalities;
@@ -361,7 +364,7 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
     // Inequalities on y: every inequality row, and the bounds of X's columns
     // on dense rows of P. The bounds of the others are bounds of y.
     for (int col = 0; col < size; ++col)
-        if (dense_row_[col] >= 0 && bounded(col))
+        if (boundedOnDenseRow(col))
             ++inequalities;
     inequalities += slacks;
     auto& A = reduced_.A_;
@@ -382,19 +385,28 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
     });
     reduced_.lb_.setConstant(ny + slacks, -kInf);
     reduced_.ub_.setConstant(ny + slacks, kInf);
-    for (int col = 0; col < size; ++col) {
-        if (!bounded(col))
+    // The bounds of unit rows are y's; those of dense rows become rows of A,
+    // consecutive ones (the joint torques) copied as one block.
+    for (int col = 0; col < size;) {
+        if (!bounded(col)) {
+            ++col;
             continue;
+        }
         if (unit_index_[col] >= 0) {
             reduced_.lb_[unit_index_[col]] = lb[col];
             reduced_.ub_[unit_index_[col]] = ub[col];
+            ++col;
             continue;
         }
         const int d = dense_row_[col];
-        A.row(row).head(ny) = P_dense_.row(d);
-        lbA[row] = lb[col] - p_dense_[d];
-        ubA[row] = ub[col] - p_dense_[d];
-        ++row;
+        int run = 1;
+        while (col + run < size && boundedOnDenseRow(col + run) && dense_row_[col + run] == d + run)
+            ++run;
+        A.block(row, 0, run, ny) = P_dense_.middleRows(d, run);
+        lbA.segment(row, run) = lb.segment(col, run) - p_dense_.segment(d, run);
+        ubA.segment(row, run) = ub.segment(col, run) - p_dense_.segment(d, run);
+        row += run;
+        col += run;
     }
 
     // The soft constraints, on y through X = P y + p, with their slacks after y.
