@@ -1,6 +1,7 @@
 #include "optim/ReducedProblem.h"
 
 #include "math/Gather.h"
+#include "math/SubtractScaled.h"
 
 #include <orca/constraint/GenericConstraint.h>
 #include <orca/task/GenericTask.h>
@@ -157,10 +158,11 @@ void ReducedProblem::mapThroughT(const Matrix& C, const std::vector<Segment>& se
     });
 }
 
-template <class Matrix>
+template <class Matrix, class Out>
 void ReducedProblem::mapThroughP(const Matrix& C, const std::vector<Segment>& segments,
-                                 Eigen::Ref<Eigen::MatrixXd> out, Eigen::Ref<Eigen::VectorXd> offset_out) const
+                                 const Eigen::MatrixBase<Out>& out_, Eigen::Ref<Eigen::VectorXd> offset_out) const
 {
+    auto& out = const_cast<Eigen::MatrixBase<Out>&>(out_).derived();
     // C's columns on unit rows of P are copied to their column of y (p is 0
     // there). Those on dense rows are gathered as long as their rows of P
     // follow each other (the pivots' in the order of z, then the determined
@@ -431,8 +433,8 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
 void ReducedProblem::buildCost(const std::vector<task::GenericTask*>& tasks, Eigen::MatrixXd& H, Eigen::VectorXd& g)
 {
     // g task by task, H = R' R with R the rows sqrt(w W) E P of every task
-    // stacked, in one rank update (its lower triangle). The slacks of the
-    // soft constraints get no cost here.
+    // stacked, made once at the end. The slacks of the soft constraints get
+    // no cost here.
     const auto ny = P_dense_.cols();
     const auto dense_rows = P_dense_.rows();
     const int slacks = reduced_.slacks_;
@@ -478,21 +480,14 @@ void ReducedProblem::buildCost(const std::vector<task::GenericTask*>& tasks, Eig
     const auto R = R_.topRows(r_rows);
     auto Hy = H.topLeftCorner(ny, ny);
     if (ny <= kSmallProblem) {
-        // Each coefficient of the lower triangle as a plain dot product of
-        // two columns of R: at these sizes Eigen's blocked rank update
-        // spends most of its time packing.
-        const Eigen::Index depth = R.rows();
-        for (Eigen::Index j = 0; j < ny; ++j) {
-            const double* column_j = &R(0, j);
-            for (Eigen::Index i = j; i < ny; ++i) {
-                const double* column_i = &R(0, i);
-                double sum = 0.0;
-                for (Eigen::Index k = 0; k < depth; ++k)
-                    sum += column_i[k] * column_j[k];
-                Hy(i, j) += sum;
-                if (i != j)
-                    Hy(j, i) += sum;
-            }
+        // H's column j is sum_k R_kj R_k' over the rows k of R: one scaled
+        // row added per term, contiguous in R (row-major) and in H. At these
+        // sizes Eigen's blocked rank update spends most of its time packing.
+        for (Eigen::Index k = 0; k < R.rows(); ++k) {
+            const double* row = &R(k, 0);
+            for (Eigen::Index j = 0; j < ny; ++j)
+                if (row[j] != 0.0)
+                    math::subtractScaled(&Hy(0, j), row, -row[j], ny); // += R_kj R_k'
         }
         return;
     }

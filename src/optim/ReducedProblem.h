@@ -109,9 +109,10 @@ private:
                          Visit visit) const;
     /// Step 3: the rows of P and p, and the runs of X's columns.
     void buildP(int size);
-    /// out = C P and offset = C p on the columns `segments` of X.
-    template <class Matrix>
-    void mapThroughP(const Matrix& C, const std::vector<Segment>& segments, Eigen::Ref<Eigen::MatrixXd> out,
+    /// out = C P and offset = C p on the columns `segments` of X (out: any
+    /// dense block of the right size, written through).
+    template <class Matrix, class Out>
+    void mapThroughP(const Matrix& C, const std::vector<Segment>& segments, const Eigen::MatrixBase<Out>& out,
                      Eigen::Ref<Eigen::VectorXd> offset) const;
     /// H += w P_S' W P_S, g += w P_S' W (p_S + f), with S the columns of X
     /// of `segments` (a task whose E is the identity): directly on unit rows
@@ -147,7 +148,10 @@ private:
     Eigen::VectorXd p_dense_, p_;
     mutable Eigen::VectorXd x_dense_;
 
-    Eigen::MatrixXd R_, SP_; ///< R: the tasks' weighted rows on y, H = R' R
+    /// The tasks' weighted rows on y, H = R' R: row-major, so that H's
+    /// columns are sums of R's rows scaled (see buildCost).
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> R_;
+    Eigen::MatrixXd SP_;
     Eigen::VectorXd Ep_, Sp_;
     Eigen::VectorXd dense_weight_, dense_target_; ///< per dense row of P: sum of w W, of w W f
     mutable Eigen::MatrixXd gather_; ///< mapThroughP's columns of C on dense rows of P
