@@ -169,10 +169,34 @@ void ReducedProblem::mapThroughP(const Matrix& C, const std::vector<Segment>& se
     // columns' in the order of T_D, so a segment's mostly are), then
     // multiplied by those rows in one product rather than one small product
     // per piece.
-    if (gather_.rows() < C.rows() || gather_.cols() < P_dense_.rows())
-        gather_.resize(std::max(gather_.rows(), C.rows()), std::max(gather_.cols(), P_dense_.rows()));
     out.setZero();
     offset_out.setZero();
+    if constexpr (Out::IsRowMajor) {
+        // Into rows (a task's rows of R): each nonzero C_ik on a dense row
+        // adds C_ik P_k to out's row i, contiguous in both, with no gather
+        // and none of a matrix product's packing, which dominate at a
+        // task's few rows.
+        forEachPiece(runs_, segments, [&](const Run& run, int first, int size, int index) {
+            if (run.copied) {
+                out.middleCols(index, size) += C.middleCols(first, size);
+                return;
+            }
+            const auto ny = P_dense_.cols();
+            for (int k = 0; k < size; ++k) {
+                const double* P_k = &P_dense_(index + k, 0);
+                for (Eigen::Index i = 0; i < C.rows(); ++i) {
+                    const double c = C(i, first + k);
+                    if (c == 0.0)
+                        continue;
+                    math::subtractScaled(&out(i, 0), P_k, -c, ny); // += C_ik P_k
+                    offset_out[i] += c * p_dense_[index + k];
+                }
+            }
+        });
+        return;
+    }
+    if (gather_.rows() < C.rows() || gather_.cols() < P_dense_.rows())
+        gather_.resize(std::max(gather_.rows(), C.rows()), std::max(gather_.cols(), P_dense_.rows()));
     int gathered = 0, first_dense = 0;
     const auto multiply = [&]() {
         if (gathered == 0)

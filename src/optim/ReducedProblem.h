@@ -144,7 +144,9 @@ private:
     int classified_size_ = -1;    ///< the size of X classifyColumns last saw
     bool p_layout_stale_ = true;  ///< the partition or the classification changed
     std::vector<Run> runs_;
-    Eigen::MatrixXd T_D_pivot_, P_dense_;
+    Eigen::MatrixXd T_D_pivot_;
+    /// Row-major: tasks and constraints add its rows (mapThroughP).
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> P_dense_;
     Eigen::VectorXd p_dense_, p_;
     mutable Eigen::VectorXd x_dense_;
 
