@@ -17,6 +17,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Up to this many variables on y, the cost's H = R'R is made coefficient by
 // coefficient rather than by Eigen's blocked rank update.
 constexpr Eigen::Index kSmallProblem = 16;
+// Up to this many rows, a matrix on X is mapped to y row by row.
+constexpr Eigen::Index kFewRows = 24;
 
 bool isEquality(double lower, double upper)
 {
@@ -169,6 +171,16 @@ void ReducedProblem::mapThroughP(const Matrix& C, const std::vector<Segment>& se
     // columns' in the order of T_D, so a segment's mostly are), then
     // multiplied by those rows in one product rather than one small product
     // per piece.
+    if constexpr (!Out::IsRowMajor) {
+        if (C.rows() <= kFewRows) { // made row by row as below, then copied
+            if (rows_.rows() < C.rows() || rows_.cols() != P_dense_.cols())
+                rows_.resize(std::max<Eigen::Index>(rows_.rows(), C.rows()), P_dense_.cols());
+            auto rows = rows_.topRows(C.rows());
+            mapThroughP(C, segments, rows, offset_out);
+            out = rows;
+            return;
+        }
+    }
     out.setZero();
     offset_out.setZero();
     if constexpr (Out::IsRowMajor) {

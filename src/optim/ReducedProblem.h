@@ -157,6 +157,7 @@ private:
     Eigen::VectorXd Ep_, Sp_;
     Eigen::VectorXd dense_weight_, dense_target_; ///< per dense row of P: sum of w W, of w W f
     mutable Eigen::MatrixXd gather_; ///< mapThroughP's columns of C on dense rows of P
+    mutable Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_; ///< and its rows
     Problem reduced_;
 };
 
