@@ -71,6 +71,8 @@ void Contact::onResize()
         setContactFrame(getContactFrame());
     const int rows = kExistenceRows + friction_.getNumberOfRows() + kCopRows;
     constraintFunction().resize(rows, getVariableSize());
+    // resize zeroes C: the existence rows' wrench part and the wrench rows'
+    // acceleration part stay so, the other blocks are written each cycle.
 }
 
 void Contact::onActivation()
@@ -89,7 +91,6 @@ void Contact::onUpdateConstraintFunction(double, double)
     auto& ub = constraintFunction().upperBound();
     const int nv = robot().getGeneralisedVelocitySize();
     const int friction_rows = friction_.getNumberOfRows();
-    C.setZero();
     existence_.computeRows(C.topLeftCorner(kExistenceRows, nv), lb.head(kExistenceRows), ub.head(kExistenceRows));
     friction_.computeRows(C.block(kExistenceRows, nv, friction_rows, 6), lb.segment(kExistenceRows, friction_rows),
                           ub.segment(kExistenceRows, friction_rows), getRampFactor());
