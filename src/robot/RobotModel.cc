@@ -6,8 +6,6 @@
 
 #include "robot/UrdfTree.h"
 
-#include <pinocchio/algorithm/center-of-mass.hpp>
-#include <pinocchio/algorithm/centroidal.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
@@ -74,11 +72,13 @@ struct RobotModel::Impl {
 
     double total_mass = 0.0;
 
-    // The centre of mass and the centroidal momentum are one more pass over
-    // the same state each, done only when a task asks for them.
-    bool com_dirty = true;
-    Eigen::MatrixXd Ag;
+    // The centre of mass and the centroidal momentum, from what compute()
+    // has anyway (computeMomentum); the centroidal momentum matrix is
+    // copied out of Pinocchio's data only when a task asks for it.
+    Eigen::Vector3d com, com_velocity, com_bias_acceleration;
     math::Vector6d momentum, momentum_bias_rate;
+    pinocchio::Force wrench_about_origin; ///< sum of the bodies' of_i (computeBiasForces)
+    Eigen::MatrixXd Ag;
     bool centroidal_dirty = true;
 
     void compute()
@@ -99,8 +99,8 @@ struct RobotModel::Impl {
         const auto Ag_linear = data->Ag.topRows<3>();
         gravity_torques.noalias() = -Ag_linear.transpose() * model.gravity.linear();
         com_jacobian = Ag_linear / total_mass;
+        computeMomentum();
         dirty = false;
-        com_dirty = true;
         centroidal_dirty = true;
     }
 
@@ -128,6 +128,7 @@ struct RobotModel::Impl {
         };
         d.ov[0].setZero();
         d.oa[0].setZero();
+        wrench_about_origin.setZero();
         d.v[0].setZero();
         d.a[0].setZero();
         const auto njoints = static_cast<pinocchio::JointIndex>(model.njoints);
@@ -152,27 +153,30 @@ struct RobotModel::Impl {
             const pinocchio::JointIndex parent = model.parents[i];
             if (parent > 0)
                 d.of[parent] += d.of[i];
+            else
+                wrench_about_origin += d.of[i];
         }
     }
 
-    void computeCenterOfMass()
+    /// The centroidal momentum and its rate at dnu = 0, and the CoM's
+    /// position, velocity and bias acceleration, without another pass:
+    /// the CRBA leaves the CoM c (data.com[0]), the centroidal momentum
+    /// matrix Ag (data.Ag, about c) and the whole robot's inertia in the
+    /// world frame (data.oYcrb[0]); h = Ag nu. The bodies' forces
+    /// computeBiasForces summed about the world origin are the momentum's
+    /// rate less the gravity wrench, sum_i of_i = dh_O - I_0 g, and a
+    /// wrench (f, n_O) about c is (f, n_O + f x c). Then m dc = h_linear and
+    /// m ddc = dh_linear.
+    void computeMomentum()
     {
-        // Position, velocity and acceleration at dnu = 0 (its bias), from
-        // the placements, velocities and accelerations compute() left.
-        pinocchio::centerOfMass(model, *data, pinocchio::ACCELERATION, false);
-        com_dirty = false;
-    }
-
-    void computeCentroidal()
-    {
-        // The momentum and its rate at dnu = 0 (dAg nu) from the velocities
-        // and the accelerations at dnu = 0 compute() left (it also writes
-        // the CoM, the same point); the CRBA's data.Ag is the centroidal
-        // momentum matrix.
-        momentum_bias_rate = pinocchio::computeCentroidalMomentumTimeVariation(model, *data).toVector();
-        momentum = data->hg.toVector();
-        Ag = data->Ag;
-        centroidal_dirty = false;
+        const auto& d = *data;
+        com = d.com[0];
+        momentum.noalias() = d.Ag * v;
+        pinocchio::Force rate = wrench_about_origin + d.oYcrb[0] * model.gravity;
+        rate.angular() += rate.linear().cross(com);
+        momentum_bias_rate = rate.toVector();
+        com_velocity = momentum.head<3>() / total_mass;
+        com_bias_acceleration = momentum_bias_rate.head<3>() / total_mass;
     }
 };
 
@@ -322,7 +326,6 @@ void RobotModel::setGravity(const Eigen::Vector3d& gravity)
         throw Error("RobotModel '" + name_ + "': gravity must be finite");
     impl.model.gravity.linear(gravity);
     impl.dirty = true;
-    impl.centroidal_dirty = true;
 }
 
 Eigen::Vector3d RobotModel::getGravity() const
@@ -397,7 +400,6 @@ void RobotModel::setRobotState(const Eigen::Matrix4d& world_H_base, const Eigen:
     impl.joint_pos = joint_pos;
     impl.joint_vel = joint_vel;
     impl.dirty = true;
-    impl.centroidal_dirty = true;
 }
 
 bool RobotModel::isStateValid() const { return loaded("isStateValid").valid; }
@@ -417,30 +419,23 @@ const Eigen::MatrixXd& RobotModel::getMassMatrix() const { return computed().M; 
 const Eigen::VectorXd& RobotModel::getGeneralizedBiasForces() const { return computed().bias; }
 const Eigen::VectorXd& RobotModel::getGeneralizedGravityTorques() const { return computed().gravity_torques; }
 double RobotModel::getTotalMass() const { return loaded("getTotalMass").total_mass; }
-Eigen::Vector3d RobotModel::getCenterOfMassPosition() const { return centerOfMass().data->com[0]; }
-Eigen::Vector3d RobotModel::getCenterOfMassVelocity() const { return centerOfMass().data->vcom[0]; }
+Eigen::Vector3d RobotModel::getCenterOfMassPosition() const { return computed().com; }
+Eigen::Vector3d RobotModel::getCenterOfMassVelocity() const { return computed().com_velocity; }
 const Eigen::MatrixXd& RobotModel::getCenterOfMassJacobian() const { return computed().com_jacobian; }
-Eigen::Vector3d RobotModel::getCenterOfMassBiasAcc() const { return centerOfMass().data->acom[0]; }
+Eigen::Vector3d RobotModel::getCenterOfMassBiasAcc() const { return computed().com_bias_acceleration; }
 
-const RobotModel::Impl& RobotModel::centerOfMass() const
+const Eigen::MatrixXd& RobotModel::getCentroidalMomentumMatrix() const
 {
     auto& impl = const_cast<Impl&>(computed());
-    if (impl.com_dirty)
-        impl.computeCenterOfMass();
-    return impl;
+    if (impl.centroidal_dirty) {
+        impl.Ag = impl.data->Ag;
+        impl.centroidal_dirty = false;
+    }
+    return impl.Ag;
 }
 
-const RobotModel::Impl& RobotModel::centroidal() const
-{
-    auto& impl = const_cast<Impl&>(computed());
-    if (impl.centroidal_dirty)
-        impl.computeCentroidal();
-    return impl;
-}
-
-const Eigen::MatrixXd& RobotModel::getCentroidalMomentumMatrix() const { return centroidal().Ag; }
-const math::Vector6d& RobotModel::getCentroidalMomentum() const { return centroidal().momentum; }
-const math::Vector6d& RobotModel::getCentroidalMomentumBiasRate() const { return centroidal().momentum_bias_rate; }
+const math::Vector6d& RobotModel::getCentroidalMomentum() const { return computed().momentum; }
+const math::Vector6d& RobotModel::getCentroidalMomentumBiasRate() const { return computed().momentum_bias_rate; }
 
 bool RobotModel::hasFrame(const std::string& frame) const
 {

@@ -3,6 +3,8 @@
 
 #include <orca/orca.h>
 
+#include <pinocchio/algorithm/center-of-mass.hpp>
+#include <pinocchio/algorithm/centroidal.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
@@ -130,6 +132,46 @@ TEST_P(DynamicsAgainstRnea, MatchesRneaAndCrbaAtRandomStates)
         EXPECT_LT((robot->getGeneralizedBiasForces() - h).norm(), 1e-9 * (1.0 + h.norm()));
         const Eigen::VectorXd g = pinocchio::computeGeneralizedGravity(ref.model, *ref.data, pin_q);
         EXPECT_LT((robot->getGeneralizedGravityTorques() - g).norm(), 1e-9 * (1.0 + g.norm()));
+    }
+}
+
+// The CoM and the centroidal momentum (orca takes them from its CRBA and
+// Newton-Euler passes) against Pinocchio's own centre-of-mass and centroidal
+// algorithms, at dnu = 0 for the bias terms.
+TEST_P(DynamicsAgainstRnea, CentreOfMassAndCentroidalMomentumMatchPinocchio)
+{
+    const auto [url, base] = GetParam();
+    auto robot = test::loadRobot(url, base);
+    const Reference ref = loadReference(*robot);
+    const bool floating = robot->isFloatingBase();
+    std::mt19937 rng(11);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot->getGeneralisedVelocitySize());
+    for (int trial = 0; trial < 10; ++trial) {
+        const Eigen::Matrix4d world_H_base = floating ? test::randomPose(rng) : Eigen::Matrix4d::Identity();
+        const Eigen::VectorXd base_vel = test::randomVector(6, rng);
+        const Eigen::VectorXd q = test::randomWithin(robot->getJointPosMin(), robot->getJointPosMax(), rng);
+        const Eigen::VectorXd qd = test::randomVector(n, rng);
+        if (floating)
+            robot->setRobotState(world_H_base, q, base_vel, qd, Eigen::Vector3d(0, 0, -9.81));
+        else
+            robot->setRobotState(q, qd);
+        Eigen::VectorXd pin_q, pin_v;
+        toPinocchio(*robot, world_H_base, base_vel, ref, pin_q, pin_v);
+
+        pinocchio::centerOfMass(ref.model, *ref.data, pin_q, pin_v, zero);
+        const double scale = 1.0 + ref.data->acom[0].norm();
+        EXPECT_LT((robot->getCenterOfMassPosition() - ref.data->com[0]).norm(), 1e-10) << "trial " << trial;
+        EXPECT_LT((robot->getCenterOfMassVelocity() - ref.data->vcom[0]).norm(), 1e-10) << "trial " << trial;
+        EXPECT_LT((robot->getCenterOfMassBiasAcc() - ref.data->acom[0]).norm(), 1e-10 * scale) << "trial " << trial;
+
+        pinocchio::computeCentroidalMomentumTimeVariation(ref.model, *ref.data, pin_q, pin_v, zero);
+        const Eigen::Matrix<double, 6, 1> h = ref.data->hg.toVector(), dh = ref.data->dhg.toVector();
+        EXPECT_LT((robot->getCentroidalMomentum() - h).norm(), 1e-10 * (1.0 + h.norm())) << "trial " << trial;
+        EXPECT_LT((robot->getCentroidalMomentumBiasRate() - dh).norm(), 1e-9 * (1.0 + dh.norm())) << "trial " << trial;
+        pinocchio::ccrba(ref.model, *ref.data, pin_q, pin_v);
+        EXPECT_LT((robot->getCentroidalMomentumMatrix() - ref.data->Ag).norm(), 1e-10 * (1.0 + ref.data->Ag.norm()))
+            << "trial " << trial;
     }
 }
 

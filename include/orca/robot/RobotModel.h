@@ -114,7 +114,6 @@ public:
 
     /// Centroidal momentum h = [m c_dot ; L] (kg.m/s, kg.m^2/s), about the
     /// centre of mass in world axes: h = Ag nu and h_dot = Ag dnu + dAg nu.
-    /// Computed on first use in a state (a task that needs it pays for it).
     const Eigen::MatrixXd& getCentroidalMomentumMatrix() const; ///< Ag, 6 x nv
     const math::Vector6d& getCentroidalMomentum() const;        ///< h
     const math::Vector6d& getCentroidalMomentumBiasRate() const; ///< dAg nu
@@ -124,8 +123,6 @@ private:
     void refuseState(Impl& impl, const std::string& why) const;
     void load(const std::string& urdf_xml, const std::string& url, BaseType base);
     const Impl& computed() const;
-    const Impl& centroidal() const;
-    const Impl& centerOfMass() const;
     const Impl& loaded(const char* what) const;
 
     std::string name_;
