@@ -1,5 +1,7 @@
 #include "optim/EiquadprogSolver.h"
 
+#include "math/SubtractScaled.h"
+
 #include <orca/optim/Problem.h>
 
 #include <eiquadprog/eiquadprog-fast.hpp>
@@ -67,22 +69,29 @@ bool holds(const Problem& problem, const Eigen::VectorXd& x, Eigen::VectorXd& Ax
     return true;
 }
 /// Whether H is positive definite: its Cholesky factorisation H = L L'
-/// (in L) finds every pivot > 0 (a NaN fails too). Column by column, each
-/// from the ones before in one matrix-vector product: at the controller's
-/// sizes (n of 10 to 40) Eigen's blocked LLT costs several times this.
+/// (in L's lower triangle) finds every pivot > 0 (a NaN fails too). At the
+/// controller's sizes (n of 10 to 40) Eigen's blocked LLT costs several
+/// times the arithmetic, so it is written out in the form cheapest at each
+/// size: up to 16 variables right-looking (each column, once scaled, is
+/// subtracted from the columns after it, in pieces too short for a matrix
+/// product), above that left-looking (each column from the ones before it
+/// in one matrix-vector product).
 bool isPositiveDefinite(const Eigen::MatrixXd& H, Eigen::MatrixXd& L)
 {
+    constexpr Eigen::Index kRightLookingUpTo = 16;
     const Eigen::Index n = H.rows();
-    L = H; // its lower triangle becomes L
+    L = H;
     for (Eigen::Index j = 0; j < n; ++j) {
-        // L(j:n, j) = (H(j:n, j) - L(j:n, 0:j) L(j, 0:j)') / L(j, j)
-        const auto row = L.row(j).head(j);
         auto column = L.col(j).tail(n - j);
-        column.noalias() -= L.bottomLeftCorner(n - j, j) * row.transpose();
+        if (n > kRightLookingUpTo) // L(j:n, j) = H(j:n, j) - L(j:n, 0:j) L(j, 0:j)'
+            column.noalias() -= L.bottomLeftCorner(n - j, j) * L.row(j).head(j).transpose();
         const double pivot = column[0];
         if (!(pivot > 0.0))
             return false;
         column /= std::sqrt(pivot);
+        if (n <= kRightLookingUpTo) // L(k:n, k) -= L(k, j) L(k:n, j) for the columns k after j
+            for (Eigen::Index k = j + 1; k < n; ++k)
+                math::subtractScaled(&L(k, k), &L(k, j), L(k, j), n - k);
     }
     return true;
 }
@@ -91,6 +100,17 @@ bool isPositiveDefinite(const Eigen::MatrixXd& H, Eigen::MatrixXd& L)
 struct RowRun {
     int source, size, target;
 };
+
+/// The sides of a row (or a variable) that are present, and its equality.
+enum class Sides : signed char { None = 0, Lower = 1, Upper = 2, Both = 3, Equal = 4 };
+
+Sides presentSides(double lower, double upper)
+{
+    return static_cast<Sides>((isPresent(lower) ? 1 : 0) + (isPresent(upper) ? 2 : 0));
+}
+bool hasLower(Sides sides) { return sides == Sides::Lower || sides == Sides::Both; }
+bool hasUpper(Sides sides) { return sides == Sides::Upper || sides == Sides::Both; }
+int countSides(Sides sides) { return (hasLower(sides) ? 1 : 0) + (hasUpper(sides) ? 1 : 0); }
 
 void appendRow(std::vector<RowRun>& runs, int source, int target)
 {
@@ -125,6 +145,9 @@ struct EiquadprogSolver::Impl {
     // Consecutive rows of A that go, in order, to consecutive rows of CE
     // (equalities) or of CI (lower sides, then upper sides): copied as blocks.
     std::vector<RowRun> ce_runs, lower_runs, upper_runs;
+    std::vector<Sides> sides; ///< per row of A, then per variable
+    int rows_of_A = -1;
+    bool layout_changed = true;
 };
 
 EiquadprogSolver::EiquadprogSolver()
@@ -150,72 +173,95 @@ ReturnCode EiquadprogSolver::solveWithinBudget(const Problem& problem)
     if (solution_.size() != n)
         solution_.setZero(n);
 
-    int n_eq = 0, n_in = 0;
-    for (int i = 0; i < m; ++i) {
-        if (lbA[i] == ubA[i])
-            ++n_eq;
-        else
-            n_in += (isPresent(lbA[i]) ? 1 : 0) + (isPresent(ubA[i]) ? 1 : 0);
+    // Which sides of each row and each variable are present: CE and CI's
+    // layout, the same from cycle to cycle unless a bound turns infinite or
+    // finite (a contact's ramp ending), so it is made again only then.
+    if (d.sides.size() != static_cast<std::size_t>(m + n) || d.rows_of_A != m) {
+        d.sides.assign(m + n, Sides::None);
+        d.rows_of_A = m;
+        d.layout_changed = true;
     }
-    for (int i = 0; i < n; ++i)
-        n_in += (isPresent(lb[i]) ? 1 : 0) + (isPresent(ub[i]) ? 1 : 0);
+    int n_eq = 0, n_in = 0, bound_sides = 0;
+    for (int i = 0; i < m; ++i) {
+        const Sides sides = lbA[i] == ubA[i] ? Sides::Equal : presentSides(lbA[i], ubA[i]);
+        n_eq += sides == Sides::Equal ? 1 : 0;
+        n_in += sides == Sides::Equal ? 0 : countSides(sides);
+        d.layout_changed = d.layout_changed || d.sides[i] != sides;
+        d.sides[i] = sides;
+    }
+    for (int i = 0; i < n; ++i) {
+        const Sides sides = presentSides(lb[i], ub[i]);
+        bound_sides += countSides(sides);
+        d.layout_changed = d.layout_changed || d.sides[m + i] != sides;
+        d.sides[m + i] = sides;
+    }
+    n_in += bound_sides;
 
     // Eigen's resize() allocates only when the size changes, so in steady
-    // state (same sizes, same finite sides) nothing is allocated here. A bound
-    // may turn infinite from one cycle to the next (a contact's ramp ending):
-    // the inequality rows keep the largest count seen, the unused ones
-    // padded with 0 x + 1 >= 0, which always holds and never enters the
-    // active set.
-    d.CE.resize(n_eq, n);
-    d.ce0.resize(n_eq);
+    // state (same sizes, same finite sides) nothing is allocated here. The
+    // inequality rows keep the largest count seen, the unused ones padded
+    // with 0 x + 1 >= 0, which always holds and never enters the active set.
+    if (d.CE.rows() != n_eq || d.CE.cols() != n) {
+        d.CE.resize(n_eq, n);
+        d.ce0.resize(n_eq);
+        d.layout_changed = true;
+    }
     if (d.CI.rows() < n_in || d.CI.cols() != n) {
         d.CI.resize(std::max<Eigen::Index>(n_in, d.CI.cols() == n ? d.CI.rows() : 0), n);
         d.ci0.resize(d.CI.rows());
+        d.layout_changed = true;
     }
     d.x.resize(n);
 
     // CI: the finite lower sides of the inequality rows (a x - lb >= 0), then
-    // their finite upper sides (-a x + ub >= 0), then the variable bounds.
-    // Rows of A are copied in runs, as column-major blocks.
-    int ie = 0, ii = 0;
-    d.ce_runs.clear();
-    d.lower_runs.clear();
-    d.upper_runs.clear();
-    for (auto* runs : {&d.ce_runs, &d.lower_runs, &d.upper_runs})
-        runs->reserve(m); // at most one run per row: allocates in the first cycle only
-    for (int i = 0; i < m; ++i) {
-        if (lbA[i] == ubA[i]) {
-            appendRow(d.ce_runs, i, ie);
-            d.ce0[ie++] = -lbA[i];
-        } else if (isPresent(lbA[i])) {
-            appendRow(d.lower_runs, i, ii);
-            d.ci0[ii++] = -lbA[i];
+    // their finite upper sides (-a x + ub >= 0), then the variable bounds
+    // (unit rows, written with the layout). Rows of A are copied in runs, as
+    // column-major blocks.
+    if (d.layout_changed) {
+        d.ce_runs.clear();
+        d.lower_runs.clear();
+        d.upper_runs.clear();
+        for (auto* runs : {&d.ce_runs, &d.lower_runs, &d.upper_runs})
+            runs->reserve(m); // at most one run per row: allocates with a new layout only
+        int ie = 0, ii = 0;
+        for (int i = 0; i < m; ++i) {
+            if (d.sides[i] == Sides::Equal)
+                appendRow(d.ce_runs, i, ie++);
+            else if (hasLower(d.sides[i]))
+                appendRow(d.lower_runs, i, ii++);
         }
-    }
-    for (int i = 0; i < m; ++i) {
-        if (lbA[i] != ubA[i] && isPresent(ubA[i])) {
-            appendRow(d.upper_runs, i, ii);
-            d.ci0[ii++] = ubA[i];
+        for (int i = 0; i < m; ++i)
+            if (d.sides[i] != Sides::Equal && hasUpper(d.sides[i]))
+                appendRow(d.upper_runs, i, ii++);
+        d.CI.bottomRows(d.CI.rows() - ii).setZero();
+        for (int i = 0; i < n; ++i) {
+            if (hasLower(d.sides[m + i]))
+                d.CI(ii++, i) = 1.0;
+            if (hasUpper(d.sides[m + i]))
+                d.CI(ii++, i) = -1.0;
         }
+        d.ci0.tail(d.ci0.size() - ii).setOnes();
+        d.layout_changed = false;
     }
-    for (const auto& run : d.ce_runs)
+    for (const auto& run : d.ce_runs) {
         d.CE.middleRows(run.target, run.size) = A.middleRows(run.source, run.size);
-    for (const auto& run : d.lower_runs)
-        d.CI.middleRows(run.target, run.size) = A.middleRows(run.source, run.size);
-    for (const auto& run : d.upper_runs)
-        d.CI.middleRows(run.target, run.size) = -A.middleRows(run.source, run.size);
-    d.CI.bottomRows(d.CI.rows() - ii).setZero();
-    for (int i = 0; i < n; ++i) {
-        if (isPresent(lb[i])) {
-            d.CI(ii, i) = 1.0;
-            d.ci0[ii++] = -lb[i];
-        }
-        if (isPresent(ub[i])) {
-            d.CI(ii, i) = -1.0;
-            d.ci0[ii++] = ub[i];
-        }
+        d.ce0.segment(run.target, run.size) = -lbA.segment(run.source, run.size);
     }
-    d.ci0.tail(d.ci0.size() - ii).setOnes();
+    for (const auto& run : d.lower_runs) {
+        d.CI.middleRows(run.target, run.size) = A.middleRows(run.source, run.size);
+        d.ci0.segment(run.target, run.size) = -lbA.segment(run.source, run.size);
+    }
+    for (const auto& run : d.upper_runs) {
+        d.CI.middleRows(run.target, run.size) = -A.middleRows(run.source, run.size);
+        d.ci0.segment(run.target, run.size) = ubA.segment(run.source, run.size);
+    }
+    int ii = n_in - bound_sides;
+    for (int i = 0; i < n; ++i) {
+        if (hasLower(d.sides[m + i]))
+            d.ci0[ii++] = -lb[i];
+        if (hasUpper(d.sides[m + i]))
+            d.ci0[ii++] = ub[i];
+    }
 
     EiquadprogFast_status status;
     try {
