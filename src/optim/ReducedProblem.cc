@@ -14,10 +14,11 @@ namespace orca::optim {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Up to this many variables on y, the cost's H = R'R is made coefficient by
-// coefficient rather than by Eigen's blocked rank update.
+// Up to this many variables on y, the cost's H = R'R is summed row by row of
+// R rather than made by Eigen's blocked rank update.
 constexpr Eigen::Index kSmallProblem = 16;
-// Up to this many rows, a matrix on X is mapped to y row by row.
+// Up to this many rows, a matrix on X is mapped to y row by row, also when
+// its rows go to a column-major block.
 constexpr Eigen::Index kFewRows = 24;
 
 bool isEquality(double lower, double upper)
@@ -166,11 +167,8 @@ void ReducedProblem::mapThroughP(const Matrix& C, const std::vector<Segment>& se
 {
     auto& out = const_cast<Eigen::MatrixBase<Out>&>(out_).derived();
     // C's columns on unit rows of P are copied to their column of y (p is 0
-    // there). Those on dense rows are gathered as long as their rows of P
-    // follow each other (the pivots' in the order of z, then the determined
-    // columns' in the order of T_D, so a segment's mostly are), then
-    // multiplied by those rows in one product rather than one small product
-    // per piece.
+    // there); those on dense rows are multiplied by those rows of P, either
+    // row by row (a task's or a constraint's few rows) or as one product.
     if constexpr (!Out::IsRowMajor) {
         if (C.rows() <= kFewRows) { // made row by row as below, then copied
             if (rows_.rows() < C.rows() || rows_.cols() != P_dense_.cols())
@@ -207,6 +205,10 @@ void ReducedProblem::mapThroughP(const Matrix& C, const std::vector<Segment>& se
         });
         return;
     }
+    // Many rows: the columns of C on dense rows are gathered as long as their
+    // rows of P follow each other (the pivots' in the order of z, then the
+    // determined columns' in the order of T_D, so a segment's mostly do),
+    // then multiplied by those rows in one product.
     if (gather_.rows() < C.rows() || gather_.cols() < P_dense_.rows())
         gather_.resize(std::max(gather_.rows(), C.rows()), std::max(gather_.cols(), P_dense_.rows()));
     int gathered = 0, first_dense = 0;
