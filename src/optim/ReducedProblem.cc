@@ -46,12 +46,12 @@ void forEachPiece(const Runs& runs, const std::vector<Segment>& segments, Visit 
 }
 } // namespace
 
-bool ReducedProblem::isDeterminingRow(const constraint::GenericConstraint* constraint, int row) const
+ReducedProblem::RowRange ReducedProblem::determiningRows(const constraint::GenericConstraint* constraint) const
 {
     for (const auto& block : determining_)
-        if (block.constraint == constraint && row >= block.first_row && row < block.first_row + block.columns.size)
-            return true;
-    return false;
+        if (block.constraint == constraint)
+            return {block.first_row, block.first_row + block.columns.size};
+    return {0, 0};
 }
 
 void ReducedProblem::appendColumn(std::vector<Run>& runs, int column, bool copied, int index)
@@ -293,8 +293,9 @@ void ReducedProblem::forEachRowBlock(const std::vector<constraint::GenericConstr
         if (c->isBound() || c->isSoft())
             continue;
         const auto& function = c->getConstraintFunction();
+        const RowRange determining = determiningRows(c);
         const auto wanted = [&](int i) {
-            return !isDeterminingRow(c, i) &&
+            return !determining.contains(i) &&
                    isEquality(function.lowerBound()[i], function.upperBound()[i]) == equalities;
         };
         for (int i = 0; i < function.rows();) {
@@ -349,8 +350,9 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
         if (c->isBound() || c->isSoft())
             continue;
         const auto& function = c->getConstraintFunction();
+        const RowRange determining = determiningRows(c);
         for (int i = 0; i < function.rows(); ++i) {
-            if (isDeterminingRow(c, i))
+            if (determining.contains(i))
                 continue;
             (isEquality(function.lowerBound()[i], function.upperBound()[i]) ? equalities : inequalities) += 1;
         }

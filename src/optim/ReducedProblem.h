@@ -54,7 +54,8 @@ public:
         Segment columns;
     };
 
-    /// The blocks eliminated explicitly; their constraints must be active.
+    /// The blocks eliminated explicitly, at most one per constraint; their
+    /// constraints must be active.
     void setDetermining(std::vector<Determining> determining)
     {
         determining_ = std::move(determining);
@@ -96,7 +97,13 @@ private:
 
     void classifyColumns(int size);
     void buildSubstitution();
-    bool isDeterminingRow(const constraint::GenericConstraint* constraint, int row) const;
+    /// Rows [first, end) of a constraint.
+    struct RowRange {
+        int first, end;
+        bool contains(int row) const { return row >= first && row < end; }
+    };
+    /// The determining rows of `constraint` (none if it has no block).
+    RowRange determiningRows(const constraint::GenericConstraint* constraint) const;
     /// out (rows x nz) = C T and constant = C t on the columns `segments` of
     /// X, C: rows x (their total size).
     template <class Matrix>

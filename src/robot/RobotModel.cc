@@ -62,7 +62,6 @@ struct RobotModel::Impl {
     Eigen::VectorXd q, v;
     Eigen::VectorXd joint_pos, joint_vel;
     Eigen::VectorXd pos_min, pos_max, vel_max, torque_max;
-    Eigen::MatrixXd M;
     Eigen::VectorXd bias, gravity_torques;
     Eigen::MatrixXd com_jacobian;
     pinocchio::Data::Matrix6x J;
@@ -91,7 +90,8 @@ struct RobotModel::Impl {
         // (computeAllTerms would add the energies, dJ and dAg, unused here.)
         pinocchio::crba(model, *data, q, pinocchio::Convention::WORLD);
         computeBiasForces();
-        M = data->M;
+        // The CRBA fills M's upper triangle; M is read in place, whole.
+        auto& M = data->M;
         M.triangularView<Eigen::StrictlyLower>() = M.transpose().triangularView<Eigen::StrictlyLower>();
         // The linear rows of data.Ag are each joint's contribution to the
         // linear momentum: the CoM Jacobian once divided by the mass, and
@@ -415,7 +415,7 @@ const Eigen::VectorXd& RobotModel::getJointPosMax() const { return loaded("getJo
 const Eigen::VectorXd& RobotModel::getJointVelMax() const { return loaded("getJointVelMax").vel_max; }
 const Eigen::VectorXd& RobotModel::getJointTorqueMax() const { return loaded("getJointTorqueMax").torque_max; }
 
-const Eigen::MatrixXd& RobotModel::getMassMatrix() const { return computed().M; }
+const Eigen::MatrixXd& RobotModel::getMassMatrix() const { return computed().data->M; }
 const Eigen::VectorXd& RobotModel::getGeneralizedBiasForces() const { return computed().bias; }
 const Eigen::VectorXd& RobotModel::getGeneralizedGravityTorques() const { return computed().gravity_torques; }
 double RobotModel::getTotalMass() const { return loaded("getTotalMass").total_mass; }
