@@ -1,7 +1,9 @@
 // Controller time per cycle, from state in to torque out, on a Panda reaching
 // through moving Cartesian targets while Pinocchio's forward dynamics
 // integrates the torques at 1 kHz, and on Talos balancing on two contacts
-// while its CoM sways (so the state is never frozen).
+// while its CoM sways (so the state is never frozen). The controllers of a
+// scenario (the backends, TSID) are timed in turns of 500 cycles, so that
+// their medians and ratios come from the same minutes of a noisy machine.
 //
 //   bench_controller [--cycles N] [--warmup N]
 //                    [--scenario panda_reach|talos_balance|talos_balance_levels|talos_balance_generalized]
@@ -18,6 +20,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,56 +30,93 @@ using namespace orca;
 
 namespace {
 
-/// Times `cycles` control cycles after `warmup`: scenario.setReference(t)
-/// (untimed), then state in, update and torque out (timed), then
-/// scenario.advance(tau, dt) moves the state (untimed). Prints one table row.
 struct Timing {
     double median, p99, max, allocations_per_cycle;
     int failures;
 };
 
-/// Runs `cycles` after `warmup`: before(t) untimed, cycle(t) timed (returns
-/// success), after(dt) untimed.
-template <class Before, class Cycle, class After>
-Timing time(int cycles, int warmup, Before before, Cycle cycle, After after)
-{
-    const double dt = 0.001;
+/// One controller of a scenario under test: before(t) untimed, cycle(t)
+/// timed (state in, update, torque out; returns success), after(dt)
+/// untimed, the cycles numbered on from one call of run to the next.
+struct Contestant {
+    std::function<void(double)> before;
+    std::function<bool(double)> cycle;
+    std::function<void(double)> after;
+    int cycles_run = 0;
     std::vector<double> times;
-    times.reserve(cycles);
     long allocations = 0;
     int failures = 0;
-    for (int k = 0; k < warmup + cycles; ++k) {
-        const double t = k * dt;
-        before(t);
-        const long allocations_before = test::heap_allocations.load();
-        const auto begin = std::chrono::steady_clock::now();
-        const bool ok = cycle(t);
-        const auto end = std::chrono::steady_clock::now();
-        if (k >= warmup) {
-            times.push_back(std::chrono::duration<double, std::micro>(end - begin).count());
-            allocations += test::heap_allocations.load() - allocations_before;
-            failures += ok ? 0 : 1;
+
+    /// `count` more cycles, timed (and their allocations counted) if `timed`.
+    void run(int count, bool timed)
+    {
+        const double dt = 0.001;
+        for (int k = 0; k < count; ++k, ++cycles_run) {
+            const double t = cycles_run * dt;
+            before(t);
+            const long allocations_before = test::heap_allocations.load();
+            const auto begin = std::chrono::steady_clock::now();
+            const bool ok = cycle(t);
+            const auto end = std::chrono::steady_clock::now();
+            if (timed) {
+                times.push_back(std::chrono::duration<double, std::micro>(end - begin).count());
+                allocations += test::heap_allocations.load() - allocations_before;
+                failures += ok ? 0 : 1;
+            }
+            after(dt);
         }
-        after(dt);
     }
-    std::sort(times.begin(), times.end());
-    const auto percentile = [&](double p) { return times[std::min<std::size_t>(times.size() - 1, p * times.size())]; };
-    return {percentile(0.5), percentile(0.99), times.back(), double(allocations) / cycles, failures};
+
+    Timing timing()
+    {
+        std::sort(times.begin(), times.end());
+        const auto percentile = [&](double p) {
+            return times[std::min<std::size_t>(times.size() - 1, p * times.size())];
+        };
+        return {percentile(0.5), percentile(0.99), times.back(), double(allocations) / times.size(), failures};
+    }
+};
+
+/// The contestants of one scenario, timed in turns of kTurn cycles each
+/// after their warm-up: this machine's speed drifts over minutes, and taking
+/// turns makes every contestant's median (and their ratios) come from the
+/// same stretch of time. A turn starts with kRewarm cycles untimed, in which
+/// the contestant takes back the caches the others used (in a control loop
+/// the controller has them to itself).
+std::vector<Timing> timeInTurns(std::vector<Contestant>& contestants, int cycles, int warmup)
+{
+    constexpr int kTurn = 500, kRewarm = 5;
+    for (auto& contestant : contestants) {
+        contestant.times.reserve(cycles);
+        contestant.run(warmup, false);
+    }
+    for (int done = 0; done < cycles; done += kTurn)
+        for (auto& contestant : contestants) {
+            contestant.run(kRewarm, false);
+            contestant.run(std::min(kTurn, cycles - done), true);
+        }
+    std::vector<Timing> timings;
+    for (auto& contestant : contestants)
+        timings.push_back(contestant.timing());
+    return timings;
 }
 
 template <class Scenario>
-Timing measure(const char* name, Scenario& scenario, optim::Controller& controller, int cycles, int warmup)
+Contestant orcaContestant(Scenario& scenario, optim::Controller& controller)
 {
-    const Timing timing = time(
-        cycles, warmup, [&](double t) { scenario.setReference(t); },
-        [&](double t) {
-            scenario.setState(); // state in, update, torque out
-            const bool ok = controller.update(t, 0.001);
-            const Eigen::VectorXd& tau = controller.getJointTorqueCommand();
-            scenario.setCommand(tau);
-            return ok;
-        },
-        [&](double dt) { scenario.advance(dt); });
+    return {[&scenario](double t) { scenario.setReference(t); },
+            [&scenario, &controller](double t) {
+                scenario.setState(); // state in, update, torque out
+                const bool ok = controller.update(t, 0.001);
+                const Eigen::VectorXd& tau = controller.getJointTorqueCommand();
+                scenario.setCommand(tau);
+                return ok;
+            },
+            [&scenario](double dt) { scenario.advance(dt); }};
+}
+
+void printOrcaRow(const char* name, const optim::Controller& controller, const Timing& timing)
+{
     const auto& problem = controller.getSolvedProblem();
     int equalities = 0, bounded_variables = 0;
     for (int i = 0; i < problem.getNumberOfConstraints(); ++i)
@@ -88,7 +129,6 @@ Timing measure(const char* name, Scenario& scenario, optim::Controller& controll
                 problem.getNumberOfConstraints() - equalities, bounded_variables, timing.median, timing.p99,
                 timing.max, timing.allocations_per_cycle, timing.failures);
     std::fflush(stdout);
-    return timing;
 }
 
 /// The Panda follows a target moving on a 10 cm circle while Pinocchio's
@@ -123,16 +163,19 @@ struct TalosBalance {
 
 #ifdef ORCA_BENCH_TSID
 template <class Scenario>
-Timing measureTsid(const char* name, Scenario& scenario, int cycles, int warmup)
+Contestant tsidContestant(Scenario& scenario)
 {
-    const Timing timing = time(
-        cycles, warmup, [&](double t) { scenario.setReference(t); }, [&](double t) { return scenario.cycle(t); },
-        [&](double dt) { scenario.advance(dt); });
+    return {[&scenario](double t) { scenario.setReference(t); }, [&scenario](double t) { return scenario.cycle(t); },
+            [&scenario](double dt) { scenario.advance(dt); }};
+}
+
+template <class Scenario>
+void printTsidRow(const char* name, const Scenario& scenario, const Timing& timing)
+{
     std::printf("| %s | TSID, eiquadprog-fast | %d | %d | %d | %.1f | %.1f | %.1f | %.1f | %d |\n", name,
                 scenario.variables(), scenario.equalities(), scenario.inequalities(), timing.median, timing.p99,
                 timing.max, timing.allocations_per_cycle, timing.failures);
     std::fflush(stdout);
-    return timing;
 }
 #endif
 
@@ -161,81 +204,99 @@ int main(int argc, char** argv)
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     const auto solvers = {optim::QPSolverImplType::proxqp, optim::QPSolverImplType::eiquadprog,
                           optim::QPSolverImplType::qpOASES};
-    std::vector<std::pair<std::string, double>> ratios, talos_medians, levels_ratios;
-    const auto compare = [&](const char* name, const std::vector<std::pair<std::string, Timing>>& orca_rows,
-                             const Timing* tsid) {
-        if (tsid)
-            for (const auto& [backend, timing] : orca_rows)
-                ratios.emplace_back(std::string(name) + ", orca " + backend, timing.median / tsid->median);
+    std::vector<std::pair<std::string, double>> ratios, levels_ratios;
+    // Every scenario's contestants are timed in turns (timeInTurns): the
+    // backends, TSID beside them, and for the priority levels the single
+    // level of the same backend, so that each ratio is of one stretch of time.
+    const auto wantedTsid = [&](const char* scenario) {
+        return (only_scenario.empty() || only_scenario == scenario) && (only_backend.empty() || only_backend == "tsid");
     };
     {
-        std::vector<std::pair<std::string, Timing>> rows;
+        std::vector<std::unique_ptr<PandaReach>> pandas;
+        std::vector<Contestant> contestants;
         for (auto solver : solvers) {
             if (!wanted("panda_reach", solver))
                 continue;
-            PandaReach panda(solver);
-            rows.emplace_back(optim::toString(solver), measure("panda_reach", panda, *panda.scenario.controller, cycles, warmup));
+            pandas.push_back(std::make_unique<PandaReach>(solver));
+            contestants.push_back(orcaContestant(*pandas.back(), *pandas.back()->scenario.controller));
         }
 #ifdef ORCA_BENCH_TSID
-        if ((only_scenario.empty() || only_scenario == "panda_reach") && (only_backend.empty() || only_backend == "tsid")) {
-            bench::TsidPandaReach tsid;
-            const Timing timing = measureTsid("panda_reach", tsid, cycles, warmup);
-            compare("panda_reach", rows, &timing);
+        std::unique_ptr<bench::TsidPandaReach> tsid;
+        if (wantedTsid("panda_reach")) {
+            tsid = std::make_unique<bench::TsidPandaReach>();
+            contestants.push_back(tsidContestant(*tsid));
+        }
+#endif
+        const auto timings = timeInTurns(contestants, cycles, warmup);
+        for (std::size_t i = 0; i < pandas.size(); ++i)
+            printOrcaRow("panda_reach", *pandas[i]->scenario.controller, timings[i]);
+#ifdef ORCA_BENCH_TSID
+        if (tsid) {
+            printTsidRow("panda_reach", *tsid, timings.back());
+            for (std::size_t i = 0; i < pandas.size(); ++i)
+                ratios.emplace_back(std::string("panda_reach, orca ") +
+                                        optim::toString(pandas[i]->scenario.controller->getSolver().getImplType()),
+                                    timings[i].median / timings.back().median);
         }
 #endif
     }
     {
-        std::vector<std::pair<std::string, Timing>> rows;
-        Eigen::VectorXd home;
+        std::vector<std::unique_ptr<TalosBalance>> taloses;
+        std::vector<Contestant> contestants;
         for (auto solver : solvers) {
             if (!wanted("talos_balance", solver))
                 continue;
-            TalosBalance talos(solver);
-            home = talos.scenario.home_posture;
-            rows.emplace_back(optim::toString(solver), measure("talos_balance", talos, *talos.scenario.controller, cycles, warmup));
-            talos_medians.emplace_back(optim::toString(solver), rows.back().second.median);
+            taloses.push_back(std::make_unique<TalosBalance>(solver));
+            contestants.push_back(orcaContestant(*taloses.back(), *taloses.back()->scenario.controller));
         }
 #ifdef ORCA_BENCH_TSID
-        if ((only_scenario.empty() || only_scenario == "talos_balance") && (only_backend.empty() || only_backend == "tsid")) {
-            if (home.size() == 0)
-                home = TalosBalance(optim::QPSolverImplType::eiquadprog).scenario.home_posture;
-            bench::TsidTalosBalance tsid(home, bench::TalosBalanceBench::kBaseHeight);
-            const Timing timing = measureTsid("talos_balance", tsid, cycles, warmup);
-            compare("talos_balance", rows, &timing);
+        std::unique_ptr<bench::TsidTalosBalance> tsid;
+        if (wantedTsid("talos_balance")) {
+            const Eigen::VectorXd home = taloses.empty()
+                                             ? TalosBalance(optim::QPSolverImplType::eiquadprog).scenario.home_posture
+                                             : taloses.front()->scenario.home_posture;
+            tsid = std::make_unique<bench::TsidTalosBalance>(home, bench::TalosBalanceBench::kBaseHeight);
+            contestants.push_back(tsidContestant(*tsid));
+        }
+#endif
+        const auto timings = timeInTurns(contestants, cycles, warmup);
+        for (std::size_t i = 0; i < taloses.size(); ++i)
+            printOrcaRow("talos_balance", *taloses[i]->scenario.controller, timings[i]);
+#ifdef ORCA_BENCH_TSID
+        if (tsid) {
+            printTsidRow("talos_balance", *tsid, timings.back());
+            for (std::size_t i = 0; i < taloses.size(); ++i)
+                ratios.emplace_back(std::string("talos_balance, orca ") +
+                                        optim::toString(taloses[i]->scenario.controller->getSolver().getImplType()),
+                                    timings[i].median / timings.back().median);
         }
 #endif
     }
     // The same with three priority levels: MultiLevelWeighted (three QPs a
-    // cycle) and Generalized (one QP, each task seen through its projector).
+    // cycle) and Generalized (one QP, each task seen through its projector),
+    // each in turns with the single level on the same backend.
     for (const auto& [name, strategy] :
          {std::pair{"talos_balance_levels", optim::ResolutionStrategy::MultiLevelWeighted},
           std::pair{"talos_balance_generalized", optim::ResolutionStrategy::Generalized}}) {
         for (auto solver : solvers) {
             if (!wanted(name, solver))
                 continue;
-            TalosBalance talos(solver, strategy);
-            const Timing timing = measure(name, talos, *talos.scenario.controller, cycles, warmup);
-            // Over the single level of the same run (measured here if it was not).
-            double single = 0.0;
-            for (const auto& [what, median] : talos_medians)
-                if (what == optim::toString(solver))
-                    single = median;
-            if (single == 0.0) {
-                TalosBalance one(solver);
-                single = measure("talos_balance", one, *one.scenario.controller, cycles, warmup).median;
-                talos_medians.emplace_back(optim::toString(solver), single);
-            }
+            TalosBalance levels(solver, strategy), single(solver);
+            std::vector<Contestant> contestants{orcaContestant(levels, *levels.scenario.controller),
+                                                orcaContestant(single, *single.scenario.controller)};
+            const auto timings = timeInTurns(contestants, cycles, warmup);
+            printOrcaRow(name, *levels.scenario.controller, timings[0]);
             levels_ratios.emplace_back(std::string(optim::toString(strategy)) + ", " + optim::toString(solver),
-                                       timing.median / single);
+                                       timings[0].median / timings[1].median);
         }
     }
     if (!levels_ratios.empty()) {
-        std::printf("\nmedian time, three priority levels over one level (talos_balance, same run):\n");
+        std::printf("\nmedian time, three priority levels over one level (talos_balance, timed in turns):\n");
         for (const auto& [what, ratio] : levels_ratios)
             std::printf("  %s: %.2f\n", what.c_str(), ratio);
     }
     if (!ratios.empty()) {
-        std::printf("\nmedian time, orca over TSID (same run):\n");
+        std::printf("\nmedian time, orca over TSID (timed in turns):\n");
         for (const auto& [what, ratio] : ratios)
             std::printf("  %s: %.2f\n", what.c_str(), ratio);
     }
