@@ -161,23 +161,53 @@ struct TalosBalance {
     void advance(double dt) { scenario.integrate(dt); }
 };
 
+/// The controller orca is compared with on a scenario (TSID): its
+/// contestant, and how it prints its row once timed.
+struct Rival {
+    std::shared_ptr<void> scenario; ///< kept alive for the contestant
+    Contestant contestant;
+    std::function<void(const char*, const Timing&)> print;
+};
+
 #ifdef ORCA_BENCH_TSID
 template <class Scenario>
-Contestant tsidContestant(Scenario& scenario)
+std::unique_ptr<Rival> tsidRival(std::shared_ptr<Scenario> scenario)
 {
-    return {[&scenario](double t) { scenario.setReference(t); }, [&scenario](double t) { return scenario.cycle(t); },
-            [&scenario](double dt) { scenario.advance(dt); }};
-}
-
-template <class Scenario>
-void printTsidRow(const char* name, const Scenario& scenario, const Timing& timing)
-{
-    std::printf("| %s | TSID, eiquadprog-fast | %d | %d | %d | %.1f | %.1f | %.1f | %.1f | %d |\n", name,
-                scenario.variables(), scenario.equalities(), scenario.inequalities(), timing.median, timing.p99,
-                timing.max, timing.allocations_per_cycle, timing.failures);
-    std::fflush(stdout);
+    Scenario& s = *scenario;
+    Contestant contestant{[&s](double t) { s.setReference(t); }, [&s](double t) { return s.cycle(t); },
+                          [&s](double dt) { s.advance(dt); }};
+    const auto print = [&s](const char* name, const Timing& timing) {
+        std::printf("| %s | TSID, eiquadprog-fast | %d | %d | %d | %.1f | %.1f | %.1f | %.1f | %d |\n", name,
+                    s.variables(), s.equalities(), s.inequalities(), timing.median, timing.p99, timing.max,
+                    timing.allocations_per_cycle, timing.failures);
+        std::fflush(stdout);
+    };
+    return std::make_unique<Rival>(Rival{std::move(scenario), std::move(contestant), print});
 }
 #endif
+
+/// Times orca's `scenarios` (one per backend) and the rival, if any, in
+/// turns, prints their rows, and appends orca's median over the rival's.
+template <class Scenario>
+void timeScenario(const char* name, const std::vector<std::unique_ptr<Scenario>>& scenarios, Rival* rival,
+                  int cycles, int warmup, std::vector<std::pair<std::string, double>>& ratios)
+{
+    std::vector<Contestant> contestants;
+    for (const auto& scenario : scenarios)
+        contestants.push_back(orcaContestant(*scenario, *scenario->scenario.controller));
+    if (rival)
+        contestants.push_back(rival->contestant);
+    const auto timings = timeInTurns(contestants, cycles, warmup);
+    for (std::size_t i = 0; i < scenarios.size(); ++i)
+        printOrcaRow(name, *scenarios[i]->scenario.controller, timings[i]);
+    if (!rival)
+        return;
+    rival->print(name, timings.back());
+    for (std::size_t i = 0; i < scenarios.size(); ++i)
+        ratios.emplace_back(std::string(name) + ", orca " +
+                                optim::toString(scenarios[i]->scenario.controller->getSolver().getImplType()),
+                            timings[i].median / timings.back().median);
+}
 
 } // namespace
 
@@ -213,64 +243,31 @@ int main(int argc, char** argv)
     };
     {
         std::vector<std::unique_ptr<PandaReach>> pandas;
-        std::vector<Contestant> contestants;
-        for (auto solver : solvers) {
-            if (!wanted("panda_reach", solver))
-                continue;
-            pandas.push_back(std::make_unique<PandaReach>(solver));
-            contestants.push_back(orcaContestant(*pandas.back(), *pandas.back()->scenario.controller));
-        }
+        for (auto solver : solvers)
+            if (wanted("panda_reach", solver))
+                pandas.push_back(std::make_unique<PandaReach>(solver));
+        std::unique_ptr<Rival> tsid;
 #ifdef ORCA_BENCH_TSID
-        std::unique_ptr<bench::TsidPandaReach> tsid;
-        if (wantedTsid("panda_reach")) {
-            tsid = std::make_unique<bench::TsidPandaReach>();
-            contestants.push_back(tsidContestant(*tsid));
-        }
+        if (wantedTsid("panda_reach"))
+            tsid = tsidRival(std::make_shared<bench::TsidPandaReach>());
 #endif
-        const auto timings = timeInTurns(contestants, cycles, warmup);
-        for (std::size_t i = 0; i < pandas.size(); ++i)
-            printOrcaRow("panda_reach", *pandas[i]->scenario.controller, timings[i]);
-#ifdef ORCA_BENCH_TSID
-        if (tsid) {
-            printTsidRow("panda_reach", *tsid, timings.back());
-            for (std::size_t i = 0; i < pandas.size(); ++i)
-                ratios.emplace_back(std::string("panda_reach, orca ") +
-                                        optim::toString(pandas[i]->scenario.controller->getSolver().getImplType()),
-                                    timings[i].median / timings.back().median);
-        }
-#endif
+        timeScenario("panda_reach", pandas, tsid.get(), cycles, warmup, ratios);
     }
     {
         std::vector<std::unique_ptr<TalosBalance>> taloses;
-        std::vector<Contestant> contestants;
-        for (auto solver : solvers) {
-            if (!wanted("talos_balance", solver))
-                continue;
-            taloses.push_back(std::make_unique<TalosBalance>(solver));
-            contestants.push_back(orcaContestant(*taloses.back(), *taloses.back()->scenario.controller));
-        }
+        for (auto solver : solvers)
+            if (wanted("talos_balance", solver))
+                taloses.push_back(std::make_unique<TalosBalance>(solver));
+        std::unique_ptr<Rival> tsid;
 #ifdef ORCA_BENCH_TSID
-        std::unique_ptr<bench::TsidTalosBalance> tsid;
         if (wantedTsid("talos_balance")) {
             const Eigen::VectorXd home = taloses.empty()
                                              ? TalosBalance(optim::QPSolverImplType::eiquadprog).scenario.home_posture
                                              : taloses.front()->scenario.home_posture;
-            tsid = std::make_unique<bench::TsidTalosBalance>(home, bench::TalosBalanceBench::kBaseHeight);
-            contestants.push_back(tsidContestant(*tsid));
+            tsid = tsidRival(std::make_shared<bench::TsidTalosBalance>(home, bench::TalosBalanceBench::kBaseHeight));
         }
 #endif
-        const auto timings = timeInTurns(contestants, cycles, warmup);
-        for (std::size_t i = 0; i < taloses.size(); ++i)
-            printOrcaRow("talos_balance", *taloses[i]->scenario.controller, timings[i]);
-#ifdef ORCA_BENCH_TSID
-        if (tsid) {
-            printTsidRow("talos_balance", *tsid, timings.back());
-            for (std::size_t i = 0; i < taloses.size(); ++i)
-                ratios.emplace_back(std::string("talos_balance, orca ") +
-                                        optim::toString(taloses[i]->scenario.controller->getSolver().getImplType()),
-                                    timings[i].median / timings.back().median);
-        }
-#endif
+        timeScenario("talos_balance", taloses, tsid.get(), cycles, warmup, ratios);
     }
     // The same with three priority levels: MultiLevelWeighted (three QPs a
     // cycle) and Generalized (one QP, each task seen through its projector),

@@ -61,6 +61,23 @@ void toPinocchio(const robot::RobotModel& robot, const Eigen::Matrix4d& world_H_
     }
 }
 
+/// A random state (base pose and twist on a floating base, joint positions
+/// within their limits, joint velocities) set on `robot`, as Pinocchio's (q, v).
+void setRandomState(robot::RobotModel& robot, const Reference& ref, std::mt19937& rng, Eigen::VectorXd& pin_q,
+                    Eigen::VectorXd& pin_v)
+{
+    const bool floating = robot.isFloatingBase();
+    const Eigen::Matrix4d world_H_base = floating ? test::randomPose(rng) : Eigen::Matrix4d::Identity();
+    const Eigen::VectorXd base_vel = test::randomVector(6, rng);
+    const Eigen::VectorXd q = test::randomWithin(robot.getJointPosMin(), robot.getJointPosMax(), rng);
+    const Eigen::VectorXd qd = test::randomVector(robot.getNrOfDegreesOfFreedom(), rng);
+    if (floating)
+        robot.setRobotState(world_H_base, q, base_vel, qd, Eigen::Vector3d(0, 0, -9.81));
+    else
+        robot.setRobotState(q, qd);
+    toPinocchio(robot, world_H_base, base_vel, ref, pin_q, pin_v);
+}
+
 class DynamicsAgainstRnea : public ::testing::TestWithParam<std::pair<std::string, robot::BaseType>> {};
 
 } // namespace
@@ -87,18 +104,10 @@ TEST_P(DynamicsAgainstRnea, MatchesRneaAndCrbaAtRandomStates)
     const int nv = robot->getGeneralisedVelocitySize();
     const int n = robot->getNrOfDegreesOfFreedom();
     for (int trial = 0; trial < 20; ++trial) {
-        const Eigen::Matrix4d world_H_base = floating ? test::randomPose(rng) : Eigen::Matrix4d::Identity();
-        const Eigen::VectorXd base_vel = test::randomVector(6, rng);
-        const Eigen::VectorXd q = test::randomWithin(robot->getJointPosMin(), robot->getJointPosMax(), rng);
-        const Eigen::VectorXd qd = test::randomVector(n, rng);
-        if (floating)
-            robot->setRobotState(world_H_base, q, base_vel, qd, Eigen::Vector3d(0, 0, -9.81));
-        else
-            robot->setRobotState(q, qd);
+        Eigen::VectorXd pin_q, pin_v;
+        setRandomState(*robot, ref, rng, pin_q, pin_v);
         dynamics.update();
 
-        Eigen::VectorXd pin_q, pin_v;
-        toPinocchio(*robot, world_H_base, base_vel, ref, pin_q, pin_v);
         const Eigen::VectorXd X = test::randomVector(mapping->getTotalSize(), rng, 10.0);
         const Eigen::VectorXd dnu = X.segment(mapping->getIndex(ControlVariable::GeneralisedAcceleration), nv);
         const Eigen::VectorXd tau_j = X.segment(mapping->getIndex(ControlVariable::JointTorque), n);
@@ -143,21 +152,11 @@ TEST_P(DynamicsAgainstRnea, CentreOfMassAndCentroidalMomentumMatchPinocchio)
     const auto [url, base] = GetParam();
     auto robot = test::loadRobot(url, base);
     const Reference ref = loadReference(*robot);
-    const bool floating = robot->isFloatingBase();
     std::mt19937 rng(11);
-    const int n = robot->getNrOfDegreesOfFreedom();
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot->getGeneralisedVelocitySize());
     for (int trial = 0; trial < 10; ++trial) {
-        const Eigen::Matrix4d world_H_base = floating ? test::randomPose(rng) : Eigen::Matrix4d::Identity();
-        const Eigen::VectorXd base_vel = test::randomVector(6, rng);
-        const Eigen::VectorXd q = test::randomWithin(robot->getJointPosMin(), robot->getJointPosMax(), rng);
-        const Eigen::VectorXd qd = test::randomVector(n, rng);
-        if (floating)
-            robot->setRobotState(world_H_base, q, base_vel, qd, Eigen::Vector3d(0, 0, -9.81));
-        else
-            robot->setRobotState(q, qd);
         Eigen::VectorXd pin_q, pin_v;
-        toPinocchio(*robot, world_H_base, base_vel, ref, pin_q, pin_v);
+        setRandomState(*robot, ref, rng, pin_q, pin_v);
 
         pinocchio::centerOfMass(ref.model, *ref.data, pin_q, pin_v, zero);
         const double scale = 1.0 + ref.data->acom[0].norm();
