@@ -1,5 +1,6 @@
 #include "optim/ReducedProblem.h"
 
+#include "math/AddGram.h"
 #include "math/Gather.h"
 #include "math/SubtractScaled.h"
 
@@ -14,9 +15,6 @@ namespace orca::optim {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Up to this many variables on y, the cost's H = R'R is summed row by row of
-// R rather than made by Eigen's blocked rank update.
-constexpr Eigen::Index kSmallProblem = 16;
 // Up to this many rows, a matrix on X is mapped to y row by row, also when
 // its rows go to a column-major block.
 constexpr Eigen::Index kFewRows = 24;
@@ -517,22 +515,7 @@ void ReducedProblem::buildCost(const std::vector<task::GenericTask*>& tasks, Eig
         r_rows += addDenseRows(r_rows, g);
     if (r_rows == 0)
         return;
-    const auto R = R_.topRows(r_rows);
-    auto Hy = H.topLeftCorner(ny, ny);
-    if (ny <= kSmallProblem) {
-        // H's column j is sum_k R_kj R_k' over the rows k of R: one scaled
-        // row added per term, contiguous in R (row-major) and in H. At these
-        // sizes Eigen's blocked rank update spends most of its time packing.
-        for (Eigen::Index k = 0; k < R.rows(); ++k) {
-            const double* row = &R(k, 0);
-            for (Eigen::Index j = 0; j < ny; ++j)
-                if (row[j] != 0.0)
-                    math::subtractScaled(&Hy(0, j), row, -row[j], ny); // += R_kj R_k'
-        }
-        return;
-    }
-    Hy.selfadjointView<Eigen::Lower>().rankUpdate(R.transpose());
-    Hy.triangularView<Eigen::StrictlyUpper>() = Hy.transpose();
+    math::addGram(R_.topRows(r_rows), H.topLeftCorner(ny, ny));
 }
 
 void ReducedProblem::mapToReduced(const Eigen::MatrixXd& C, const std::vector<Segment>& segments,

@@ -157,8 +157,9 @@ private:
     Eigen::VectorXd p_dense_, p_;
     mutable Eigen::VectorXd x_dense_;
 
-    /// The tasks' weighted rows on y, H = R' R: row-major, so that H's
-    /// columns are sums of R's rows scaled (see buildCost).
+    /// The tasks' weighted rows on y, H = R' R: row-major, so that a task's
+    /// rows are written contiguously (mapThroughP) and H is made from
+    /// consecutive entries of each row (math::addGram).
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> R_;
     Eigen::MatrixXd SP_;
     Eigen::VectorXd Ep_, Sp_;
