@@ -69,6 +69,7 @@ void EqualityPartition::choose(const Eigen::Ref<const Eigen::MatrixXd>& B)
             free_.push_back(k);
         }
     }
+    open_rows_.reserve(rows_.size()); // at most one per row: no allocation in the factorisations
     chosen_conditioning_ = -1.0; // recorded by the next factorisation
     rechosen_ = true;
 }
@@ -78,19 +79,42 @@ bool EqualityPartition::factorise(const Eigen::Ref<const Eigen::MatrixXd>& B,
 {
     const int r = static_cast<int>(pivots_.size());
     const int ny = static_cast<int>(free_.size());
-    // [B1 | B2 c1] by Gaussian elimination with row pivoting, then back
-    // substitution: [I | K z0_pivot]. Row operations on a row-major copy,
-    // in plain loops: at these sizes (r of about 18) Eigen's blocked LU and
-    // triangular solves cost several times the arithmetic.
+    // K = B1^-1 B2, and B2 is often zero on most of B1's rows (a contact
+    // holding a foot still involves only the base and that leg, all of them
+    // pivots): with O the o rows where it is not, K = (B1^-1 E_O) B2_O, E_O
+    // the columns of the identity on O. Eliminating [B1 | E_O c1] and then
+    // one product costs less than eliminating [B1 | B2 c1] when
+    // o (r + ny) < r ny (the saved row operations against the product).
+    open_rows_.clear();
+    for (int i = 0; i < r; ++i)
+        for (int k = 0; k < ny; ++k)
+            if (B(rows_[i], free_[k]) != 0.0) {
+                open_rows_.push_back(i);
+                break;
+            }
+    const int o = static_cast<int>(open_rows_.size());
+    const bool through_open_rows = o * (r + ny) < r * ny;
+    // [B1 | R c1], R = E_O or B2, by Gaussian elimination with row pivoting,
+    // then back substitution: [I | B1^-1 R  z0_pivot]. Row operations on a
+    // row-major copy, in plain loops: at these sizes (r of about 18) Eigen's
+    // blocked LU and triangular solves cost several times the arithmetic.
+    // (M keeps room for the wider form, so that switching allocates nothing.)
     auto& M = elimination_;
-    const int columns = r + ny + 1;
-    M.resize(r, columns);
+    const int right = through_open_rows ? o : ny; // columns of R
+    const int columns = r + right + 1;
+    M.resize(r, r + ny + 1);
     for (int i = 0; i < r; ++i) {
         for (int k = 0; k < r; ++k)
             M(i, k) = B(rows_[i], pivots_[k]);
-        for (int k = 0; k < ny; ++k)
-            M(i, r + k) = B(rows_[i], free_[k]);
-        M(i, r + ny) = c[rows_[i]];
+        if (!through_open_rows)
+            for (int k = 0; k < ny; ++k)
+                M(i, r + k) = B(rows_[i], free_[k]);
+        M(i, r + right) = c[rows_[i]];
+    }
+    if (through_open_rows) {
+        M.middleCols(r, o).setZero();
+        for (int t = 0; t < o; ++t)
+            M(open_rows_[t], r + t) = 1.0;
     }
     K_.resize(r, ny);
     z0_pivot_.resize(r);
@@ -103,7 +127,7 @@ bool EqualityPartition::factorise(const Eigen::Ref<const Eigen::MatrixXd>& B,
             if (std::abs(M(i, k)) > std::abs(M(p, k)))
                 p = i;
         if (p != k)
-            M.row(k).swap(M.row(p));
+            M.row(k).head(columns).swap(M.row(p).head(columns));
         const double pivot = M(k, k);
         smallest = std::min(smallest, std::abs(pivot));
         largest = std::max(largest, std::abs(pivot));
@@ -118,13 +142,12 @@ bool EqualityPartition::factorise(const Eigen::Ref<const Eigen::MatrixXd>& B,
     for (int k = r - 1; k >= 0; --k) {
         double* row = &M(k, r);
         const double pivot = M(k, k);
-        for (int j = 0; j < ny + 1; ++j)
+        for (int j = 0; j < right + 1; ++j)
             row[j] /= pivot;
         for (int i = 0; i < k; ++i)
             if (M(i, k) != 0.0)
-                math::subtractScaled(&M(i, r), row, M(i, k), ny + 1);
+                math::subtractScaled(&M(i, r), row, M(i, k), right + 1);
     }
-    const auto solution = M.rightCols(ny + 1);
     // A partition kept from earlier solves must stay about as well
     // conditioned as when it was chosen.
     const double conditioning = smallest / largest;
@@ -132,8 +155,21 @@ bool EqualityPartition::factorise(const Eigen::Ref<const Eigen::MatrixXd>& B,
         chosen_conditioning_ = conditioning;
     else if (!(conditioning >= 0.1 * chosen_conditioning_))
         return false;
-    K_ = solution.leftCols(ny);
-    z0_pivot_ = solution.col(ny);
+    if (through_open_rows) {
+        // K_i = sum_t (B1^-1 E_O)_it B2_O,t: rows added, as in the elimination.
+        open_B2_.resize(r, ny); // its first o rows used
+        for (int t = 0; t < o; ++t)
+            for (int k = 0; k < ny; ++k)
+                open_B2_(t, k) = B(rows_[open_rows_[t]], free_[k]);
+        K_.setZero();
+        for (int i = 0; i < r; ++i)
+            for (int t = 0; t < o; ++t)
+                if (M(i, r + t) != 0.0)
+                    math::subtractScaled(&K_(i, 0), &open_B2_(t, 0), -M(i, r + t), ny); // += X_it B2_t
+    } else {
+        K_ = M.block(0, r, r, ny);
+    }
+    z0_pivot_ = M.col(r + right);
     // The rows left out must stay combinations of the others: B_o N = 0.
     if (other_rows_.empty())
         return true;

@@ -20,6 +20,8 @@ namespace orca::optim {
 /// was chosen, or when the rows left out stop following the others.
 class EqualityPartition {
 public:
+    using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
     /// K and z0_pivot for B z = c. False when the equalities contradict each
     /// other. Allocates only when the size of B changes.
     bool solve(const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<const Eigen::VectorXd>& c);
@@ -32,7 +34,7 @@ public:
     /// Per variable of z: its index in pivots() (else -1), in free() (else -1).
     const std::vector<int>& pivotIndex() const { return pivot_index_; }
     const std::vector<int>& freeIndex() const { return free_index_; }
-    const Eigen::MatrixXd& K() const { return K_; }
+    const RowMajorMatrix& K() const { return K_; }
     const Eigen::VectorXd& z0Pivot() const { return z0_pivot_; }
 
 private:
@@ -45,8 +47,10 @@ private:
     double chosen_conditioning_ = 0.0; ///< min/max |U_ii| of B1 when chosen
     bool rechosen_ = false;
     Eigen::FullPivLU<Eigen::MatrixXd> choice_lu_;
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> elimination_; ///< [B1 | B2 c1]
-    Eigen::MatrixXd K_;
+    RowMajorMatrix elimination_; ///< [B1 | B2 c1], or [B1 | E_O c1]
+    std::vector<int> open_rows_; ///< O: the rows of B1 (indices in rows_) where B2 is not zero
+    RowMajorMatrix open_B2_;     ///< B2 on those rows
+    RowMajorMatrix K_;
     Eigen::VectorXd z0_pivot_, residual_;
 };
 
