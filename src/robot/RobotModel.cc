@@ -70,6 +70,14 @@ struct RobotModel::Impl {
     std::string state_error; ///< why the last state was refused
 
     double total_mass = 0.0;
+    /// Per joint: its body's mass, centre of mass and rotational inertia
+    /// about it, in the joint's frame (model.inertias, unpacked once).
+    struct BodyInertia {
+        double mass;
+        Eigen::Vector3d com;
+        Eigen::Matrix3d rotational;
+    };
+    std::vector<BodyInertia> bodies;
 
     // The centre of mass and the centroidal momentum, from what compute()
     // has anyway (computeMomentum); the centroidal momentum matrix is
@@ -121,8 +129,8 @@ struct RobotModel::Impl {
     {
         auto& d = *data;
         const auto joint_motion = [&](pinocchio::JointIndex i) -> pinocchio::Motion {
-            const int first = model.joints[i].idx_v();
-            if (model.joints[i].nv() == 1)
+            const int first = model.idx_vs[i];
+            if (model.nvs[i] == 1)
                 return pinocchio::Motion(d.J.col(first) * v[first]);
             return pinocchio::Motion(d.J.middleCols<6>(first) * v.segment<6>(first));
         };
@@ -132,21 +140,48 @@ struct RobotModel::Impl {
         d.v[0].setZero();
         d.a[0].setZero();
         const auto njoints = static_cast<pinocchio::JointIndex>(model.njoints);
+        // Written out on 3-vectors (Pinocchio's spatial operators are calls
+        // here): with (w, u) a motion's angular and linear parts,
+        // (w1, u1) x (w2, u2) = (w1 x w2, w1 x u2 + u1 x w2), the dual
+        // (w, u) x* (n, f) = (w x n + u x f, w x f), and a body of mass m,
+        // centre of mass c and rotational inertia I_c applies to (w, u) the
+        // force f = m (u - c x w), n = I_c w + c x f about its origin.
+        const Eigen::Vector3d& gravity = model.gravity.linear();
         for (pinocchio::JointIndex i = 1; i < njoints; ++i) {
             const pinocchio::JointIndex parent = model.parents[i];
             const pinocchio::Motion motion = joint_motion(i);
-            d.ov[i] = d.ov[parent] + motion;
-            d.oa[i] = d.oa[parent] + d.ov[parent].cross(motion);
-            d.v[i] = d.oMi[i].actInv(d.ov[i]);
-            d.a[i] = d.oMi[i].actInv(d.oa[i]);
-            pinocchio::Motion a_gravity = d.a[i];
-            a_gravity.linear().noalias() -= d.oMi[i].rotation().transpose() * model.gravity.linear();
-            const auto& inertia = model.inertias[i];
-            d.of[i] = d.oMi[i].act(pinocchio::Force(inertia * a_gravity + d.v[i].cross(inertia * d.v[i])));
+            const auto& ov_parent = d.ov[parent];
+            d.ov[i] = ov_parent + motion;
+            d.oa[i].angular() = d.oa[parent].angular() + ov_parent.angular().cross(motion.angular());
+            d.oa[i].linear() = d.oa[parent].linear() + ov_parent.angular().cross(motion.linear()) +
+                               ov_parent.linear().cross(motion.angular());
+            // Into the body's frame: x = R' (x_O - p x w_O) for the linear parts.
+            const Eigen::Matrix3d& R = d.oMi[i].rotation();
+            const Eigen::Vector3d& p = d.oMi[i].translation();
+            const Eigen::Vector3d w = R.transpose() * d.ov[i].angular();
+            const Eigen::Vector3d u = R.transpose() * (d.ov[i].linear() - p.cross(d.ov[i].angular()));
+            const Eigen::Vector3d dw = R.transpose() * d.oa[i].angular();
+            const Eigen::Vector3d du = R.transpose() * (d.oa[i].linear() - p.cross(d.oa[i].angular()));
+            d.v[i].angular() = w;
+            d.v[i].linear() = u;
+            d.a[i].angular() = dw;
+            d.a[i].linear() = du;
+            // f_i = I_i (a_i - g_i) + v_i x* I_i v_i
+            const BodyInertia& body = bodies[i];
+            const Eigen::Vector3d h_linear = body.mass * (u - body.com.cross(w));
+            const Eigen::Vector3d h_angular = body.rotational * w + body.com.cross(h_linear);
+            const Eigen::Vector3d du_gravity = du - R.transpose() * gravity;
+            Eigen::Vector3d f = body.mass * (du_gravity - body.com.cross(dw));
+            Eigen::Vector3d n = body.rotational * dw + body.com.cross(f);
+            f += w.cross(h_linear);
+            n += w.cross(h_angular) + u.cross(h_linear);
+            // Back to the world frame: f_O = R f, n_O = R n + p x f_O.
+            d.of[i].linear() = R * f;
+            d.of[i].angular() = R * n + p.cross(d.of[i].linear());
         }
         for (pinocchio::JointIndex i = njoints - 1; i > 0; --i) {
-            const int first = model.joints[i].idx_v();
-            if (model.joints[i].nv() == 1)
+            const int first = model.idx_vs[i];
+            if (model.nvs[i] == 1)
                 bias[first] = d.J.col(first).dot(d.of[i].toVector());
             else
                 bias.segment<6>(first).noalias() = d.J.middleCols<6>(first).transpose() * d.of[i].toVector();
@@ -261,6 +296,9 @@ void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseT
     impl->q = pinocchio::neutral(model);
     impl->v.setZero(model.nv);
     impl->bias.setZero(model.nv);
+    impl->bodies.clear();
+    for (const auto& inertia : model.inertias)
+        impl->bodies.push_back({inertia.mass(), inertia.lever(), inertia.inertia().matrix()});
     for (pinocchio::JointIndex i = 1; i < static_cast<pinocchio::JointIndex>(model.njoints); ++i)
         impl->total_mass += model.inertias[i].mass();
     impl->joint_pos.setZero(ndof);
