@@ -94,6 +94,7 @@ bool EqualityPartition::factorise(const Eigen::Ref<const Eigen::MatrixXd>& B,
             }
     const int o = static_cast<int>(open_rows_.size());
     const bool through_open_rows = o * (r + ny) < r * ny;
+    through_open_rows_ = false; // until K is made
     // [B1 | R c1], R = E_O or B2, by Gaussian elimination with row pivoting,
     // then back substitution: [I | B1^-1 R  z0_pivot]. Row operations on a
     // row-major copy, in plain loops: at these sizes (r of about 18) Eigen's
@@ -161,11 +162,14 @@ bool EqualityPartition::factorise(const Eigen::Ref<const Eigen::MatrixXd>& B,
         for (int t = 0; t < o; ++t)
             for (int k = 0; k < ny; ++k)
                 open_B2_(t, k) = B(rows_[open_rows_[t]], free_[k]);
+        K_left_.resize(r, r); // its first o columns used
+        K_left_.leftCols(o) = M.block(0, r, r, o);
         K_.setZero();
         for (int i = 0; i < r; ++i)
             for (int t = 0; t < o; ++t)
-                if (M(i, r + t) != 0.0)
-                    math::subtractScaled(&K_(i, 0), &open_B2_(t, 0), -M(i, r + t), ny); // += X_it B2_t
+                if (K_left_(i, t) != 0.0)
+                    math::subtractScaled(&K_(i, 0), &open_B2_(t, 0), -K_left_(i, t), ny); // += Kl_it Kr_t
+        through_open_rows_ = true;
     } else {
         K_ = M.block(0, r, r, ny);
     }

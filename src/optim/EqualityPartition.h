@@ -35,6 +35,12 @@ public:
     const std::vector<int>& pivotIndex() const { return pivot_index_; }
     const std::vector<int>& freeIndex() const { return free_index_; }
     const RowMajorMatrix& K() const { return K_; }
+    /// Whether the last solve made K = Kl Kr through the few rows of B1
+    /// where B2 is not zero (o of them): Kl = B1^-1 E_O (r x o), Kr = B2 on
+    /// those rows (o x ny). A product by K then costs less through them.
+    bool hasFactors() const { return through_open_rows_; }
+    Eigen::Block<const RowMajorMatrix> leftFactor() const { return K_left_.topLeftCorner(pivots_.size(), open_rows_.size()); }
+    Eigen::Block<const RowMajorMatrix> rightFactor() const { return open_B2_.topLeftCorner(open_rows_.size(), free_.size()); }
     const Eigen::VectorXd& z0Pivot() const { return z0_pivot_; }
 
 private:
@@ -49,7 +55,9 @@ private:
     Eigen::FullPivLU<Eigen::MatrixXd> choice_lu_;
     RowMajorMatrix elimination_; ///< [B1 | B2 c1], or [B1 | E_O c1]
     std::vector<int> open_rows_; ///< O: the rows of B1 (indices in rows_) where B2 is not zero
-    RowMajorMatrix open_B2_;     ///< B2 on those rows
+    RowMajorMatrix open_B2_;     ///< B2 on those rows (Kr)
+    RowMajorMatrix K_left_;      ///< B1^-1 E_O (Kl), in r x r
+    bool through_open_rows_ = false;
     RowMajorMatrix K_;
     Eigen::VectorXd z0_pivot_, residual_;
 };

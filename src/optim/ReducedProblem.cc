@@ -106,8 +106,18 @@ void ReducedProblem::buildSubstitution()
     if (!same_columns) {
         T_D_.setZero();
         substitution_segments_.clear();
-        for (const auto& block : determining_)
+        // A block whose constraint has no free column (tau_fb = 0) leaves
+        // its rows of T_D zero: X there is the constant t_D.
+        constant_row_.assign(T_D_.rows(), 0);
+        for (const auto& block : determining_) {
             substitution_segments_.push_back(block.constraint->getSegments());
+            bool constant = true;
+            for (const auto& segment : block.constraint->getSegments())
+                for (int j = 0; j < segment.size; ++j)
+                    constant = constant && free_index_[segment.start + j] < 0;
+            const int first = determined_row_[block.columns.start];
+            std::fill_n(constant_row_.begin() + first, block.columns.size, constant ? 1 : 0);
+        }
     }
     // Row k of a block: X[col_k] + sum_{free j} C(k, j) X[j] = b_k, so
     // X[col_k] = b_k - sum_j C(k, j) z_j.
@@ -142,15 +152,20 @@ void ReducedProblem::mapThroughT(const Matrix& C, const std::vector<Segment>& se
             out.middleCols(index, size) += columns;
             return;
         }
-        // Only the nonzero columns of C count (the floating-base rows of the
-        // dynamics touch tau_fb alone among the torques).
+        // Only the nonzero columns of C on nonzero rows of T_D count in the
+        // product (the floating-base rows of the dynamics touch tau_fb alone
+        // among the torques, and tau_fb = t_D): the others add C t_D alone.
+        const auto multiplied = [&](int k) { return !constant_row_[index + k] && !columns.col(k).isZero(0.0); };
+        for (int k = 0; k < size; ++k)
+            if (constant_row_[index + k])
+                constant.noalias() += columns.col(k) * t_D_[index + k];
         for (int k = 0; k < size;) {
-            if (columns.col(k).isZero(0.0)) {
+            if (!multiplied(k)) {
                 ++k;
                 continue;
             }
             int last = k + 1;
-            while (last < size && !columns.col(last).isZero(0.0))
+            while (last < size && multiplied(last))
                 ++last;
             out.noalias() += columns.middleCols(k, last - k) * T_D_.middleRows(index + k, last - k);
             constant.noalias() += columns.middleCols(k, last - k) * t_D_.segment(index + k, last - k);
@@ -258,19 +273,21 @@ int ReducedProblem::addDenseRows(int first_row, Eigen::VectorXd& g)
     // sum_k omega_k (P_k' P_k, P_k' p_k) + P_k' phi_k, with omega the summed
     // weights and phi the summed w W f of the dense rows: g here, and the
     // rows sqrt(omega_k) P_k into R, copied by runs of consecutive weighted
-    // rows (a zero row of P, tau_fb = 0, adds nothing if a task weights it).
+    // rows (a zero row of P, tau_fb = 0, adds nothing: left out).
     const auto ny = P_dense_.cols();
     const auto dense_rows = P_dense_.rows();
     dense_target_ += dense_weight_.cwiseProduct(p_dense_);
     g.head(ny).noalias() += P_dense_.transpose() * dense_target_;
+    const auto r = dense_rows - T_D_.rows(); // the pivots' rows, then T_D's
+    const auto weighted = [&](Eigen::Index k) { return dense_weight_[k] != 0.0 && (k < r || !constant_row_[k - r]); };
     int rows = 0;
     for (Eigen::Index k = 0; k < dense_rows;) {
-        if (dense_weight_[k] == 0.0) {
+        if (!weighted(k)) {
             ++k;
             continue;
         }
         Eigen::Index end = k + 1;
-        while (end < dense_rows && dense_weight_[end] != 0.0)
+        while (end < dense_rows && weighted(end))
             ++end;
         const auto run = end - k;
         R_.block(first_row + rows, 0, run, ny).noalias() =
@@ -548,7 +565,12 @@ void ReducedProblem::buildP(int size)
     pD = t_D_;
     if (r > 0) {
         math::gatherColumns(T_D_, pivots, T_D_pivot_);
-        PD.noalias() -= T_D_pivot_ * K;
+        if (partition_.hasFactors()) { // T_D,pivot K = (T_D,pivot Kl) Kr, two thin products
+            T_D_pivot_left_.noalias() = T_D_pivot_ * partition_.leftFactor();
+            PD.noalias() -= T_D_pivot_left_ * partition_.rightFactor();
+        } else {
+            PD.noalias() -= T_D_pivot_ * K;
+        }
         pD.noalias() += T_D_pivot_ * z0_pivot;
     }
 

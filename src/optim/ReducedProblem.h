@@ -137,6 +137,7 @@ private:
     int nz_ = 0;
     Eigen::MatrixXd T_D_; ///< X[determined] = T_D z + t_D
     Eigen::VectorXd t_D_;
+    std::vector<char> constant_row_; ///< per row of T_D: structurally zero (X there is t_D)
     std::vector<std::vector<Segment>> substitution_segments_; ///< the columns T_D was last written on
     Eigen::VectorXd x_lb_, x_ub_; ///< the variable bounds on X, intersected
     Eigen::MatrixXd B_;
@@ -151,7 +152,7 @@ private:
     int classified_size_ = -1;    ///< the size of X classifyColumns last saw
     bool p_layout_stale_ = true;  ///< the partition or the classification changed
     std::vector<Run> runs_;
-    Eigen::MatrixXd T_D_pivot_;
+    Eigen::MatrixXd T_D_pivot_, T_D_pivot_left_;
     /// Row-major: tasks and constraints add its rows (mapThroughP).
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> P_dense_;
     Eigen::VectorXd p_dense_, p_;
