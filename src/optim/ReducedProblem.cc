@@ -143,8 +143,8 @@ void ReducedProblem::mapThroughT(const Matrix& C, const std::vector<Segment>& se
                                  Eigen::Ref<Eigen::VectorXd> constant) const
 {
     // X = T z + t: a free column of X is a column of z, a determined one the
-    // row of T_D (and t_D) it is given by.
-    out.setZero();
+    // row of T_D (and t_D) it is given by. (out is zeroed by the caller, as
+    // part of a larger block: zeroing it here would take a call per column.)
     constant.setZero();
     forEachPiece(t_runs_, segments, [&](const Run& run, int first, int size, int index) {
         const auto columns = C.middleCols(first, size);
@@ -382,7 +382,7 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
     for (int col = 0; col < size; ++col)
         if (isEquality(lb[col], ub[col]))
             ++equalities;
-    B_.resize(equalities, nz_);
+    B_.setZero(equalities, nz_);
     c_.resize(equalities);
     int row = 0;
     forEachRowBlock(constraints, true, [&](const constraint::GenericConstraint& c, int first, int rows) {
@@ -401,7 +401,6 @@ ReturnCode ReducedProblem::build(int size, const std::vector<task::GenericTask*>
             B_.row(row) = T_D_.row(d);
             c_[row++] = lb[col] - t_D_[d];
         } else {
-            B_.row(row).setZero();
             B_(row, free_index_[col]) = 1.0;
             c_[row++] = lb[col];
         }

@@ -104,8 +104,8 @@ private:
     };
     /// The determining rows of `constraint` (none if it has no block).
     RowRange determiningRows(const constraint::GenericConstraint* constraint) const;
-    /// out (rows x nz) = C T and constant = C t on the columns `segments` of
-    /// X, C: rows x (their total size).
+    /// out (rows x nz, zero on entry) += C T and constant = C t on the
+    /// columns `segments` of X, C: rows x (their total size).
     template <class Matrix>
     void mapThroughT(const Matrix& C, const std::vector<Segment>& segments, Eigen::Ref<Eigen::MatrixXd> out,
                      Eigen::Ref<Eigen::VectorXd> constant) const;
