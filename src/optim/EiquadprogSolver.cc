@@ -1,6 +1,5 @@
 #include "optim/EiquadprogSolver.h"
 
-#include "math/SubtractScaled.h"
 
 #include <orca/optim/Problem.h>
 
@@ -31,6 +30,9 @@ bool isPresent(double bound)
 // solution, each relative to the size of its own terms: round-off leaves
 // about 1e-11 there on the controller's problems, a skipped row order one.
 constexpr double kFeasibilityTolerance = 1e-6;
+// Relative to the size of H x, g and the active rows' terms: round-off leaves
+// about 1e-12 there, a failed factorisation of H order one.
+constexpr double kOptimalityTolerance = 1e-6;
 
 /// Whether lb <= a x <= ub holds at x, within the tolerance relative to the
 /// size of the terms, |a| max|x| + |bound|.
@@ -68,32 +70,42 @@ bool holds(const Problem& problem, const Eigen::VectorXd& x, Eigen::VectorXd& Ax
             return false;
     return true;
 }
-/// Whether H is positive definite: its Cholesky factorisation H = L L'
-/// (in L's lower triangle) finds every pivot > 0 (a NaN fails too). At the
-/// controller's sizes (n of 10 to 40) Eigen's blocked LLT costs several
-/// times the arithmetic, so it is written out in the form cheapest at each
-/// size: up to 16 variables right-looking (each column, once scaled, is
-/// subtracted from the columns after it, in pieces too short for a matrix
-/// product), above that left-looking (each column from the ones before it
-/// in one matrix-vector product).
-bool isPositiveDefinite(const Eigen::MatrixXd& H, Eigen::MatrixXd& L)
+/// Whether x, with eiquadprog's multipliers u on its active set (the
+/// equalities, then the inequality rows it keeps active), meets the
+/// optimality conditions of min 1/2 x'H x + g'x, CE x + ce0 = 0,
+/// CI x + ci0 >= 0: H x + g = sum_k u_k n_k (n_k: the active rows), u_k >= 0
+/// on the inequalities, and those rows hold with equality. H is positive
+/// semidefinite by construction (weighted sums of squares), so such an x is
+/// a minimiser. eiquadprog factorises H without checking the factorisation:
+/// when that fails (H singular to round-off) its "optimum" is finite but
+/// wrong, and this is where it shows.
+bool isOptimal(const eiquadprog::solvers::EiquadprogFast& qp, const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
+               const Eigen::MatrixXd& CE, const Eigen::VectorXd& ce0, const Eigen::MatrixXd& CI,
+               const Eigen::VectorXd& ci0, const Eigen::VectorXd& x, Eigen::VectorXd& residual)
 {
-    constexpr Eigen::Index kRightLookingUpTo = 16;
-    const Eigen::Index n = H.rows();
-    L = H;
-    for (Eigen::Index j = 0; j < n; ++j) {
-        auto column = L.col(j).tail(n - j);
-        if (n > kRightLookingUpTo) // L(j:n, j) = H(j:n, j) - L(j:n, 0:j) L(j, 0:j)'
-            column.noalias() -= L.bottomLeftCorner(n - j, j) * L.row(j).head(j).transpose();
-        const double pivot = column[0];
-        if (!(pivot > 0.0))
+    const double x_max = x.size() > 0 ? x.cwiseAbs().maxCoeff() : 0.0;
+    residual.noalias() = H * x;
+    double scale = (residual.size() > 0 ? residual.cwiseAbs().maxCoeff() : 0.0) +
+                   (g.size() > 0 ? g.cwiseAbs().maxCoeff() : 0.0);
+    residual += g;
+    const auto& active = qp.getActiveSet();
+    const auto& u = qp.getLagrangeMultipliers();
+    const auto n_eq = CE.rows();
+    for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(qp.getActiveSetSize()); ++k) {
+        const bool equality = k < n_eq;
+        const Eigen::Index i = equality ? -active[k] - 1 : active[k];
+        const auto row = equality ? CE.row(i) : CI.row(i);
+        const double constant = equality ? ce0[i] : ci0[i];
+        const double row_size = row.cwiseAbs().maxCoeff();
+        if (!equality && !(u[k] >= -kFeasibilityTolerance * (1.0 + std::abs(u[k]))))
             return false;
-        column /= std::sqrt(pivot);
-        if (n <= kRightLookingUpTo) // L(k:n, k) -= L(k, j) L(k:n, j) for the columns k after j
-            for (Eigen::Index k = j + 1; k < n; ++k)
-                math::subtractScaled(&L(k, k), &L(k, j), L(k, j), n - k);
+        if (!(std::abs(row.dot(x) + constant) <=
+              kFeasibilityTolerance * (1.0 + row_size * x_max * x.size() + std::abs(constant))))
+            return false;
+        residual.noalias() -= u[k] * row.transpose();
+        scale += std::abs(u[k]) * row_size;
     }
-    return true;
+    return residual.size() == 0 || residual.cwiseAbs().maxCoeff() <= kOptimalityTolerance * (1.0 + scale);
 }
 
 /// Rows [source, source + size) of A to rows [target, target + size).
@@ -138,10 +150,9 @@ bool equalitiesContradict(const Eigen::MatrixXd& CE, const Eigen::VectorXd& ce0)
 
 struct EiquadprogSolver::Impl {
     eiquadprog::solvers::EiquadprogFast qp;
-    Eigen::MatrixXd L; ///< H's Cholesky factor, for the check
     Eigen::MatrixXd CE, CI;
     Eigen::VectorXd ce0, ci0, x;
-    Eigen::VectorXd Ax, row_size; // for the check of the result
+    Eigen::VectorXd Ax, row_size, residual; // for the checks of the result
     // Consecutive rows of A that go, in order, to consecutive rows of CE
     // (equalities) or of CI (lower sides, then upper sides): copied as blocks.
     std::vector<RowRun> ce_runs, lower_runs, upper_runs;
@@ -265,15 +276,9 @@ ReturnCode EiquadprogSolver::solveWithinBudget(const Problem& problem)
 
     EiquadprogFast_status status;
     try {
-        // eiquadprog factorises H without checking the factorisation: on a
-        // Hessian that is not positive definite it would return a finite but
-        // wrong "optimum". Its factor is private, so this is a second
-        // Cholesky factorisation, the price of never reporting such a result.
-        // (Handing it the inverse factor instead, is_inverse_provided_,
+        // (Handing eiquadprog the inverse factor of H, is_inverse_provided_,
         // would spare its factorisation but allocates a temporary in every
         // solve, and eiquadprog 1.3 then starts from +H^-1 g.)
-        if (!isPositiveDefinite(H, d.L))
-            return ReturnCode::NumericalFailure;
         d.qp.setMaxIter(iteration_budget_);
         status = d.qp.solve_quadprog(H, problem.getGradient(), d.CE, d.ce0, d.CI, d.ci0, d.x);
     } catch (const std::exception&) {
@@ -283,7 +288,8 @@ ReturnCode EiquadprogSolver::solveWithinBudget(const Problem& problem)
     iterations_ = d.qp.getIteratios();
     switch (status) {
     case EIQUADPROG_FAST_OPTIMAL:
-        if (!d.x.allFinite() || !holds(problem, d.x, d.Ax, d.row_size))
+        if (!d.x.allFinite() || !holds(problem, d.x, d.Ax, d.row_size) ||
+            !isOptimal(d.qp, H, problem.getGradient(), d.CE, d.ce0, d.CI, d.ci0, d.x, d.residual))
             return ReturnCode::NumericalFailure;
         solution_ = d.x;
         return ReturnCode::Success;

@@ -245,3 +245,42 @@ TEST_P(QPSolver, ABoundTurningInfiniteBetweenSolvesGivesTheFreshSolution)
     EXPECT_LT((reused->getSolution() - fresh->getSolution()).norm(), 1e-6 * (1.0 + fresh->getSolution().norm()));
     EXPECT_GT(reused->getJointAccelerationCommand().cwiseAbs().maxCoeff(), 2.0);
 }
+
+// A Hessian that is singular (a task on all of X whose matrix repeats a
+// column, nothing else): eiquadprog's factorisation of it, unchecked, meets a
+// zero pivot to round-off. Whatever a backend reports, a success must be a
+// minimiser: H x + g = 0.
+TEST_P(QPSolver, ASingularHessianGivesAMinimiserOrAFailureNeverAWrongOptimum)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    auto layout = std::make_shared<optim::ControlVariableMapping>(robot->getNrOfDegreesOfFreedom(), false);
+    const int N = layout->getTotalSize();
+    std::mt19937 rng(31);
+    auto solver = optim::QPSolver::create(GetParam());
+    int successes = 0;
+    for (int trial = 0; trial < 10; ++trial) {
+        Eigen::MatrixXd E = test::randomVector((N + 4) * N, rng).reshaped(N + 4, N);
+        E.col(trial + 1) = E.col(trial);
+        const Eigen::VectorXd f = test::randomVector(N + 4, rng);
+        test::FixedQuadraticTask task("task", ControlVariable::X, E, f);
+        task.setRobotModel(robot);
+        task.setControlVariableMapping(layout);
+        task.activate();
+        task.update(0.0, 0.001);
+        optim::Problem problem;
+        problem.build(N, {&task}, {});
+        optim::ReturnCode code = optim::ReturnCode::Success;
+        ASSERT_NO_THROW(code = solver->solve(problem));
+        if (code != optim::ReturnCode::Success)
+            continue;
+        ++successes;
+        const Eigen::VectorXd& x = solver->getPrimalSolution();
+        ASSERT_TRUE(x.allFinite());
+        const Eigen::VectorXd gradient = problem.getHessian() * x + problem.getGradient();
+        EXPECT_LT(gradient.norm(), 1e-6 * (1.0 + problem.getGradient().norm() + problem.getHessian().norm() * x.norm()))
+            << "trial " << trial << ": reported optimal, not a minimiser";
+    }
+    // ProxQP's proximal steps handle a singular Hessian.
+    if (GetParam() == optim::QPSolverImplType::proxqp)
+        EXPECT_EQ(successes, 10);
+}
