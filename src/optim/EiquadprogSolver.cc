@@ -1,6 +1,5 @@
 #include "optim/EiquadprogSolver.h"
 
-
 #include <orca/optim/Problem.h>
 
 #include <eiquadprog/eiquadprog-fast.hpp>
