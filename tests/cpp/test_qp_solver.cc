@@ -33,6 +33,19 @@ Eigen::VectorXd equalityConstrainedMinimiser(const Eigen::MatrixXd& H, const Eig
     return K.fullPivLu().solve(rhs).head(n);
 }
 
+/// The fixed tasks and constraints of a test on the robot and layout,
+/// activated and updated once.
+void activateAndUpdate(std::initializer_list<common::TaskBase*> objects, const std::shared_ptr<robot::RobotModel>& robot,
+                       const std::shared_ptr<optim::ControlVariableMapping>& layout)
+{
+    for (common::TaskBase* o : objects) {
+        o->setRobotModel(robot);
+        o->setControlVariableMapping(layout);
+        o->activate();
+        o->update(0.0, 0.001);
+    }
+}
+
 /// Every test runs on each backend.
 class QPSolver : public ::testing::TestWithParam<optim::QPSolverImplType> {};
 
@@ -74,12 +87,7 @@ TEST_P(QPSolver, MatchesTheClosedFormWithoutActiveInequalities)
         test::FixedQuadraticTask task("task", ControlVariable::X, E, f);
         test::FixedLinearConstraint equality("eq", ControlVariable::X, A, b, b);
         test::FixedLinearConstraint inactive("in", ControlVariable::X, Cin, -wide, wide);
-        for (common::TaskBase* o : std::initializer_list<common::TaskBase*>{&task, &equality, &inactive}) {
-            o->setRobotModel(robot);
-            o->setControlVariableMapping(layout);
-            o->activate();
-            o->update(0.0, 0.001);
-        }
+        activateAndUpdate({&task, &equality, &inactive}, robot, layout);
         optim::Problem problem;
         problem.build(N, {&task}, {&equality, &inactive});
         ASSERT_EQ(solver->solve(problem), optim::ReturnCode::Success);
@@ -194,12 +202,7 @@ TEST_P(QPSolver, ReportsContradictoryEqualitiesWithoutThrowing)
     test::FixedQuadraticTask task("task", ControlVariable::X, E, f);
     test::FixedLinearConstraint infeasible("infeasible", ControlVariable::X, twice, contradictory, contradictory);
     test::FixedLinearConstraint feasible("feasible", ControlVariable::X, C, d, d);
-    for (common::TaskBase* o : std::initializer_list<common::TaskBase*>{&task, &infeasible, &feasible}) {
-        o->setRobotModel(robot);
-        o->setControlVariableMapping(layout);
-        o->activate();
-        o->update(0.0, 0.001);
-    }
+    activateAndUpdate({&task, &infeasible, &feasible}, robot, layout);
 
     optim::Problem problem;
     problem.build(N, {&task}, {&infeasible});
@@ -263,10 +266,7 @@ TEST_P(QPSolver, ASingularHessianGivesAMinimiserOrAFailureNeverAWrongOptimum)
         E.col(trial + 1) = E.col(trial);
         const Eigen::VectorXd f = test::randomVector(N + 4, rng);
         test::FixedQuadraticTask task("task", ControlVariable::X, E, f);
-        task.setRobotModel(robot);
-        task.setControlVariableMapping(layout);
-        task.activate();
-        task.update(0.0, 0.001);
+        activateAndUpdate({&task}, robot, layout);
         optim::Problem problem;
         problem.build(N, {&task}, {});
         optim::ReturnCode code = optim::ReturnCode::Success;
@@ -281,6 +281,7 @@ TEST_P(QPSolver, ASingularHessianGivesAMinimiserOrAFailureNeverAWrongOptimum)
             << "trial " << trial << ": reported optimal, not a minimiser";
     }
     // ProxQP's proximal steps handle a singular Hessian.
-    if (GetParam() == optim::QPSolverImplType::proxqp)
+    if (GetParam() == optim::QPSolverImplType::proxqp) {
         EXPECT_EQ(successes, 10);
+    }
 }
