@@ -86,6 +86,7 @@ set(ORCA_SOURCES
   src/optim/ReturnCode.cc
   src/robot/PackagePaths.cc
   src/robot/RobotModel.cc
+  src/robot/WorldFrameDynamics.cc
   src/robot/UrdfTree.cc
   src/task/AngularMomentumTask.cc
   src/task/CartesianTask.cc
@@ -135,7 +136,7 @@ option(ORCA_NATIVE_ARITHMETIC "Build the library with AVX2 and FMA (the building
        ${ORCA_MACHINE_HAS_AVX2_FMA})
 if(ORCA_NATIVE_ARITHMETIC)
   set(orca_dense_sources ${ORCA_SOURCES})
-  list(FILTER orca_dense_sources INCLUDE REGEX "^src/optim/|^src/robot/RobotModel.cc$")
+  list(FILTER orca_dense_sources INCLUDE REGEX "^src/optim/|^src/robot/RobotModel.cc$|^src/robot/WorldFrameDynamics.cc$")
   set_source_files_properties(${orca_dense_sources} PROPERTIES
     COMPILE_OPTIONS "-mavx2;-mfma"
     COMPILE_DEFINITIONS "EIGEN_MAX_ALIGN_BYTES=16;EIGEN_MALLOC_ALREADY_ALIGNED=1")

@@ -5,11 +5,9 @@
 #include <orca/robot/RobotModel.h>
 
 #include "robot/UrdfTree.h"
+#include "robot/WorldFrameDynamics.h"
 
-#include <pinocchio/algorithm/crba.hpp>
-#include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
-#include <pinocchio/multibody/data.hpp>
 #include <pinocchio/multibody/model.hpp>
 #include <pinocchio/parsers/urdf.hpp>
 
@@ -17,7 +15,6 @@
 
 #include <fstream>
 #include <limits>
-#include <optional>
 #include <sstream>
 
 namespace orca::robot {
@@ -42,9 +39,6 @@ std::string sizeMismatch(const char* what, Eigen::Index got, Eigen::Index expect
 
 struct RobotModel::Impl {
     pinocchio::Model model;
-    // Built in place from the model: copying a fresh Data reads members Eigen
-    // leaves uninitialised (an LLT's status), which sanitizers rightly flag.
-    std::optional<pinocchio::Data> data;
     BaseType base = BaseType::Fixed;
     std::string urdf_url;
     std::string base_frame;
@@ -62,158 +56,80 @@ struct RobotModel::Impl {
     Eigen::VectorXd q, v;
     Eigen::VectorXd joint_pos, joint_vel;
     Eigen::VectorXd pos_min, pos_max, vel_max, torque_max;
-    Eigen::VectorXd bias, gravity_torques;
-    Eigen::MatrixXd com_jacobian;
-    pinocchio::Data::Matrix6x J;
     bool dirty = true;
     bool valid = true;
     std::string state_error; ///< why the last state was refused
 
     double total_mass = 0.0;
-    /// Per joint: its body's mass, centre of mass and rotational inertia
-    /// about it, in the joint's frame (model.inertias, unpacked once).
-    struct BodyInertia {
-        double mass;
-        Eigen::Vector3d com;
-        Eigen::Matrix3d rotational;
-    };
-    std::vector<BodyInertia> bodies;
-
-    // The centre of mass and the centroidal momentum, from what compute()
-    // has anyway (computeMomentum); the centroidal momentum matrix is
-    // copied out of Pinocchio's data only when a task asks for it.
-    Eigen::Vector3d com, com_velocity, com_bias_acceleration;
-    math::Vector6d momentum, momentum_bias_rate;
-    pinocchio::Force wrench_about_origin; ///< sum of the bodies' of_i (computeBiasForces)
+    /// The placements, Jacobians, M, bias forces and centroidal quantities
+    /// of the current state (compute()), on the tree unpacked from the model.
+    WorldFrameDynamics dynamics;
+    Eigen::MatrixXd com_jacobian;
+    Eigen::Vector3d com_velocity, com_bias_acceleration;
+    // The centroidal momentum matrix, copied out only when a task asks for it.
     Eigen::MatrixXd Ag;
     bool centroidal_dirty = true;
 
     void compute()
     {
-        // What every controller reads, in two passes: the CRBA in the world
-        // convention gives the joint placements, the world-frame joint
-        // Jacobians (data.J), M and the centroidal momentum matrix data.Ag;
-        // computeBiasForces gives the bias forces and the joint velocities
-        // and accelerations at dnu = 0 from what the CRBA left.
-        // (computeAllTerms would add the energies, dJ and dAg, unused here.)
-        pinocchio::crba(model, *data, q, pinocchio::Convention::WORLD);
-        computeBiasForces();
-        // The CRBA fills M's upper triangle; M is read in place, whole.
-        auto& M = data->M;
-        M.triangularView<Eigen::StrictlyLower>() = M.transpose().triangularView<Eigen::StrictlyLower>();
-        // The linear rows of data.Ag are each joint's contribution to the
-        // linear momentum: the CoM Jacobian once divided by the mass, and
-        // (with gravity g) the gravity torques -Ag_lin' g.
-        const auto Ag_linear = data->Ag.topRows<3>();
-        gravity_torques.noalias() = -Ag_linear.transpose() * model.gravity.linear();
-        com_jacobian = Ag_linear / total_mass;
-        computeMomentum();
+        dynamics.compute(q, v, model.gravity.linear());
+        // The linear rows of Ag are each dof's share of m dc.
+        com_jacobian = dynamics.centroidalMomentumMatrix().topRows<3>() / total_mass;
+        com_velocity = dynamics.centroidalMomentum().head<3>() / total_mass;
+        com_bias_acceleration = dynamics.centroidalMomentumBiasRate().head<3>() / total_mass;
         dirty = false;
         centroidal_dirty = true;
     }
 
-    /// The recursive Newton-Euler algorithm at dnu = 0, on the placements
-    /// and the world-frame joint columns J_i of data.J the CRBA computed,
-    /// so that no joint is evaluated twice. Every joint load() accepts
-    /// (revolute, continuous, prismatic, the free flyer) has a motion
-    /// subspace constant in its own frame and no bias acceleration of its
-    /// own, so in the world frame, with J_i dq_i joint i's motion,
-    ///     ov_i = ov_parent + J_i dq_i,  oa_i = oa_parent + ov_parent x J_i dq_i
-    /// (d/dt J_i = ov_i x J_i). In body i's frame, where the frames'
-    /// functions read them, v_i = oMi^-1 ov_i and a_i = oMi^-1 oa_i (a
-    /// spatial acceleration, without gravity); the body's force is
-    ///     f_i = I_i (a_i - g_i) + v_i x* I_i v_i  (g_i: gravity in its frame),
-    /// and going back to the root, of_parent += of_i (of_i = oMi f_i) and
-    /// (C + G)_i = J_i' of_i.
-    void computeBiasForces()
+    /// Where frame f is, in the world, from its joint's placement.
+    Eigen::Vector3d framePosition(int frame_index) const
     {
-        auto& d = *data;
-        const auto joint_motion = [&](pinocchio::JointIndex i) -> pinocchio::Motion {
-            const int first = model.idx_vs[i];
-            if (model.nvs[i] == 1)
-                return pinocchio::Motion(d.J.col(first) * v[first]);
-            return pinocchio::Motion(d.J.middleCols<6>(first) * v.segment<6>(first));
-        };
-        d.ov[0].setZero();
-        d.oa[0].setZero();
-        wrench_about_origin.setZero();
-        d.v[0].setZero();
-        d.a[0].setZero();
-        const auto njoints = static_cast<pinocchio::JointIndex>(model.njoints);
-        // Written out on 3-vectors (Pinocchio's spatial operators are calls
-        // here): with (w, u) a motion's angular and linear parts,
-        // (w1, u1) x (w2, u2) = (w1 x w2, w1 x u2 + u1 x w2), the dual
-        // (w, u) x* (n, f) = (w x n + u x f, w x f), and a body of mass m,
-        // centre of mass c and rotational inertia I_c applies to (w, u) the
-        // force f = m (u - c x w), n = I_c w + c x f about its origin.
-        const Eigen::Vector3d& gravity = model.gravity.linear();
-        for (pinocchio::JointIndex i = 1; i < njoints; ++i) {
-            const pinocchio::JointIndex parent = model.parents[i];
-            const pinocchio::Motion motion = joint_motion(i);
-            const auto& ov_parent = d.ov[parent];
-            d.ov[i] = ov_parent + motion;
-            d.oa[i].angular() = d.oa[parent].angular() + ov_parent.angular().cross(motion.angular());
-            d.oa[i].linear() = d.oa[parent].linear() + ov_parent.angular().cross(motion.linear()) +
-                               ov_parent.linear().cross(motion.angular());
-            // Into the body's frame: x = R' (x_O - p x w_O) for the linear parts.
-            const Eigen::Matrix3d& R = d.oMi[i].rotation();
-            const Eigen::Vector3d& p = d.oMi[i].translation();
-            const Eigen::Vector3d w = R.transpose() * d.ov[i].angular();
-            const Eigen::Vector3d u = R.transpose() * (d.ov[i].linear() - p.cross(d.ov[i].angular()));
-            const Eigen::Vector3d dw = R.transpose() * d.oa[i].angular();
-            const Eigen::Vector3d du = R.transpose() * (d.oa[i].linear() - p.cross(d.oa[i].angular()));
-            d.v[i].angular() = w;
-            d.v[i].linear() = u;
-            d.a[i].angular() = dw;
-            d.a[i].linear() = du;
-            // f_i = I_i (a_i - g_i) + v_i x* I_i v_i
-            const BodyInertia& body = bodies[i];
-            const Eigen::Vector3d h_linear = body.mass * (u - body.com.cross(w));
-            const Eigen::Vector3d h_angular = body.rotational * w + body.com.cross(h_linear);
-            const Eigen::Vector3d du_gravity = du - R.transpose() * gravity;
-            Eigen::Vector3d f = body.mass * (du_gravity - body.com.cross(dw));
-            Eigen::Vector3d n = body.rotational * dw + body.com.cross(f);
-            f += w.cross(h_linear);
-            n += w.cross(h_angular) + u.cross(h_linear);
-            // Back to the world frame: f_O = R f, n_O = R n + p x f_O.
-            d.of[i].linear() = R * f;
-            d.of[i].angular() = R * n + p.cross(d.of[i].linear());
-        }
-        for (pinocchio::JointIndex i = njoints - 1; i > 0; --i) {
-            const int first = model.idx_vs[i];
-            if (model.nvs[i] == 1)
-                bias[first] = d.J.col(first).dot(d.of[i].toVector());
-            else
-                bias.segment<6>(first).noalias() = d.J.middleCols<6>(first).transpose() * d.of[i].toVector();
-            const pinocchio::JointIndex parent = model.parents[i];
-            if (parent > 0)
-                d.of[parent] += d.of[i];
-            else
-                wrench_about_origin += d.of[i];
-        }
-    }
-
-    /// The centroidal momentum and its rate at dnu = 0, and the CoM's
-    /// position, velocity and bias acceleration, without another pass:
-    /// the CRBA leaves the CoM c (data.com[0]), the centroidal momentum
-    /// matrix Ag (data.Ag, about c) and the whole robot's inertia in the
-    /// world frame (data.oYcrb[0]); h = Ag nu. The bodies' forces
-    /// computeBiasForces summed about the world origin are the momentum's
-    /// rate less the gravity wrench, sum_i of_i = dh_O - I_0 g, and a
-    /// wrench (f, n_O) about c is (f, n_O + f x c). Then m dc = h_linear and
-    /// m ddc = dh_linear.
-    void computeMomentum()
-    {
-        const auto& d = *data;
-        com = d.com[0];
-        momentum.noalias() = d.Ag * v;
-        pinocchio::Force rate = wrench_about_origin + d.oYcrb[0] * model.gravity;
-        rate.angular() += rate.linear().cross(com);
-        momentum_bias_rate = rate.toVector();
-        com_velocity = momentum.head<3>() / total_mass;
-        com_bias_acceleration = momentum_bias_rate.head<3>() / total_mass;
+        const auto& frame = model.frames[frame_index];
+        return dynamics.jointRotation(frame.parentJoint) * frame.placement.translation() +
+               dynamics.jointTranslation(frame.parentJoint);
     }
 };
+
+namespace {
+/// The model's joints as WorldFrameDynamics reads them: the kind and axis
+/// of each from its motion subspace (Pinocchio's revolute, continuous and
+/// prismatic joints, aligned or not, and the free flyer), its place in the
+/// tree, and the body it moves.
+std::vector<TreeJoint> treeJoints(const pinocchio::Model& model)
+{
+    std::vector<TreeJoint> joints(model.njoints);
+    const Eigen::VectorXd q = pinocchio::neutral(model);
+    for (pinocchio::JointIndex i = 1; i < static_cast<pinocchio::JointIndex>(model.njoints); ++i) {
+        const auto& joint_model = model.joints[i];
+        TreeJoint& joint = joints[i];
+        joint.parent = static_cast<int>(model.parents[i]);
+        joint.idx_q = joint_model.idx_q();
+        joint.idx_v = joint_model.idx_v();
+        joint.nv = joint_model.nv();
+        joint.nv_subtree = joint.nv;
+        joint.placement_rotation = model.jointPlacements[i].rotation();
+        joint.placement_translation = model.jointPlacements[i].translation();
+        joint.mass = model.inertias[i].mass();
+        joint.com = model.inertias[i].lever();
+        joint.inertia = model.inertias[i].inertia().matrix();
+        if (joint_model.shortname() == "JointModelFreeFlyer") {
+            joint.kind = TreeJoint::Kind::FreeFlyer;
+            continue;
+        }
+        auto joint_data = joint_model.createData();
+        joint_model.calc(joint_data, q);
+        const Eigen::Matrix<double, 6, 1> S = joint_data.S().matrix();
+        const bool revolute = S.tail<3>().norm() > 0.5;
+        joint.axis = revolute ? S.tail<3>() : S.head<3>();
+        joint.kind = !revolute                  ? TreeJoint::Kind::Prismatic
+                     : joint_model.nq() == 2 ? TreeJoint::Kind::RevoluteUnbounded
+                                             : TreeJoint::Kind::Revolute;
+    }
+    for (int i = model.njoints - 1; i > 0; --i)
+        joints[joints[i].parent].nv_subtree += joints[i].nv_subtree;
+    return joints;
+}
+} // namespace
 
 RobotModel::RobotModel(std::string name)
     : name_(std::move(name))
@@ -292,13 +208,9 @@ void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseT
     impl->vel_max = infiniteWhereUnset(model.velocityLimit.tail(ndof));
     impl->torque_max = infiniteWhereUnset(model.effortLimit.tail(ndof));
 
-    impl->data.emplace(model);
     impl->q = pinocchio::neutral(model);
     impl->v.setZero(model.nv);
-    impl->bias.setZero(model.nv);
-    impl->bodies.clear();
-    for (const auto& inertia : model.inertias)
-        impl->bodies.push_back({inertia.mass(), inertia.lever(), inertia.inertia().matrix()});
+    impl->dynamics = WorldFrameDynamics(treeJoints(model), model.armature);
     for (pinocchio::JointIndex i = 1; i < static_cast<pinocchio::JointIndex>(model.njoints); ++i)
         impl->total_mass += model.inertias[i].mass();
     impl->joint_pos.setZero(ndof);
@@ -306,7 +218,6 @@ void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseT
         if (!impl->unbounded[i])
             impl->joint_pos[i] = impl->q[impl->q_index[i]];
     impl->joint_vel.setZero(ndof);
-    impl->J.setZero(6, model.nv);
     // The root link's frame: the first body frame (attached to the free
     // flyer on a floating base, to the universe on a fixed one).
     for (std::size_t f = 0; f < model.frames.size(); ++f) {
@@ -453,11 +364,11 @@ const Eigen::VectorXd& RobotModel::getJointPosMax() const { return loaded("getJo
 const Eigen::VectorXd& RobotModel::getJointVelMax() const { return loaded("getJointVelMax").vel_max; }
 const Eigen::VectorXd& RobotModel::getJointTorqueMax() const { return loaded("getJointTorqueMax").torque_max; }
 
-const Eigen::MatrixXd& RobotModel::getMassMatrix() const { return computed().data->M; }
-const Eigen::VectorXd& RobotModel::getGeneralizedBiasForces() const { return computed().bias; }
-const Eigen::VectorXd& RobotModel::getGeneralizedGravityTorques() const { return computed().gravity_torques; }
+const Eigen::MatrixXd& RobotModel::getMassMatrix() const { return computed().dynamics.massMatrix(); }
+const Eigen::VectorXd& RobotModel::getGeneralizedBiasForces() const { return computed().dynamics.biasForces(); }
+const Eigen::VectorXd& RobotModel::getGeneralizedGravityTorques() const { return computed().dynamics.gravityTorques(); }
 double RobotModel::getTotalMass() const { return loaded("getTotalMass").total_mass; }
-Eigen::Vector3d RobotModel::getCenterOfMassPosition() const { return computed().com; }
+Eigen::Vector3d RobotModel::getCenterOfMassPosition() const { return computed().dynamics.centerOfMass(); }
 Eigen::Vector3d RobotModel::getCenterOfMassVelocity() const { return computed().com_velocity; }
 const Eigen::MatrixXd& RobotModel::getCenterOfMassJacobian() const { return computed().com_jacobian; }
 Eigen::Vector3d RobotModel::getCenterOfMassBiasAcc() const { return computed().com_bias_acceleration; }
@@ -466,14 +377,16 @@ const Eigen::MatrixXd& RobotModel::getCentroidalMomentumMatrix() const
 {
     auto& impl = const_cast<Impl&>(computed());
     if (impl.centroidal_dirty) {
-        impl.Ag = impl.data->Ag;
+        impl.Ag = impl.dynamics.centroidalMomentumMatrix();
         impl.centroidal_dirty = false;
     }
     return impl.Ag;
 }
 
-const math::Vector6d& RobotModel::getCentroidalMomentum() const { return computed().momentum; }
-const math::Vector6d& RobotModel::getCentroidalMomentumBiasRate() const { return computed().momentum_bias_rate; }
+const math::Vector6d& RobotModel::getCentroidalMomentum() const { return computed().dynamics.centroidalMomentum(); }
+const math::Vector6d& RobotModel::getCentroidalMomentumBiasRate() const {
+    return computed().dynamics.centroidalMomentumBiasRate();
+}
 
 bool RobotModel::hasFrame(const std::string& frame) const
 {
@@ -499,36 +412,33 @@ int RobotModel::getFrameIndex(const std::string& frame) const
 Eigen::Matrix4d RobotModel::getTransform(int frame_index) const
 {
     // The placement of that frame only (Talos has some 120 frames, a task or
-    // a contact reads a few); the frame Jacobians and velocities read the
-    // joint placements directly.
+    // a contact reads a few).
     const auto& impl = computed();
-    return (impl.data->oMi[impl.model.frames[frame_index].parentJoint] * impl.model.frames[frame_index].placement)
-        .toHomogeneousMatrix();
+    const auto& frame = impl.model.frames[frame_index];
+    Eigen::Matrix4d transform = Eigen::Matrix4d::Identity();
+    transform.topLeftCorner<3, 3>().noalias() =
+        impl.dynamics.jointRotation(frame.parentJoint) * frame.placement.rotation();
+    transform.topRightCorner<3, 1>() = impl.framePosition(frame_index);
+    return transform;
 }
 
 void RobotModel::getFrameFreeFloatingJacobian(int frame_index, Eigen::Ref<Eigen::MatrixXd> J) const
 {
-    auto& impl = const_cast<Impl&>(computed());
-    impl.J.setZero();
-    pinocchio::getFrameJacobian(impl.model, *impl.data, frame_index, pinocchio::LOCAL_WORLD_ALIGNED, impl.J);
-    J = impl.J;
+    const auto& impl = computed();
+    impl.dynamics.frameJacobian(impl.model.frames[frame_index].parentJoint, impl.framePosition(frame_index), J);
 }
 
 math::Vector6d RobotModel::getFrameBiasAcc(int frame_index) const
 {
     const auto& impl = computed();
-    // The accelerations in data are those at dnu = 0 (compute()): this is
-    // dJ nu (classical, not spatial).
-    return pinocchio::getFrameClassicalAcceleration(impl.model, *impl.data, frame_index,
-                                                    pinocchio::LOCAL_WORLD_ALIGNED)
-        .toVector();
+    return impl.dynamics.frameBiasAcceleration(impl.model.frames[frame_index].parentJoint,
+                                               impl.framePosition(frame_index));
 }
 
 math::Vector6d RobotModel::getFrameVelocity(int frame_index) const
 {
     const auto& impl = computed();
-    return pinocchio::getFrameVelocity(impl.model, *impl.data, frame_index, pinocchio::LOCAL_WORLD_ALIGNED)
-        .toVector();
+    return impl.dynamics.frameVelocity(impl.model.frames[frame_index].parentJoint, impl.framePosition(frame_index));
 }
 
 Eigen::Matrix4d RobotModel::getTransform(const std::string& frame) const { return getTransform(getFrameIndex(frame)); }

@@ -6,6 +6,8 @@
 #include <pinocchio/algorithm/center-of-mass.hpp>
 #include <pinocchio/algorithm/centroidal.hpp>
 #include <pinocchio/algorithm/crba.hpp>
+#include <pinocchio/algorithm/frames.hpp>
+#include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
@@ -15,7 +17,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <random>
+#include <set>
 
 using namespace orca;
 using optim::ControlVariable;
@@ -252,3 +256,156 @@ TEST(ControllerCycle, TorqueIsRneaOfTheAccelerationsAndTheTaskIsRealised)
         EXPECT_LT((controller.getJointTorqueCommand() - clamped(tau - g)).norm(), 1e-6 * tau.norm());
     }
 }
+
+namespace {
+
+// A branching tree with every kind of joint orca accepts: revolute joints on
+// an axis of their frame and on an oblique one, a continuous (unbounded)
+// joint, prismatic joints on an axis and on an oblique one, and a fixed
+// joint whose link Pinocchio merges into its parent's body. The links' centres
+// of mass are off their frames and their inertias are not diagonal.
+std::string link(const std::string& name, double mass, const std::string& com_xyz, const std::string& com_rpy)
+{
+    return "<link name='" + name + "'><inertial><origin xyz='" + com_xyz + "' rpy='" + com_rpy + "'/><mass value='" +
+           std::to_string(mass) +
+           "'/><inertia ixx='0.05' ixy='0.004' ixz='-0.003' iyy='0.04' iyz='0.002' izz='0.03'/></inertial></link>";
+}
+
+std::string joint(const std::string& name, const std::string& type, const std::string& parent,
+                  const std::string& child, const std::string& xyz, const std::string& rpy, const std::string& axis)
+{
+    std::string limits = type == "prismatic" ? "lower='-0.3' upper='0.4'" : "lower='-2.5' upper='2.0'";
+    return "<joint name='" + name + "' type='" + type + "'><parent link='" + parent + "'/><child link='" + child +
+           "'/><origin xyz='" + xyz + "' rpy='" + rpy + "'/>" +
+           (type == "fixed" ? "" : "<axis xyz='" + axis + "'/><limit " + limits + " effort='50' velocity='3'/>") +
+           "</joint>";
+}
+
+std::string everyJointKindUrdf()
+{
+    return "<robot name='tree'>" + link("base", 3.0, "0.01 0.02 0.05", "0 0 0") +
+           link("upper", 1.5, "0.1 0 0.02", "0.2 0.1 0") + link("spinner", 0.8, "0 0.03 0.1", "0 0.3 0.5") +
+           link("slider", 0.6, "0.02 0.01 0", "0 0 0.7") + link("side", 1.1, "0 -0.05 0.02", "0.4 0 0") +
+           link("oblique_slider", 0.4, "0.01 0.01 0.01", "0 0 0") + link("tool", 0.3, "0 0 0.04", "0.1 0.2 0.3") +
+           joint("shoulder", "revolute", "base", "upper", "0 0 0.3", "0.3 -0.2 0.1", "0 0 1") +
+           joint("wrist", "continuous", "upper", "spinner", "0.4 0 0", "0 1.2 0", "0.6 0 0.8") +
+           joint("lift", "prismatic", "spinner", "slider", "0 0.1 0.2", "0.5 0 0", "0 1 0") +
+           joint("elbow", "revolute", "upper", "side", "0.2 0.1 0", "0 0 -0.8", "0.36 0.48 0.8") +
+           joint("reach", "prismatic", "side", "oblique_slider", "0 0 0.15", "0 0 0", "0.48 0.6 0.64") +
+           joint("tool_mount", "fixed", "oblique_slider", "tool", "0.05 0 0.02", "0.3 0 0", "") + "</robot>";
+}
+
+/// Pinocchio's (q, v) for orca's state on the tree (a continuous joint is
+/// (cos, sin) in Pinocchio's q).
+void toPinocchioCoordinates(const robot::RobotModel& robot, const pinocchio::Model& model,
+                            const Eigen::Matrix4d& world_H_base, const Eigen::VectorXd& base_vel, Eigen::VectorXd& q,
+                            Eigen::VectorXd& v)
+{
+    q = pinocchio::neutral(model);
+    v.setZero(model.nv);
+    const int first = robot.isFloatingBase() ? 2 : 1;
+    for (int i = 0; i < robot.getNrOfDegreesOfFreedom(); ++i) {
+        const auto& joint = model.joints[first + i];
+        if (joint.nq() == 2) {
+            q[joint.idx_q()] = std::cos(robot.getJointPos()[i]);
+            q[joint.idx_q() + 1] = std::sin(robot.getJointPos()[i]);
+        } else {
+            q[joint.idx_q()] = robot.getJointPos()[i];
+        }
+        v[joint.idx_v()] = robot.getJointVel()[i];
+    }
+    if (robot.isFloatingBase()) {
+        const Eigen::Matrix3d R = world_H_base.topLeftCorner<3, 3>();
+        q.head<3>() = world_H_base.topRightCorner<3, 1>();
+        q.segment<4>(3) = Eigen::Quaterniond(R).coeffs();
+        v.head<3>() = R.transpose() * base_vel.head<3>();
+        v.segment<3>(3) = R.transpose() * base_vel.tail<3>();
+    }
+}
+
+class EveryJointKind : public ::testing::TestWithParam<robot::BaseType> {};
+
+} // namespace
+
+// Placements, Jacobians, velocities and accelerations of every frame, M, the
+// bias and gravity forces, the CoM and the centroidal momentum, against
+// Pinocchio's algorithms, at random states of the tree.
+TEST_P(EveryJointKind, MatchPinocchioOnEveryFrame)
+{
+    const std::string path = ::testing::TempDir() + "/every_joint_kind.urdf";
+    std::ofstream(path) << everyJointKindUrdf();
+    auto robot = test::loadRobot(path, GetParam());
+    pinocchio::Model model;
+    if (robot->isFloatingBase())
+        pinocchio::urdf::buildModel(path, pinocchio::JointModelFreeFlyer(), model);
+    else
+        pinocchio::urdf::buildModel(path, model);
+    pinocchio::Data data(model);
+    ASSERT_EQ(robot->getNrOfDegreesOfFreedom(), 5);
+    std::set<std::string> kinds;
+    for (std::size_t j = robot->isFloatingBase() ? 2 : 1; j < model.joints.size(); ++j)
+        kinds.insert(model.joints[j].shortname());
+    const std::set<std::string> expected = {"JointModelRZ", "JointModelRevoluteUnboundedUnaligned", "JointModelPY",
+                                            "JointModelRevoluteUnaligned", "JointModelPrismaticUnaligned"};
+    EXPECT_EQ(kinds, expected);
+
+    std::mt19937 rng(5);
+    for (int trial = 0; trial < 10; ++trial) {
+        const bool floating = robot->isFloatingBase();
+        const Eigen::Matrix4d world_H_base = floating ? test::randomPose(rng) : Eigen::Matrix4d::Identity();
+        const Eigen::VectorXd base_vel = test::randomVector(6, rng);
+        const Eigen::VectorXd joint_pos = test::randomVector(5, rng, 2.0);
+        const Eigen::VectorXd joint_vel = test::randomVector(5, rng, 2.0);
+        if (floating)
+            robot->setRobotState(world_H_base, joint_pos, base_vel, joint_vel, Eigen::Vector3d(0.5, -0.3, -9.81));
+        else
+            robot->setRobotState(joint_pos, joint_vel);
+        model.gravity.linear(robot->getGravity());
+        Eigen::VectorXd q, v;
+        toPinocchioCoordinates(*robot, model, world_H_base, base_vel, q, v);
+        const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.nv);
+
+        pinocchio::forwardKinematics(model, data, q, v, zero);
+        pinocchio::updateFramePlacements(model, data);
+        pinocchio::computeJointJacobians(model, data, q);
+        for (std::size_t f = 0; f < model.frames.size(); ++f) {
+            const int frame = static_cast<int>(f);
+            const std::string& name = model.frames[f].name;
+            EXPECT_LT((robot->getTransform(frame) - data.oMf[f].toHomogeneousMatrix()).norm(), 1e-12)
+                << name << ", trial " << trial;
+            Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6, model.nv);
+            pinocchio::getFrameJacobian(model, data, f, pinocchio::LOCAL_WORLD_ALIGNED, J);
+            EXPECT_LT((robot->getFrameFreeFloatingJacobian(name) - J).norm(), 1e-12) << name << ", trial " << trial;
+            const auto velocity = pinocchio::getFrameVelocity(model, data, f, pinocchio::LOCAL_WORLD_ALIGNED);
+            EXPECT_LT((robot->getFrameVelocity(frame) - velocity.toVector()).norm(), 1e-12)
+                << name << ", trial " << trial;
+            const auto acceleration =
+                pinocchio::getFrameClassicalAcceleration(model, data, f, pinocchio::LOCAL_WORLD_ALIGNED);
+            EXPECT_LT((robot->getFrameBiasAcc(frame) - acceleration.toVector()).norm(), 1e-11)
+                << name << ", trial " << trial;
+        }
+
+        pinocchio::crba(model, data, q);
+        Eigen::MatrixXd M = data.M;
+        M.triangularView<Eigen::StrictlyLower>() = M.transpose().triangularView<Eigen::StrictlyLower>();
+        EXPECT_LT((robot->getMassMatrix() - M).norm(), 1e-12 * M.norm()) << "trial " << trial;
+        const Eigen::VectorXd h = pinocchio::nonLinearEffects(model, data, q, v);
+        EXPECT_LT((robot->getGeneralizedBiasForces() - h).norm(), 1e-11 * (1.0 + h.norm())) << "trial " << trial;
+        const Eigen::VectorXd g = pinocchio::computeGeneralizedGravity(model, data, q);
+        EXPECT_LT((robot->getGeneralizedGravityTorques() - g).norm(), 1e-11 * (1.0 + g.norm())) << "trial " << trial;
+
+        pinocchio::centerOfMass(model, data, q, v, zero);
+        EXPECT_LT((robot->getCenterOfMassPosition() - data.com[0]).norm(), 1e-12) << "trial " << trial;
+        EXPECT_LT((robot->getCenterOfMassVelocity() - data.vcom[0]).norm(), 1e-12) << "trial " << trial;
+        EXPECT_LT((robot->getCenterOfMassBiasAcc() - data.acom[0]).norm(), 1e-11) << "trial " << trial;
+        pinocchio::computeCentroidalMomentumTimeVariation(model, data, q, v, zero);
+        EXPECT_LT((robot->getCentroidalMomentum() - data.hg.toVector()).norm(), 1e-12) << "trial " << trial;
+        EXPECT_LT((robot->getCentroidalMomentumBiasRate() - data.dhg.toVector()).norm(), 1e-11) << "trial " << trial;
+        pinocchio::ccrba(model, data, q, v);
+        EXPECT_LT((robot->getCentroidalMomentumMatrix() - data.Ag).norm(), 1e-12) << "trial " << trial;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(FixedAndFloating, EveryJointKind,
+                         ::testing::Values(robot::BaseType::Fixed, robot::BaseType::Floating),
+                         [](const auto& info) { return info.param == robot::BaseType::Fixed ? "Fixed" : "Floating"; });
