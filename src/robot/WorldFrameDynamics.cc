@@ -190,14 +190,16 @@ void WorldFrameDynamics::compute(const Eigen::VectorXd& q, const Eigen::VectorXd
 
 void WorldFrameDynamics::frameJacobian(int joint, const Eigen::Vector3d& point, Eigen::Ref<Eigen::MatrixXd> J) const
 {
-    J.setZero();
     // The columns of the joints on the way to the root, moved from the
-    // origin to the point: u + w x p.
+    // origin to the point (u + w x p); the others are zero. (Fixed-size
+    // blocks: J.setZero() on a strided block is a call per column.)
+    for (Eigen::Index col = 0; col < J.cols(); ++col)
+        J.block<6, 1>(0, col).setZero();
     for (int k = joint; k > 0; k = joints_[k].parent) {
         for (int col = joints_[k].idx_v; col < joints_[k].idx_v + joints_[k].nv; ++col) {
             const auto S = J_.col(col);
-            J.col(col).head<3>() = S.head<3>() + S.tail<3>().cross(point);
-            J.col(col).tail<3>() = S.tail<3>();
+            J.block<3, 1>(0, col) = S.head<3>() + S.tail<3>().cross(point);
+            J.block<3, 1>(3, col) = S.tail<3>();
         }
     }
 }
