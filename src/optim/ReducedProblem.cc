@@ -127,10 +127,20 @@ void ReducedProblem::buildSubstitution()
         const int first = determined_row_[block.columns.start];
         int offset = 0;
         for (const auto& segment : block.constraint->getSegments()) {
-            for (int j = 0; j < segment.size; ++j) {
+            // Consecutive free columns go to consecutive columns of T_D: one
+            // block each.
+            for (int j = 0; j < segment.size;) {
                 const int fi = free_index_[segment.start + j];
-                if (fi >= 0)
-                    T_D_.block(first, fi, rows, 1) = -function.C().block(block.first_row, offset + j, rows, 1);
+                if (fi < 0) {
+                    ++j;
+                    continue;
+                }
+                int count = 1;
+                while (j + count < segment.size && free_index_[segment.start + j + count] == fi + count)
+                    ++count;
+                T_D_.middleCols(fi, count).middleRows(first, rows) =
+                    -function.C().block(block.first_row, offset + j, rows, count);
+                j += count;
             }
             offset += segment.size;
         }

@@ -64,21 +64,28 @@ struct RobotModel::Impl {
     /// The placements, Jacobians, M, bias forces and centroidal quantities
     /// of the current state (compute()), on the tree unpacked from the model.
     WorldFrameDynamics dynamics;
-    Eigen::MatrixXd com_jacobian;
+    // The CoM's Jacobian, velocity and bias acceleration and the centroidal
+    // momentum matrix, made on the first read of a state (centroidal()).
+    Eigen::MatrixXd com_jacobian, Ag;
     Eigen::Vector3d com_velocity, com_bias_acceleration;
-    // The centroidal momentum matrix, copied out only when a task asks for it.
-    Eigen::MatrixXd Ag;
     bool centroidal_dirty = true;
 
     void compute()
     {
         dynamics.compute(q, v, model.gravity.linear());
-        // The linear rows of Ag are each dof's share of m dc.
-        com_jacobian = dynamics.centroidalMomentumMatrix().topRows<3>() / total_mass;
-        com_velocity = dynamics.centroidalMomentum().head<3>() / total_mass;
-        com_bias_acceleration = dynamics.centroidalMomentumBiasRate().head<3>() / total_mass;
         dirty = false;
         centroidal_dirty = true;
+    }
+
+    void computeCentroidal()
+    {
+        dynamics.computeCentroidal(v, model.gravity.linear());
+        // The linear rows of Ag are each dof's share of m dc.
+        Ag = dynamics.centroidalMomentumMatrix();
+        com_jacobian = Ag.topRows<3>() / total_mass;
+        com_velocity = dynamics.centroidalMomentum().head<3>() / total_mass;
+        com_bias_acceleration = dynamics.centroidalMomentumBiasRate().head<3>() / total_mass;
+        centroidal_dirty = false;
     }
 
     /// Where frame f is, in the world, from its joint's placement.
@@ -250,6 +257,14 @@ const RobotModel::Impl& RobotModel::computed() const
     return impl;
 }
 
+const RobotModel::Impl& RobotModel::centroidal() const
+{
+    auto& impl = const_cast<Impl&>(computed());
+    if (impl.centroidal_dirty)
+        impl.computeCentroidal();
+    return impl;
+}
+
 BaseType RobotModel::getBaseType() const { return loaded("getBaseType").base; }
 const std::string& RobotModel::getUrdfUrl() const { return loaded("getUrdfUrl").urdf_url; }
 const std::string& RobotModel::getBaseFrame() const { return loaded("getBaseFrame").base_frame; }
@@ -369,23 +384,20 @@ const Eigen::VectorXd& RobotModel::getGeneralizedBiasForces() const { return com
 const Eigen::VectorXd& RobotModel::getGeneralizedGravityTorques() const { return computed().dynamics.gravityTorques(); }
 double RobotModel::getTotalMass() const { return loaded("getTotalMass").total_mass; }
 Eigen::Vector3d RobotModel::getCenterOfMassPosition() const { return computed().dynamics.centerOfMass(); }
-Eigen::Vector3d RobotModel::getCenterOfMassVelocity() const { return computed().com_velocity; }
-const Eigen::MatrixXd& RobotModel::getCenterOfMassJacobian() const { return computed().com_jacobian; }
-Eigen::Vector3d RobotModel::getCenterOfMassBiasAcc() const { return computed().com_bias_acceleration; }
+Eigen::Vector3d RobotModel::getCenterOfMassVelocity() const { return centroidal().com_velocity; }
+const Eigen::MatrixXd& RobotModel::getCenterOfMassJacobian() const { return centroidal().com_jacobian; }
+Eigen::Vector3d RobotModel::getCenterOfMassBiasAcc() const { return centroidal().com_bias_acceleration; }
 
-const Eigen::MatrixXd& RobotModel::getCentroidalMomentumMatrix() const
+const Eigen::MatrixXd& RobotModel::getCentroidalMomentumMatrix() const { return centroidal().Ag; }
+
+const math::Vector6d& RobotModel::getCentroidalMomentum() const
 {
-    auto& impl = const_cast<Impl&>(computed());
-    if (impl.centroidal_dirty) {
-        impl.Ag = impl.dynamics.centroidalMomentumMatrix();
-        impl.centroidal_dirty = false;
-    }
-    return impl.Ag;
+    return centroidal().dynamics.centroidalMomentum();
 }
 
-const math::Vector6d& RobotModel::getCentroidalMomentum() const { return computed().dynamics.centroidalMomentum(); }
-const math::Vector6d& RobotModel::getCentroidalMomentumBiasRate() const {
-    return computed().dynamics.centroidalMomentumBiasRate();
+const math::Vector6d& RobotModel::getCentroidalMomentumBiasRate() const
+{
+    return centroidal().dynamics.centroidalMomentumBiasRate();
 }
 
 bool RobotModel::hasFrame(const std::string& frame) const

@@ -123,6 +123,7 @@ private:
     void refuseState(Impl& impl, const std::string& why) const;
     void load(const std::string& urdf_xml, const std::string& url, BaseType base);
     const Impl& computed() const;
+    const Impl& centroidal() const; ///< computed(), and the centroidal quantities
     const Impl& loaded(const char* what) const;
 
     std::string name_;
