@@ -33,14 +33,18 @@ constexpr double kFeasibilityTolerance = 1e-6;
 // about 1e-12 there, a failed factorisation of H order one.
 constexpr double kOptimalityTolerance = 1e-6;
 
-/// Whether lb <= a x <= ub holds at x, within the tolerance relative to the
-/// size of the terms, |a| max|x| + |bound|.
-bool sideHolds(double ax, double bound, double terms, bool lower)
+/// Whether lower <= values <= upper holds entry by entry, within the
+/// tolerance relative to the size of the terms (|a| max|x| for a row a x,
+/// max|x| for a variable) and of the bound. An absent side (infinite, or
+/// beyond 1e20) holds by that arithmetic alone; a NaN bound fails.
+template <class Values, class Terms>
+bool sidesHold(const Values& values, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, const Terms& terms)
 {
-    if (!isPresent(bound))
-        return true;
-    const double tolerance = kFeasibilityTolerance * (1.0 + terms + std::abs(bound));
-    return lower ? ax - bound >= -tolerance : bound - ax >= -tolerance;
+    const auto tolerance = [&](const Eigen::VectorXd& bound) {
+        return kFeasibilityTolerance * (1.0 + terms + bound.array().abs());
+    };
+    return (values.array() - lower.array() >= -tolerance(lower)).all() &&
+           (upper.array() - values.array() >= -tolerance(upper)).all();
 }
 
 /// Whether every row of the problem (lbA <= A x <= ubA, lb <= x <= ub)
@@ -49,25 +53,15 @@ bool sideHolds(double ax, double bound, double terms, bool lower)
 bool holds(const Problem& problem, const Eigen::VectorXd& x, Eigen::VectorXd& Ax, Eigen::VectorXd& row_size)
 {
     const auto& A = problem.getConstraintMatrix();
-    const auto& lbA = problem.getLowerBound();
-    const auto& ubA = problem.getUpperBound();
-    const auto& lb = problem.getVariableLowerBound();
-    const auto& ub = problem.getVariableUpperBound();
     const double x_max = x.size() > 0 ? x.cwiseAbs().maxCoeff() : 0.0;
     Ax.noalias() = A * x;
     // sum_j |A_ij|, column by column (A is column-major)
     row_size.setZero(A.rows());
     for (Eigen::Index j = 0; j < A.cols(); ++j)
         row_size += A.col(j).cwiseAbs();
-    for (Eigen::Index i = 0; i < A.rows(); ++i) {
-        const double terms = x_max * row_size[i];
-        if (!sideHolds(Ax[i], lbA[i], terms, true) || !sideHolds(Ax[i], ubA[i], terms, false))
-            return false;
-    }
-    for (Eigen::Index i = 0; i < x.size(); ++i)
-        if (!sideHolds(x[i], lb[i], x_max, true) || !sideHolds(x[i], ub[i], x_max, false))
-            return false;
-    return true;
+    return sidesHold(Ax, problem.getLowerBound(), problem.getUpperBound(), x_max * row_size.array()) &&
+           sidesHold(x, problem.getVariableLowerBound(), problem.getVariableUpperBound(),
+                     Eigen::ArrayXd::Constant(x.size(), x_max));
 }
 /// Whether x, with eiquadprog's multipliers u on its active set (the
 /// equalities, then the inequality rows it keeps active), meets the
