@@ -126,20 +126,23 @@ void WorldFrameDynamics::compute(const Eigen::VectorXd& q, const Eigen::VectorXd
         s.a_lin = parent.a_lin + parent.v_ang.cross(motion_lin) + parent.v_lin.cross(motion_ang);
         s.a_ang = parent.a_ang + parent.v_ang.cross(motion_ang);
 
-        // The body's inertia about the origin: m, h = m c, I_O = I_c + m [c]x'[c]x,
-        // applied to a motion (u, w) as (m u - h x w, I_O w + h x u).
+        // The body's force, by Newton and Euler at its centre of mass c:
+        // f = m (a_c - g) with a_c the classical acceleration of c, and
+        // n_c = I_c dw + w x I_c w, about the origin n = n_c + c x f.
         const Eigen::Vector3d c = s.R * joint.com + s.p;
+        const Eigen::Matrix3d I_c = s.R * joint.inertia * s.R.transpose();
+        const Eigen::Vector3d c_velocity = s.v_lin + s.v_ang.cross(c);
+        const Eigen::Vector3d c_acceleration = s.a_lin + s.a_ang.cross(c) + s.v_ang.cross(c_velocity);
+        s.f = joint.mass * (c_acceleration - gravity);
+        s.n = I_c * s.a_ang + s.v_ang.cross(I_c * s.v_ang) + c.cross(s.f);
+        // Its inertia about the origin, for the subtree sums: m, h = m c,
+        // I_O = I_c + m [c]x'[c]x, applied to a motion (u, w) as
+        // (m u - h x w, I_O w + h x u).
         s.m = joint.mass;
         s.h = joint.mass * c;
-        s.I.noalias() = s.R * joint.inertia * s.R.transpose();
+        s.I = I_c;
         s.I.diagonal().array() += joint.mass * c.squaredNorm();
-        s.I.noalias() -= joint.mass * c * c.transpose();
-        // f_i = Y_i (a_i - g) + v_i x* Y_i v_i, with (u, w) x* (f, n) = (w x f, w x n + u x f).
-        const Eigen::Vector3d a_lin = s.a_lin - gravity;
-        const Eigen::Vector3d momentum_lin = s.m * s.v_lin - s.h.cross(s.v_ang);
-        const Eigen::Vector3d momentum_ang = s.I * s.v_ang + s.h.cross(s.v_lin);
-        s.f = s.m * a_lin - s.h.cross(s.a_ang) + s.v_ang.cross(momentum_lin);
-        s.n = s.I * s.a_ang + s.h.cross(a_lin) + s.v_ang.cross(momentum_ang) + s.v_lin.cross(momentum_lin);
+        s.I.noalias() -= s.h * c.transpose();
     }
 
     // Back to the root: each joint's share of the subtree's force, the
