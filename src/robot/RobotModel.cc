@@ -15,6 +15,7 @@
 
 #include <fstream>
 #include <limits>
+#include <set>
 #include <sstream>
 
 namespace orca::robot {
@@ -29,6 +30,16 @@ Eigen::VectorXd infiniteWhereUnset(Eigen::VectorXd v)
         if (std::abs(v[i]) >= std::numeric_limits<double>::max() / 2)
             v[i] = v[i] > 0 ? kInf : -kInf;
     return v;
+}
+
+/// The 1-dof joints Pinocchio's URDF parser makes, which WorldFrameDynamics computes.
+bool isRevoluteOrPrismatic(const std::string& kind)
+{
+    static const std::set<std::string> kinds = {
+        "JointModelRX",   "JointModelRY",   "JointModelRZ",   "JointModelRevoluteUnaligned",
+        "JointModelRUBX", "JointModelRUBY", "JointModelRUBZ", "JointModelRevoluteUnboundedUnaligned",
+        "JointModelPX",   "JointModelPY",   "JointModelPZ",   "JointModelPrismaticUnaligned"};
+    return kinds.count(kind) > 0;
 }
 
 std::string sizeMismatch(const char* what, Eigen::Index got, Eigen::Index expected)
@@ -194,6 +205,9 @@ void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseT
             throw Error("RobotModel '" + name_ + "': joint '" + model.names[j] + "' has " +
                         std::to_string(joint.nv()) + " degrees of freedom; expected 1-dof joints "
                         "(revolute, continuous, prismatic)");
+        if (!isRevoluteOrPrismatic(joint.shortname()))
+            throw Error("RobotModel '" + name_ + "': joint '" + model.names[j] + "' is a " + joint.shortname() +
+                        "; expected a revolute, continuous or prismatic joint");
         impl->joint_names.push_back(model.names[j]);
         impl->q_index.push_back(joint.idx_q());
         impl->unbounded.push_back(joint.nq() == 2);

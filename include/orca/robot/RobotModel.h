@@ -11,7 +11,7 @@
 
 namespace orca::robot {
 
-/// A robot's kinematic and dynamic model (Pinocchio inside) and its current state.
+/// A robot's kinematic and dynamic model (the description parsed by Pinocchio) and its current state.
 ///
 /// The description is loaded once; each call to setRobotState invalidates the
 /// per-state results (placements, Jacobians, mass matrix, bias forces, centre
