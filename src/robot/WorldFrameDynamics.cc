@@ -36,6 +36,8 @@ WorldFrameDynamics::WorldFrameDynamics(std::vector<TreeJoint> joints, const Eige
     gravity_torques_.setZero(nv);
 }
 
+// (In two fixed-size halves: a comma initialiser of two 3-vectors into the
+// 6-row column draws GCC 12's array-bounds warning under AVX.)
 void WorldFrameDynamics::setJacobianColumn(int col, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular)
 {
     J_.col(col).head<3>() = linear;

@@ -42,9 +42,9 @@ struct TreeJoint {
 /// and coming back, with Yc_i the inertia of the subtree at i:
 ///     (C + G)_i = S_i' F_i,  F_i = f_i + sum over children F_child
 ///     Ag_i = Yc_i S_i,       M_i,subtree = S_i' Ag_subtree      (CRBA)
-/// The centroidal momentum matrix Ag is then moved from the origin to the
-/// centre of mass c (n_c = n_O + f x c), and M mirrored from its upper
-/// triangle. Joint 0 is the world.
+/// M is made below its diagonal and mirrored; the centroidal momentum
+/// matrix Ag is moved from the origin to the centre of mass c
+/// (n_c = n_O + f x c) on demand. Joint 0 is the world.
 class WorldFrameDynamics {
 public:
     WorldFrameDynamics() = default;
@@ -68,9 +68,8 @@ public:
     Eigen::Matrix<double, 6, 1> frameBiasAcceleration(int joint, const Eigen::Vector3d& point) const;
 
     const Eigen::MatrixXd& massMatrix() const { return M_; }
-    const Eigen::VectorXd& biasForces() const { return bias_; }    ///< C + G
+    const Eigen::VectorXd& biasForces() const { return bias_; }                ///< C + G
     const Eigen::VectorXd& gravityTorques() const { return gravity_torques_; } ///< G
-    double totalMass() const { return state_[0].m; }
     const Eigen::Vector3d& centerOfMass() const { return com_; }
     /// After computeCentroidal: Ag, with the centroidal momentum h = Ag nu
     /// [linear; angular about the CoM], and its rate.
@@ -81,8 +80,8 @@ public:
 
 private:
     /// Per joint: the joint frame's placement, the spatial velocity and
-    /// acceleration (dnu = 0) of its body, the force it needs, then the
-    /// force and the inertia of its subtree.
+    /// acceleration (dnu = 0) of its body, and the force the body needs and
+    /// its inertia, which the way back turns into its subtree's.
     struct State {
         Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
         Eigen::Vector3d p = Eigen::Vector3d::Zero();
@@ -107,7 +106,7 @@ private:
     std::vector<RotationTerms> rotation_terms_;
     std::vector<State> state_;
     Eigen::VectorXd armature_;
-    Eigen::Matrix<double, 6, Eigen::Dynamic> J_; ///< S_i, joint by joint, [linear; angular]
+    Eigen::Matrix<double, 6, Eigen::Dynamic> J_;  ///< S_i, joint by joint, [linear; angular]
     Eigen::Matrix<double, 6, Eigen::Dynamic> Ag_; ///< about the origin until computeCentroidal
     Eigen::MatrixXd M_;
     Eigen::VectorXd bias_, gravity_torques_;
