@@ -46,16 +46,25 @@ Reference loadReference(const robot::RobotModel& robot)
     return ref;
 }
 
-/// Pinocchio's (q, v) for the state orca was given: the free flyer takes the
-/// root pose and the root twist expressed in the root frame.
+/// Pinocchio's (q, v) for the state orca was given: a continuous joint's
+/// angle as (cos, sin), and the free flyer takes the root pose and the root
+/// twist expressed in the root frame.
 void toPinocchio(const robot::RobotModel& robot, const Eigen::Matrix4d& world_H_base, const Eigen::VectorXd& base_vel,
-                 const Reference& ref, Eigen::VectorXd& q, Eigen::VectorXd& v)
+                 const pinocchio::Model& model, Eigen::VectorXd& q, Eigen::VectorXd& v)
 {
-    const int n = robot.getNrOfDegreesOfFreedom();
-    q = pinocchio::neutral(ref.model);
-    v.setZero(ref.model.nv);
-    q.tail(n) = robot.getJointPos();
-    v.tail(n) = robot.getJointVel();
+    q = pinocchio::neutral(model);
+    v.setZero(model.nv);
+    const int first = robot.isFloatingBase() ? 2 : 1;
+    for (int i = 0; i < robot.getNrOfDegreesOfFreedom(); ++i) {
+        const auto& joint = model.joints[first + i];
+        if (joint.nq() == 2) {
+            q[joint.idx_q()] = std::cos(robot.getJointPos()[i]);
+            q[joint.idx_q() + 1] = std::sin(robot.getJointPos()[i]);
+        } else {
+            q[joint.idx_q()] = robot.getJointPos()[i];
+        }
+        v[joint.idx_v()] = robot.getJointVel()[i];
+    }
     if (robot.isFloatingBase()) {
         const Eigen::Matrix3d R = world_H_base.topLeftCorner<3, 3>();
         q.head<3>() = world_H_base.topRightCorner<3, 1>();
@@ -79,7 +88,7 @@ void setRandomState(robot::RobotModel& robot, const Reference& ref, std::mt19937
         robot.setRobotState(world_H_base, q, base_vel, qd, Eigen::Vector3d(0, 0, -9.81));
     else
         robot.setRobotState(q, qd);
-    toPinocchio(robot, world_H_base, base_vel, ref, pin_q, pin_v);
+    toPinocchio(robot, world_H_base, base_vel, ref.model, pin_q, pin_v);
 }
 
 class DynamicsAgainstRnea : public ::testing::TestWithParam<std::pair<std::string, robot::BaseType>> {};
@@ -234,7 +243,7 @@ TEST(ControllerCycle, TorqueIsRneaOfTheAccelerationsAndTheTaskIsRealised)
         ASSERT_TRUE(controller.update(0.0, 0.001)) << optim::toString(controller.getReturnCode());
         const Eigen::VectorXd dnu = controller.getJointAccelerationCommand();
         Eigen::VectorXd pin_q, pin_v;
-        toPinocchio(*robot, Eigen::Matrix4d::Identity(), Eigen::VectorXd::Zero(6), ref, pin_q, pin_v);
+        toPinocchio(*robot, Eigen::Matrix4d::Identity(), Eigen::VectorXd::Zero(6), ref.model, pin_q, pin_v);
         const Eigen::VectorXd tau = pinocchio::rnea(ref.model, *ref.data, pin_q, pin_v, dnu);
         const auto torques = controller.getControlVariableMapping().getSegment(optim::ControlVariable::JointTorque);
         EXPECT_LT((controller.getSolution().segment(torques.start, torques.size) - tau).norm(), 1e-6 * tau.norm())
@@ -295,34 +304,6 @@ std::string everyJointKindUrdf()
            joint("tool_mount", "fixed", "oblique_slider", "tool", "0.05 0 0.02", "0.3 0 0", "") + "</robot>";
 }
 
-/// Pinocchio's (q, v) for orca's state on the tree (a continuous joint is
-/// (cos, sin) in Pinocchio's q).
-void toPinocchioCoordinates(const robot::RobotModel& robot, const pinocchio::Model& model,
-                            const Eigen::Matrix4d& world_H_base, const Eigen::VectorXd& base_vel, Eigen::VectorXd& q,
-                            Eigen::VectorXd& v)
-{
-    q = pinocchio::neutral(model);
-    v.setZero(model.nv);
-    const int first = robot.isFloatingBase() ? 2 : 1;
-    for (int i = 0; i < robot.getNrOfDegreesOfFreedom(); ++i) {
-        const auto& joint = model.joints[first + i];
-        if (joint.nq() == 2) {
-            q[joint.idx_q()] = std::cos(robot.getJointPos()[i]);
-            q[joint.idx_q() + 1] = std::sin(robot.getJointPos()[i]);
-        } else {
-            q[joint.idx_q()] = robot.getJointPos()[i];
-        }
-        v[joint.idx_v()] = robot.getJointVel()[i];
-    }
-    if (robot.isFloatingBase()) {
-        const Eigen::Matrix3d R = world_H_base.topLeftCorner<3, 3>();
-        q.head<3>() = world_H_base.topRightCorner<3, 1>();
-        q.segment<4>(3) = Eigen::Quaterniond(R).coeffs();
-        v.head<3>() = R.transpose() * base_vel.head<3>();
-        v.segment<3>(3) = R.transpose() * base_vel.tail<3>();
-    }
-}
-
 class EveryJointKind : public ::testing::TestWithParam<robot::BaseType> {};
 
 } // namespace
@@ -362,7 +343,7 @@ TEST_P(EveryJointKind, MatchPinocchioOnEveryFrame)
             robot->setRobotState(joint_pos, joint_vel);
         model.gravity.linear(robot->getGravity());
         Eigen::VectorXd q, v;
-        toPinocchioCoordinates(*robot, model, world_H_base, base_vel, q, v);
+        toPinocchio(*robot, world_H_base, base_vel, model, q, v);
         const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.nv);
 
         pinocchio::forwardKinematics(model, data, q, v, zero);
