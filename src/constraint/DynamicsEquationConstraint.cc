@@ -30,6 +30,12 @@ void DynamicsEquationConstraint::setExternalWrenchOwners(std::vector<const commo
     owners_ = std::move(owners);
 }
 
+optim::DeterminedColumns DynamicsEquationConstraint::determinedColumns() const
+{
+    const auto& layout = mapping();
+    return {layout.getSize(ControlVariable::FloatingBaseWrench), layout.getSegment(ControlVariable::JointTorque)};
+}
+
 void DynamicsEquationConstraint::onResize()
 {
     const auto& layout = mapping();

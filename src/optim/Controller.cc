@@ -5,13 +5,10 @@
 #include <orca/robot/RobotModel.h>
 #include <orca/task/RegularisationTask.h>
 
-#include "optim/CascadeLevel.h"
-#include "optim/GeneralizedProjectors.h"
-#include "optim/HeldOptimum.h"
-#include "optim/LevelOptimum.h"
-#include "optim/ReducedProblem.h"
-#include "optim/TaskPriorities.h"
+#include "optim/PairwisePriorities.h"
+#include "optim/QPAssembler.h"
 #include "optim/TorqueOutput.h"
+#include "strategy/Strategy.h"
 
 #include <algorithm>
 #include <cmath>
@@ -41,15 +38,14 @@ Controller::Controller(std::string name, std::shared_ptr<robot::RobotModel> robo
                        QPSolverImplType solver)
     : name_(std::move(name))
     , robot_(std::move(robot))
-    , strategy_(strategy)
 {
     if (!robot_ || !robot_->isInitialized())
         throw Error("Controller '" + name_ + "': the robot model must be loaded (loadModelFromFile) before "
                     "building a controller on it");
-    task_priorities_ = std::make_unique<TaskPriorities>();
-    projectors_ = std::make_unique<GeneralizedProjectors>();
-    held_optimum_ = std::make_unique<HeldOptimum>();
-    levels_.push_back(std::make_unique<CascadeLevel>(solver));
+    strategy_ = Strategy::create(strategy, solver);
+    priorities_ = std::make_unique<PairwisePriorities>();
+    reference_ = std::make_unique<QPAssembler>();
+    reference_->setReduction(false);
     mapping_ = std::make_shared<ControlVariableMapping>(robot_->getNrOfDegreesOfFreedom(), robot_->isFloatingBase());
 
     dynamics_ = std::make_shared<constraint::DynamicsEquationConstraint>("DynamicsEquation");
@@ -61,14 +57,6 @@ Controller::Controller(std::string name, std::shared_ptr<robot::RobotModel> robo
     global_regularisation_ = std::make_shared<task::RegularisationTask<ControlVariable::X>>("GlobalRegularisation");
     global_regularisation_->setWeight(kDefaultGlobalRegularisation);
     addTask(global_regularisation_);
-
-    // What the dynamics and tau_fb = 0 determine outright (see ReducedProblem).
-    const auto torque = mapping_->getSegment(ControlVariable::JointTorque);
-    const auto base_wrench = mapping_->getSegment(ControlVariable::FloatingBaseWrench);
-    std::vector<ReducedProblem::Determining> determining{{dynamics_.get(), base_wrench.size, torque}};
-    if (floating_base_)
-        determining.push_back({floating_base_.get(), 0, base_wrench});
-    levels_.front()->reduced.setDetermining(std::move(determining));
 
     const int ndof = robot_->getNrOfDegreesOfFreedom();
     solution_.setZero(mapping_->getTotalSize());
@@ -127,9 +115,6 @@ void Controller::layoutChanged()
         task->resize();
     for (auto& constraint : constraints_)
         constraint->resize();
-    for (auto& optimum : optima_)
-        optimum->follow(mapping_);
-    projectors_->follow(mapping_);
     solution_.setZero(mapping_->getTotalSize());
 }
 
@@ -202,11 +187,7 @@ void Controller::remove(Objects& objects, const std::string& name)
     }
     const auto keep_alive = *it; // detach may still read it
     objects.erase(it);
-    optima_.erase(std::remove_if(optima_.begin(), optima_.end(),
-                                 [&](const auto& optimum) { return &optimum->held() == object; }),
-                  optima_.end());
-    task_priorities_->forget(*object);
-    projectors_->forget(*object);
+    priorities_->forget(*object);
     detach(*keep_alive);
 }
 
@@ -344,168 +325,29 @@ const Eigen::VectorXd& Controller::getTorqueRateLimit() const { return output_->
 
 CommandSource Controller::getCommandSource() const { return output_->source(); }
 
+void Controller::setProblemReduction(bool reduce) { strategy_->setProblemReduction(reduce); }
+bool Controller::getProblemReduction() const { return strategy_->getProblemReduction(); }
+int Controller::getNumberOfSolvedLevels() const { return strategy_->solvedLevels(); }
+const Problem& Controller::getSolvedProblem() const { return strategy_->solvedProblem(); }
+const QPSolver& Controller::getSolver() const { return strategy_->solver(); }
+QPSolver& Controller::getSolver() { return strategy_->solver(); }
+
 const Problem& Controller::getProblem() const
 {
-    if (!problem_current_) {
-        problem_.build(mapping_->getTotalSize(), active_tasks_, active_constraints_);
-        problem_current_ = true;
+    if (!reference_current_) {
+        std::vector<WeightedRows> cost{formulation_.regularisation};
+        cost.insert(cost.end(), formulation_.tasks.begin(), formulation_.tasks.end());
+        reference_->build(formulation_.size, cost, formulation_.constraints);
+        reference_current_ = true;
     }
-    return problem_;
-}
-
-const Problem& Controller::getSolvedProblem() const
-{
-    const int solved = std::max(solved_levels_, 1);
-    const auto& last = *levels_[solved - 1];
-    if (!reduce_)
-        return last.full;
-    return solved == 1 ? last.reduced.problem() : last.lower.problem();
-}
-
-const QPSolver& Controller::getSolver() const { return *levels_.front()->solver; }
-QPSolver& Controller::getSolver() { return *levels_.front()->solver; }
-
-ReturnCode Controller::solveLevel(CascadeLevel& level, const std::vector<task::GenericTask*>& tasks,
-                                  const std::vector<constraint::GenericConstraint*>& constraints)
-{
-    ++solved_levels_;
-    const int size = mapping_->getTotalSize();
-    ReturnCode code = ReturnCode::Success;
-    if (reduce_)
-        code = level.reduced.build(size, tasks, constraints);
-    else
-        level.full.build(size, tasks, constraints);
-    const Problem& problem = reduce_ ? level.reduced.problem() : level.full;
-    // A NaN or an infinity from a task or a constraint is named rather than
-    // handed to the solver (which may take it for infeasibility).
-    if ((code != ReturnCode::Success || !problem.isFinite()) && findNonFiniteInput())
-        return ReturnCode::InvalidInput;
-    if (code != ReturnCode::Success)
-        return code;
-    if (reduce_ && problem.getNumberOfVariables() == 0) {
-        // The equalities determine X: nothing is left to optimise, only to check.
-        code = level.reduced.checkDeterminedSolution();
-        if (code == ReturnCode::Success)
-            level.reduced.recover(Eigen::VectorXd(), solution_);
-        return code;
-    }
-    code = level.solver->solve(problem);
-    if (code != ReturnCode::Success)
-        return code;
-    if (reduce_)
-        level.reduced.recover(level.solver->getPrimalSolution(), solution_);
-    else
-        solution_ = level.solver->getPrimalSolution().head(size); // the slacks left out
-    return ReturnCode::Success;
-}
-
-ReturnCode Controller::solveByPriority()
-{
-    // This cycle's levels: the priority levels of the active tasks, highest first.
-    priorities_.clear();
-    for (const auto* task : active_tasks_)
-        if (task != global_regularisation_.get())
-            priorities_.push_back(task->getPriorityLevel());
-    std::sort(priorities_.begin(), priorities_.end());
-    priorities_.erase(std::unique(priorities_.begin(), priorities_.end()), priorities_.end());
-    if (priorities_.empty())
-        priorities_.push_back(0);
-    const auto& first = *levels_.front();
-    while (levels_.size() < priorities_.size()) {
-        levels_.push_back(std::make_unique<CascadeLevel>(first.solver->getImplType()));
-        levels_.back()->reduced.setDetermining(first.reduced.getDetermining());
-    }
-
-    // On the reduced problem, the first level eliminates every equality
-    // constraint and the levels below work on its variables v, holding the
-    // levels above as equalities on v (HeldOptimum, LevelReduction). On the
-    // full problem, each level holds them as constraints on X (LevelOptimum).
-    held_.clear();
-    auto& first_reduced = levels_.front()->reduced;
-    for (std::size_t k = 0; k < priorities_.size(); ++k) {
-        auto& level = *levels_[k];
-        if (k > 0) {
-            level.solver->setTolerance(first.solver->getTolerance());
-            level.solver->setIterationBudget(first.solver->getIterationBudget());
-            level.solver->setTimeBudget(first.solver->getTimeBudget());
-        }
-        level.tasks.clear();
-        for (auto* task : active_tasks_)
-            if (task == global_regularisation_.get() || task->getPriorityLevel() == priorities_[k])
-                level.tasks.push_back(task);
-        if (reduce_ && k > 0) {
-            held_optimum_->holdTasks(first_reduced, levels_[k - 1]->tasks, global_regularisation_.get());
-            held_optimum_->holdAt(reduced_solution_);
-            const ReturnCode code = solveLowerLevel(level);
-            if (code != ReturnCode::Success)
-                return code;
-            continue;
-        }
-        // Every hard constraint; the soft ones at the first level, then with
-        // their slack held; the tasks of the levels above at their optimum,
-        // all taken at the last level's solution.
-        level.constraints.clear();
-        for (auto* constraint : active_constraints_) {
-            if (k == 0 || !constraint->isSoft()) {
-                level.constraints.push_back(constraint);
-                continue;
-            }
-            auto& held = optimumOf(*constraint);
-            held.holdAt(solution_);
-            level.constraints.push_back(&held);
-        }
-        for (auto* optimum : held_) {
-            optimum->holdAt(solution_);
-            level.constraints.push_back(optimum);
-        }
-        const ReturnCode code = solveLevel(level, level.tasks, level.constraints);
-        if (code != ReturnCode::Success)
-            return code;
-        if (reduce_) {
-            const Problem& problem = first_reduced.problem();
-            if (problem.getNumberOfVariables() == 0)
-                return ReturnCode::Success; // the equalities determine X: no level below can change it
-            reduced_solution_ = level.solver->getPrimalSolution();
-            held_optimum_->clear(problem.getNumberOfVariables());
-            held_optimum_->holdSlacks(first_reduced, level.constraints);
-            continue;
-        }
-        for (const auto* task : level.tasks)
-            if (task != global_regularisation_.get())
-                held_.push_back(&optimumOf(*task));
-    }
-    if (reduce_ && priorities_.size() > 1)
-        first_reduced.recover(reduced_solution_, solution_);
-    return ReturnCode::Success;
-}
-
-ReturnCode Controller::solveLowerLevel(CascadeLevel& level)
-{
-    ++solved_levels_;
-    auto& first = levels_.front()->reduced;
-    first.buildCost(level.tasks, level.lower.hessian(), level.lower.gradient());
-    ReturnCode code = level.lower.build(first.problem(), held_optimum_->G(), held_optimum_->h(), reduced_solution_);
-    if (code != ReturnCode::Success)
-        return code;
-    const Problem& problem = level.lower.problem();
-    if (!problem.isFinite() && findNonFiniteInput())
-        return ReturnCode::InvalidInput;
-    if (problem.getNumberOfVariables() == 0) {
-        // The levels above determine v, and v* satisfies them: it stays.
-        return ReturnCode::Success;
-    }
-    code = level.solver->solve(problem);
-    if (code != ReturnCode::Success)
-        return code;
-    level.lower.recover(level.solver->getPrimalSolution(), reduced_solution_);
-    return ReturnCode::Success;
+    return reference_->problem();
 }
 
 const task::GenericTask& Controller::prioritisedTask(const std::string& name) const
 {
-    if (strategy_ != ResolutionStrategy::Generalized)
+    if (strategy_->type() != ResolutionStrategy::Generalized)
         throw Error("Controller '" + name_ + "': pairwise task priorities are for the Generalized resolution "
-                    "strategy; this controller's is " + toString(strategy_) + " (use setPriorityLevel)");
+                    "strategy; this controller's is " + toString(strategy_->type()) + " (use setPriorityLevel)");
     const auto task = getTask(name);
     if (task == global_regularisation_)
         throw Error("Controller '" + name_ + "': the global regularisation has no priority");
@@ -525,12 +367,12 @@ void Controller::setTaskPriority(const std::string& higher, const std::string& l
     if (!(transition_duration >= 0.0) || !std::isfinite(transition_duration))
         throw Error("Controller '" + name_ + "': priority transition duration " +
                     std::to_string(transition_duration) + ": expected a finite value >= 0 (seconds)");
-    task_priorities_->set(above, below, value, transition_duration);
+    priorities_->set(above, below, value, transition_duration);
 }
 
 double Controller::getTaskPriority(const std::string& higher, const std::string& lower) const
 {
-    return task_priorities_->get(prioritisedTask(higher), prioritisedTask(lower));
+    return priorities_->get(prioritisedTask(higher), prioritisedTask(lower));
 }
 
 void Controller::exchangeTaskPriorities(const std::string& a, const std::string& b, double transition_duration)
@@ -541,39 +383,38 @@ void Controller::exchangeTaskPriorities(const std::string& a, const std::string&
     setTaskPriority(b, a, a_over_b, transition_duration);
 }
 
-bool Controller::priorityTransitionInProgress() const { return task_priorities_->inTransition(); }
+bool Controller::priorityTransitionInProgress() const { return priorities_->inTransition(); }
 
-LevelOptimum& Controller::optimumOf(const common::TaskBase& object)
+void Controller::gatherFormulation()
 {
-    for (auto& optimum : optima_)
-        if (&optimum->held() == &object)
-            return *optimum;
-    const auto* task = dynamic_cast<const task::GenericTask*>(&object);
-    optima_.push_back(task ? std::make_unique<LevelOptimum>(*task)
-                           : std::make_unique<LevelOptimum>(dynamic_cast<const constraint::GenericConstraint&>(object)));
-    optima_.back()->follow(mapping_);
-    return *optima_.back();
+    formulation_.clear();
+    formulation_.size = mapping_->getTotalSize();
+    formulation_.accelerations = mapping_->getSize(ControlVariable::GeneralisedAcceleration);
+    formulation_.regularisation = global_regularisation_->rows();
+    for (const auto* task : active_tasks_)
+        formulation_.tasks.push_back(task->rows());
+    for (const auto* constraint : active_constraints_)
+        formulation_.constraints.push_back(constraint->rows());
+    if (strategy_->type() != ResolutionStrategy::Generalized)
+        return;
+    // How strictly each task is above each other, taken in with its ramp.
+    const auto n = static_cast<Eigen::Index>(active_tasks_.size());
+    formulation_.priorities.resize(n, n);
+    for (Eigen::Index i = 0; i < n; ++i)
+        for (Eigen::Index j = 0; j < n; ++j)
+            formulation_.priorities(i, j) =
+                i == j ? 0.0 : priorities_->get(*active_tasks_[j], *active_tasks_[i]) * active_tasks_[j]->getRampFactor();
 }
 
-bool Controller::findNonFiniteInput()
+void Controller::diagnoseFailure()
 {
-    for (const auto* task : active_tasks_) {
-        const auto& norm = task->getEuclidianNorm();
-        if (!norm.E().allFinite() || !norm.f().allFinite()) {
-            return_code_ = ReturnCode::InvalidInput;
-            error_message_ = "task '" + task->getName() + "' gave a NaN or an infinity in E or f";
-            return true;
-        }
+    // A NaN or an infinity from a task or a constraint is named: the solver
+    // may have taken it for infeasibility.
+    if (formulation_.findNonFinite(error_message_)) {
+        return_code_ = ReturnCode::InvalidInput;
+        return;
     }
-    for (const auto* constraint : active_constraints_) {
-        const auto& function = constraint->getConstraintFunction();
-        if (!function.C().allFinite() || function.lowerBound().hasNaN() || function.upperBound().hasNaN()) {
-            return_code_ = ReturnCode::InvalidInput;
-            error_message_ = "constraint '" + constraint->getName() + "' gave a NaN or an infinity in C, or a NaN bound";
-            return true;
-        }
-    }
-    return false;
+    error_message_ = return_code_ == ReturnCode::InvalidInput ? strategy_->error() : std::string();
 }
 
 bool Controller::updateTasksAndSolve(double current_time, double dt)
@@ -587,7 +428,8 @@ bool Controller::updateTasksAndSolve(double current_time, double dt)
         if (!task->isActive())
             continue;
         task->update(current_time, dt);
-        active_tasks_.push_back(task.get());
+        if (task != global_regularisation_)
+            active_tasks_.push_back(task.get());
     }
     active_constraints_.clear();
     for (auto& constraint : constraints_) {
@@ -596,21 +438,15 @@ bool Controller::updateTasksAndSolve(double current_time, double dt)
         constraint->update(current_time, dt);
         active_constraints_.push_back(constraint.get());
     }
+    priorities_->advance(dt);
+    gatherFormulation();
+    reference_current_ = false;
 
-    problem_current_ = false;
-    solved_levels_ = 0;
-    switch (strategy_) {
-    case ResolutionStrategy::MultiLevelWeighted: return_code_ = solveByPriority(); break;
-    case ResolutionStrategy::Generalized:
-        task_priorities_->advance(dt);
-        return_code_ = solveLevel(*levels_.front(),
-                                  projectors_->see(mapping_, active_tasks_, *global_regularisation_, *task_priorities_),
-                                  active_constraints_);
-        break;
-    default: return_code_ = solveLevel(*levels_.front(), active_tasks_, active_constraints_);
-    }
-    if (return_code_ != ReturnCode::Success)
+    return_code_ = strategy_->solve(formulation_, solution_);
+    if (return_code_ != ReturnCode::Success) {
+        diagnoseFailure();
         return false;
+    }
     for (auto* constraint : active_constraints_)
         if (constraint->isSoft())
             constraint->updateViolation(solution_);

@@ -95,11 +95,11 @@ TEST_P(Priorities, ThreeLevelsOnTalosKeepTheDynamicsAndTheContacts)
     EXPECT_LT(std::abs(residual(com, x).norm() - residual(*alone->getTask("com"), alone->getSolution()).norm()), 1e-6);
 }
 
-// On the reduced problem the levels below the first work on the first
-// level's variables, the levels above held as equalities on them
-// (LevelReduction); on the full problem each level holds them as constraints
-// on X (LevelOptimum). Two constructions, one cascade: the same X, cycle
-// after cycle, with soft constraints (their slacks held) among the levels.
+// The levels below the first work on the first level's variables, the
+// levels above held as equalities on them: the reduced variables y, or X
+// itself without the reduction (its equalities then rows of every level).
+// Two first levels, one cascade: the same X, cycle after cycle, with soft
+// constraints (their slacks held) among the levels.
 TEST_P(Priorities, TheReducedCascadeGivesTheFullCascadesSolution)
 {
     auto robot = test::movingTalos();

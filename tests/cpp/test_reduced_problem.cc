@@ -1,6 +1,7 @@
 // The problem the solver gets (every equality eliminated, see
-// src/optim/ReducedProblem.h) has the minimiser of the full one: on random
+// src/optim/QPAssembler.h) has the minimiser of the full one: on random
 // instances both give the same X, on every backend.
+#include "FixedFunctions.h"
 #include "TalosBalanceController.h"
 #include "TestRobots.h"
 
@@ -208,3 +209,45 @@ INSTANTIATE_TEST_SUITE_P(Backends, ReducedProblem,
                          ::testing::Values(optim::QPSolverImplType::proxqp, optim::QPSolverImplType::eiquadprog,
                                            optim::QPSolverImplType::qpOASES),
                          [](const auto& info) { return std::string(optim::toString(info.param)); });
+
+namespace {
+/// An equality on the joint accelerations that declares it gives them.
+class DeterminingConstraint : public test::FixedLinearConstraint {
+public:
+    using FixedLinearConstraint::FixedLinearConstraint;
+    optim::DeterminedColumns determinedColumns() const override { return {0, getSegments().front()}; }
+};
+} // namespace
+
+// Rows that give columns of X outright are substituted, not solved for;
+// each block must involve no column another block gives. The dynamics gives
+// the torques from the accelerations: rows declaring that they give either
+// are refused, and the message names both constraints.
+TEST(DeterminedColumns, ADeclarationThatContradictsTheDynamicsIsRefusedByName)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    std::mt19937 rng(55);
+    test::setRandomState(*robot, rng);
+    const Eigen::VectorXd b = test::randomVector(n, rng);
+    const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+    for (const auto variable : {optim::ControlVariable::JointAcceleration, optim::ControlVariable::JointTorque}) {
+        optim::Controller controller("panda", robot, optim::ResolutionStrategy::OneLevelWeighted,
+                                     optim::QPSolverImplType::eiquadprog);
+        controller.addTask<task::JointAccelerationTask>("posture");
+        controller.addConstraint(std::make_shared<DeterminingConstraint>("declared", variable, I, b, b));
+        controller.activateTasksAndConstraints();
+        EXPECT_FALSE(controller.update(0.0, 0.001));
+        EXPECT_EQ(controller.getReturnCode(), optim::ReturnCode::InvalidInput);
+        const std::string& message = controller.getErrorMessage();
+        EXPECT_NE(message.find("'declared'"), std::string::npos) << message;
+        EXPECT_NE(message.find("'DynamicsEquation'"), std::string::npos) << message;
+        EXPECT_TRUE(std::isfinite(controller.getJointTorqueCommand().sum()));
+        // Undeclared, the same rows are an equality like any other.
+        controller.removeConstraint("declared");
+        auto plain = std::make_shared<test::FixedLinearConstraint>("plain", variable, I, b, b);
+        controller.addConstraint(plain);
+        plain->activate();
+        ASSERT_TRUE(controller.update(0.001, 0.001)) << optim::toString(controller.getReturnCode());
+    }
+}

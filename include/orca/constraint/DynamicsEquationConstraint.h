@@ -37,6 +37,9 @@ public:
 
     /// The equation of motion is what the torques are computed from.
     bool canBeSoft() const override { return false; }
+    /// The joint rows (after the floating base's) have the identity on
+    /// tau_j: they give the joint torques.
+    optim::DeterminedColumns determinedColumns() const override;
 
 protected:
     void onResize() override;

@@ -13,6 +13,8 @@ public:
 
     /// No motor can give a floating-base wrench.
     bool canBeSoft() const override { return false; }
+    /// Its rows are the identity on tau_fb: they give it (0).
+    optim::DeterminedColumns determinedColumns() const override { return {0, getSegments().front()}; }
 
 protected:
     void onResize() override;

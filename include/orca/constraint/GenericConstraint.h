@@ -1,6 +1,7 @@
 #pragma once
 
 #include <orca/common/TaskBase.h>
+#include <orca/formulation/BoundedRows.h>
 #include <orca/math/ConstraintFunction.h>
 
 #include <Eigen/Core>
@@ -39,6 +40,16 @@ public:
 
     /// True when C is the identity on the control variable.
     virtual bool isBound() const { return false; }
+    /// The rows of C that give some columns of X outright (see
+    /// optim::DeterminedColumns); none by default. The reduction substitutes
+    /// them, and checks that C is the identity there.
+    virtual optim::DeterminedColumns determinedColumns() const { return {}; }
+    /// This cycle's rows for the problem: C and its bounds on the
+    /// constraint's columns, and what they determine.
+    optim::BoundedRows rows() const
+    {
+        return {&function_, &getSegments(), isBound(), soft_weight_, determinedColumns(), &getName()};
+    }
 
     /// Makes the constraint soft with the weight w (finite, > 0), or hard
     /// again. Throws orca::Error for a bad weight or a constraint that must

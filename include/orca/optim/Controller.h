@@ -1,5 +1,6 @@
 #pragma once
 
+#include <orca/formulation/Formulation.h>
 #include <orca/optim/ControlVariableMapping.h>
 #include <orca/optim/FallbackPolicy.h>
 #include <orca/optim/Problem.h>
@@ -28,13 +29,10 @@ class DynamicsEquationConstraint;
 
 namespace orca::optim {
 
-class ReducedProblem;
+class Strategy;
+class QPAssembler;
+class PairwisePriorities;
 class TorqueOutput;
-class LevelOptimum;
-class HeldOptimum;
-struct CascadeLevel;
-class TaskPriorities;
-class GeneralizedProjectors;
 
 /// The whole-body controller. Each update(t, dt) reads the robot's state,
 /// updates every active task and constraint, assembles the QP on
@@ -50,22 +48,24 @@ class GeneralizedProjectors;
 /// The default backend is eiquadprog: on the benchmark (README) it is the
 /// fastest on both scenarios and allocates nothing per cycle.
 ///
+/// Each cycle (update) reads in this order: the robot's state, the servos
+/// and the active tasks and constraints, which write their rows; the rows
+/// gathered into one Formulation; the resolution strategy's QPs
+/// (src/strategy/); the output stage (src/optim/TorqueOutput.h).
+///
 /// With ResolutionStrategy::MultiLevelWeighted the tasks are grouped by
 /// priority level (GenericTask::setPriorityLevel, 0 the highest) and solved
-/// as a cascade of QPs, highest level first: each level minimises its own
-/// tasks (weighted within the level, plus the global regularisation) under
-/// every hard constraint and the optimum of the levels above, its tasks
-/// held at the values they reached (see src/optim/LevelOptimum.h). Soft
-/// constraints count at the first level and have their slack held after it.
-/// A task meant only to regularise belongs to the lowest level: held, it
-/// would leave nothing to the levels below.
+/// as a cascade of QPs, highest level first, each holding the levels above
+/// at their optimum (src/strategy/MultiLevelWeighted.h). A task meant only to
+/// regularise belongs to the lowest level: held, it would leave nothing to
+/// the levels below.
 ///
 /// With ResolutionStrategy::Generalized every ordered pair of tasks on the
 /// accelerations has a priority in [0, 1] (setTaskPriority; by default 1
 /// where the priority levels say so, else 0) that may change over a
 /// transition: one weighted QP, each task seeing the accelerations through
 /// its generalized projector (generalized hierarchical control; see
-/// src/optim/GeneralizedProjectors.h). Priorities 1 give the higher tasks
+/// src/strategy/GeneralizedProjectors.h). Priorities 1 give the higher tasks
 /// the result they have alone and the lower ones their null space,
 /// priorities 0 the weighted sum of OneLevelWeighted.
 class Controller {
@@ -159,10 +159,10 @@ public:
     const Problem& getProblem() const;
     /// The problem the solver gets: by default the equalities are eliminated
     /// first (the torques from the dynamics, then the rest by a partition of
-    /// the variables; see src/optim/ReducedProblem.h), which gives the same solution
+    /// the variables; see src/optim/QPAssembler.h), which gives the same solution
     /// on far fewer variables. False gives the solver the full problem.
-    void setProblemReduction(bool reduce) { reduce_ = reduce; }
-    bool getProblemReduction() const { return reduce_; }
+    void setProblemReduction(bool reduce);
+    bool getProblemReduction() const;
     const Problem& getSolvedProblem() const;
     const QPSolver& getSolver() const;
     /// The backend, for its tolerance and budgets (with several priority
@@ -170,7 +170,7 @@ public:
     /// the time budget).
     QPSolver& getSolver();
     /// The number of QPs the last update solved (its priority levels).
-    int getNumberOfSolvedLevels() const { return solved_levels_; }
+    int getNumberOfSolvedLevels() const;
 
     /// Generalized: how strictly task `higher` is above task `lower`, in
     /// [0, 1] (1: `lower` acts only where it leaves `higher` as it would be
@@ -195,13 +195,25 @@ private:
     void layoutChanged();
     /// The objects every controller holds (dynamics, tau_fb = 0, regularisation).
     bool isBuiltIn(const common::TaskBase& object) const;
+    /// Removes the objects whose removal waited for their ramp to end.
+    void removeDeactivated();
+    template <class Objects>
+    void remove(Objects& objects, const std::string& name);
+    /// The task named, for the pairwise priorities (checks the strategy).
+    const task::GenericTask& prioritisedTask(const std::string& name) const;
+
+    /// The cycle, from the objects' update to the solution's torques.
+    bool updateTasksAndSolve(double current_time, double dt);
+    /// The active objects' rows into formulation_.
+    void gatherFormulation();
+    /// After a failed solve: why, in getErrorMessage().
+    void diagnoseFailure();
+    /// g(q) - D dq (without g when removing gravity), at the last valid state.
+    const Eigen::VectorXd& safeCommand();
 
     std::string name_;
     std::shared_ptr<robot::RobotModel> robot_;
     std::shared_ptr<ControlVariableMapping> mapping_;
-    ResolutionStrategy strategy_;
-    mutable Problem problem_;
-    mutable bool problem_current_ = false;
 
     std::vector<std::shared_ptr<task::GenericTask>> tasks_;
     std::vector<std::shared_ptr<constraint::GenericConstraint>> constraints_;
@@ -209,57 +221,29 @@ private:
     std::shared_ptr<constraint::DynamicsEquationConstraint> dynamics_;
     std::shared_ptr<constraint::GenericConstraint> floating_base_; ///< tau_fb = 0, on a floating base
     std::vector<common::TaskBase*> wrench_owners_; ///< in the order of their wrenches in X
+    std::vector<common::TaskBase*> pending_removal_;
+    /// This cycle's active tasks (but the regularisation), in the order of
+    /// formulation_.tasks, and constraints.
     std::vector<task::GenericTask*> active_tasks_;
     std::vector<constraint::GenericConstraint*> active_constraints_;
 
-    bool updateTasksAndSolve(double current_time, double dt);
-    /// One QP: the tasks and constraints given, through `level`'s reduced
-    /// (or full) problem and solver; the result into solution_.
-    ReturnCode solveLevel(CascadeLevel& level, const std::vector<task::GenericTask*>& tasks,
-                          const std::vector<constraint::GenericConstraint*>& constraints);
-    /// MultiLevelWeighted: the cascade, level by level.
-    ReturnCode solveByPriority();
-    /// A level below the first, on the first level's reduced problem with the
-    /// levels above held (LevelReduction); the result into reduced_solution_.
-    ReturnCode solveLowerLevel(CascadeLevel& level);
-    /// The task named, for the pairwise priorities (checks the strategy).
-    const task::GenericTask& prioritisedTask(const std::string& name) const;
-    /// The constraint holding a task (or a soft constraint's slack) at its
-    /// level's optimum, made on first use.
-    LevelOptimum& optimumOf(const common::TaskBase& object);
-    /// After a failed or non-finite build: names the active task or constraint
-    /// that gave a NaN or an infinity (InvalidInput), if one did.
-    bool findNonFiniteInput();
-    /// Removes the objects whose removal waited for their ramp to end.
-    void removeDeactivated();
-    template <class Objects>
-    void remove(Objects& objects, const std::string& name);
+    Formulation formulation_;
+    std::unique_ptr<Strategy> strategy_;
+    std::unique_ptr<PairwisePriorities> priorities_;
+    /// getProblem()'s QP on X, assembled on demand.
+    mutable std::unique_ptr<QPAssembler> reference_;
+    mutable bool reference_current_ = false;
 
-    std::vector<common::TaskBase*> pending_removal_;
-    bool reduce_ = true;
-    /// The QPs: one, or one per priority level; the first has getSolver().
-    std::vector<std::unique_ptr<CascadeLevel>> levels_;
-    int solved_levels_ = 0;
-    std::vector<int> priorities_;                  ///< this cycle's levels, highest first
-    std::vector<std::unique_ptr<LevelOptimum>> optima_;
-    std::vector<LevelOptimum*> held_;              ///< what the levels solved so far hold
-    std::unique_ptr<HeldOptimum> held_optimum_;    ///< the same, on the reduced problem's v
-    Eigen::VectorXd reduced_solution_;             ///< v: the last level's solution on it
-    std::unique_ptr<TaskPriorities> task_priorities_;
-    std::unique_ptr<GeneralizedProjectors> projectors_;
     std::unique_ptr<TorqueOutput> output_;
-    Eigen::VectorXd solution_torque_;     ///< this cycle's, before the output stage
-    Eigen::VectorXd safe_command_, last_gravity_;
-    /// g(q) - D dq (without g when removing gravity), at the last valid state.
-    const Eigen::VectorXd& safeCommand();
-    UpdateCallback on_update_begin_, on_update_end_;
-
-    ReturnCode return_code_ = ReturnCode::NotSolvedYet;
-    std::string error_message_;
-    bool remove_gravity_ = false;
     Eigen::VectorXd solution_;
+    Eigen::VectorXd solution_torque_; ///< this cycle's, before the output stage
     Eigen::VectorXd joint_torque_command_;
     Eigen::VectorXd joint_acceleration_command_;
+    Eigen::VectorXd safe_command_, last_gravity_;
+    bool remove_gravity_ = false;
+    UpdateCallback on_update_begin_, on_update_end_;
+    ReturnCode return_code_ = ReturnCode::NotSolvedYet;
+    std::string error_message_;
 };
 
 } // namespace orca::optim

@@ -10,23 +10,22 @@ class GenericTask;
 namespace orca::constraint {
 class GenericConstraint;
 }
-namespace orca::math {
-class ConstraintFunction;
-}
 
 namespace orca::optim {
 
-/// The quadratic program of one level:
+/// A quadratic program as a backend gets it:
 ///   min_x 1/2 x' H x + x' g   s.t.  lb <= x <= ub,  lbA <= A x <= ubA
-/// assembled from the active tasks (H = sum w E'WE, g = sum w E'Wf, each
-/// embedded in the columns of its control variable) and the active
-/// constraints (bounds from those that are isBound(), rows of A from the rest).
-/// The soft constraints (GenericConstraint::makeSoft) add their equality rows
-/// to the cost and one slack variable per inequality row: x = [X ; s].
+/// (an equality where lbA == ubA). The controller's QPs are made by its
+/// assembler (src/optim/QPAssembler.h): on X = [X ; s], with one slack
+/// variable s per inequality row of a soft constraint, or on the reduced
+/// variables.
 class Problem {
 public:
-    /// Fills H, g, A and the bounds for a vector X of `size` entries. Allocates
-    /// only when the number of variables or constraint rows changes.
+    /// The QP on X of `size` entries from tasks and constraints already
+    /// updated (the controller's getProblem()): H = sum w E'WE, g = sum w E'Wf,
+    /// each embedded in the columns of its control variable; bounds from the
+    /// constraints that are isBound(), intersected, rows of A from the rest.
+    /// Allocates.
     void build(int size, const std::vector<task::GenericTask*>& tasks,
                const std::vector<constraint::GenericConstraint*>& constraints);
 
@@ -50,28 +49,14 @@ public:
     double evaluateCost(const Eigen::VectorXd& x) const;
 
 private:
-    friend class ReducedProblem; // fills a Problem on the reduced variables
-    friend class LevelReduction; // and one on a lower level's
-
-    /// The inequality rows of the soft constraints: one slack variable each.
-    static int countSlackVariables(const std::vector<constraint::GenericConstraint*>& constraints);
-    /// One soft constraint of weight w whose C x reads M v + o on the first
-    /// M.cols() variables v: an equality row i adds 1/2 w (M_i v + o_i - b_i)^2
-    /// to the cost; an inequality row becomes row `row` of A,
-    ///   lb_i - o_i <= M_i v - t / sqrt(w) <= ub_i - o_i,
-    /// with t the variable `slack` costing 1/2 t^2: the slack s = t / sqrt(w)
-    /// costs 1/2 w s^2, and H keeps a unit entry where w (up to 1e6 or more)
-    /// would worsen its conditioning for the solver. Advances row and slack.
-    void addSoftRows(double w, const Eigen::Ref<const Eigen::MatrixXd>& M, const Eigen::Ref<const Eigen::VectorXd>& o,
-                     const math::ConstraintFunction& function, int& row, int& slack);
+    friend class QPAssembler;           // fills the QP of a level
+    friend class LowerLevelElimination; // and, through it, a lower level's
 
     Eigen::MatrixXd H_;
     Eigen::VectorXd g_;
     Eigen::MatrixXd A_;
     Eigen::VectorXd lbA_, ubA_, lb_, ub_;
     int slacks_ = 0;
-    Eigen::MatrixXd soft_rows_; ///< a soft constraint's C embedded in X's columns
-    Eigen::VectorXd soft_offset_; ///< zero: X's columns are the variables
 };
 
 } // namespace orca::optim

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <orca/common/TaskBase.h>
+#include <orca/formulation/WeightedRows.h>
 #include <orca/math/WeightedEuclidianNormFunction.h>
 
 #include <Eigen/Core>
@@ -35,6 +36,12 @@ public:
     const Eigen::MatrixXd& getE() const { return norm_.E(); }
     const Eigen::VectorXd& getf() const { return norm_.f(); }
     const math::WeightedEuclidianNormFunction& getEuclidianNorm() const { return norm_; }
+    /// This cycle's rows for the problem: the function above on the task's
+    /// columns, with the effective weight and the priority level.
+    optim::WeightedRows rows() const
+    {
+        return {&norm_, &getSegments(), getEffectiveWeight(), priority_level_, &getName()};
+    }
 
     /// weight, priority_level and norm_weights, then the TaskBase keys.
     void configure(const common::ConfigurationNode& node) override;

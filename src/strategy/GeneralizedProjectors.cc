@@ -1,7 +1,4 @@
-#include "optim/GeneralizedProjectors.h"
-#include "optim/TaskPriorities.h"
-
-#include <orca/task/GenericTask.h>
+#include "strategy/GeneralizedProjectors.h"
 
 #include <algorithm>
 
@@ -43,10 +40,17 @@ void orthonormaliseRows(const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Ref<E
     }
 }
 
-bool onAcceleration(const task::GenericTask& task, int nv)
+bool onAcceleration(const WeightedRows& task, int nv)
 {
-    return std::any_of(task.getSegments().begin(), task.getSegments().end(),
+    return std::any_of(task.columns->begin(), task.columns->end(),
                        [&](const Segment& s) { return s.size > 0 && s.start < nv; });
+}
+
+/// Whether the task has columns past dnu (then its view is on all of X).
+bool beyondAcceleration(const WeightedRows& task, int nv)
+{
+    return std::any_of(task.columns->begin(), task.columns->end(),
+                       [&](const Segment& s) { return s.size > 0 && s.start + s.size > nv; });
 }
 } // namespace
 
@@ -105,43 +109,46 @@ void GeneralizedProjectors::seeThroughProjector(Prioritised& p)
     p.seen_offset.noalias() += EBA * Bd;
 }
 
-PriorityView& GeneralizedProjectors::viewOf(const task::GenericTask& task,
-                                            const std::shared_ptr<const ControlVariableMapping>& mapping)
+WeightedRows GeneralizedProjectors::viewOf(Prioritised& p, int size) const
 {
-    for (auto& view : views_)
-        if (&view->seen() == &task)
-            return *view;
-    views_.push_back(std::make_unique<PriorityView>(task));
-    views_.back()->follow(mapping);
-    return *views_.back();
+    // E = [W^1/2 E_a P | W^1/2 E_r] on dnu then the rest of X (or dnu alone),
+    // W = 1, with the task's weight: the task's own weight carries its ramp.
+    const bool whole = p.view.cols() > nv_; // (sized in project)
+    auto& E = p.view.E();
+    E.leftCols(nv_) = p.seen;
+    if (whole)
+        E.rightCols(size - nv_) = p.on_rest;
+    p.view.f() = p.seen_offset;
+    return {&p.view, &p.view_columns, p.task->weight, p.task->level, p.task->name};
 }
 
-const std::vector<task::GenericTask*>& GeneralizedProjectors::see(
-    const std::shared_ptr<const ControlVariableMapping>& mapping, const std::vector<task::GenericTask*>& tasks,
-    const task::GenericTask& regularisation, const TaskPriorities& priorities)
+const std::vector<WeightedRows>& GeneralizedProjectors::project(const Formulation& formulation)
 {
-    nv_ = mapping->getSegment(ControlVariable::GeneralisedAcceleration).size; // X's first columns
-    const int rest_of_x = mapping->getTotalSize() - nv_;
+    nv_ = formulation.accelerations; // X's first columns
+    const int rest_of_x = formulation.size - nv_;
+    const auto& tasks = formulation.tasks;
 
     // The tasks on dnu, their rows there.
     int count = 0;
-    for (const auto* task : tasks)
-        if (task != &regularisation && onAcceleration(*task, nv_))
+    for (const auto& task : tasks)
+        if (onAcceleration(task, nv_))
             ++count;
     prioritised_.resize(count);
     int index = 0, all_rows = 0;
     residual_.resize(nv_);
-    for (auto* task : tasks) {
-        if (task == &regularisation || !onAcceleration(*task, nv_))
+    for (int t = 0; t < static_cast<int>(tasks.size()); ++t) {
+        const auto& task = tasks[t];
+        if (!onAcceleration(task, nv_))
             continue;
         Prioritised& p = prioritised_[index++];
-        p.task = task;
-        const auto& norm = task->getEuclidianNorm();
+        p.task = &task;
+        p.index = t;
+        const auto& norm = *task.function;
         const int rows = norm.rows();
         p.on_acceleration.setZero(rows, nv_);
         p.on_rest.setZero(rows, rest_of_x);
         int offset = 0;
-        for (const auto& segment : task->getSegments()) {
+        for (const auto& segment : *task.columns) {
             for (int c = 0; c < segment.size; ++c) {
                 const int col = segment.start + c;
                 if (col < nv_)
@@ -172,14 +179,18 @@ const std::vector<task::GenericTask*>& GeneralizedProjectors::see(
         p.desired.resize(nv_);
         p.seen.resize(rows, nv_);
         p.seen_offset.resize(rows);
+        const int cols = beyondAcceleration(*p.task, nv_) ? formulation.size : nv_;
+        if (p.view.rows() != rows || p.view.cols() != cols)
+            p.view.resize(static_cast<int>(rows), cols);
+        p.view_columns.assign(1, Segment{0, cols});
     }
 
     alpha_.setZero(count, count);
     for (int i = 0; i < count; ++i)
         for (int j = 0; j < count; ++j)
             if (i != j)
-                alpha_(i, j) = std::clamp(priorities.get(*prioritised_[j].task, *prioritised_[i].task), 0.0, 1.0) *
-                               prioritised_[j].task->getRampFactor();
+                alpha_(i, j) =
+                    std::clamp(formulation.priorities(prioritised_[i].index, prioritised_[j].index), 0.0, 1.0);
     // Orthonormal rows for the tasks above or below another (the others are
     // given as they are and project nothing).
     for (int i = 0; i < count; ++i) {
@@ -188,46 +199,29 @@ const std::vector<task::GenericTask*>& GeneralizedProjectors::see(
             orthonormaliseRows(p.on_acceleration, p.basis, residual_, &p.in_basis);
     }
 
-    // Every task as it is, but those with a task above them: their view.
-    seen_.clear();
+    // Every task as it is, but those with a task above them: their view (a
+    // task with nothing above it would see itself, at a higher price). Every
+    // buffer is sized above, so that a change of priorities allocates nothing.
+    cost_.clear();
+    cost_.push_back(formulation.regularisation);
     index = 0;
-    for (auto* task : tasks) {
-        if (task == &regularisation || !onAcceleration(*task, nv_)) {
-            seen_.push_back(task);
+    for (const auto& task : tasks) {
+        if (!onAcceleration(task, nv_)) {
+            cost_.push_back(task);
             continue;
         }
         const int i = index++;
-        // A task with nothing above it is given as it is (its view would be
-        // the task itself, at a higher price). Every buffer is sized above,
-        // so that a change of priorities allocates nothing.
         Prioritised& p = prioritised_[i];
-        PriorityView& view = viewOf(*task, mapping);
         if ((alpha_.row(i).array() <= 0.0).all()) {
-            seen_.push_back(task);
+            cost_.push_back(task);
             continue;
         }
         generalizedProjector(i);
         leastAcceleration(p);
         seeThroughProjector(p);
-        view.see(p.seen, p.on_rest, p.seen_offset);
-        seen_.push_back(&view);
+        cost_.push_back(viewOf(p, formulation.size));
     }
-    return seen_;
-}
-
-void GeneralizedProjectors::follow(const std::shared_ptr<const ControlVariableMapping>& mapping)
-{
-    for (auto& view : views_)
-        view->follow(mapping);
-}
-
-void GeneralizedProjectors::forget(const common::TaskBase& task)
-{
-    views_.erase(std::remove_if(views_.begin(), views_.end(),
-                                [&](const auto& view) {
-                                    return static_cast<const common::TaskBase*>(&view->seen()) == &task;
-                                }),
-                 views_.end());
+    return cost_;
 }
 
 } // namespace orca::optim

@@ -1,22 +1,19 @@
-#include "optim/HeldOptimum.h"
+#include "optim/HeldLevels.h"
 
-#include "optim/ReducedProblem.h"
-
-#include <orca/constraint/GenericConstraint.h>
-#include <orca/task/GenericTask.h>
+#include "optim/QPAssembler.h"
 
 #include <cmath>
 
 namespace orca::optim {
 
-void HeldOptimum::clear(int variables)
+void HeldLevels::clear(int variables)
 {
     rows_ = 0;
     if (G_.cols() != variables)
         G_.resize(G_.rows(), variables);
 }
 
-Eigen::Block<Eigen::MatrixXd> HeldOptimum::appendRows(int rows)
+Eigen::Block<Eigen::MatrixXd> HeldLevels::appendRows(int rows)
 {
     if (rows_ + rows > G_.rows()) {
         G_.conservativeResize(rows_ + rows, Eigen::NoChange);
@@ -30,32 +27,28 @@ Eigen::Block<Eigen::MatrixXd> HeldOptimum::appendRows(int rows)
     return block;
 }
 
-void HeldOptimum::holdTasks(const ReducedProblem& first, const std::vector<task::GenericTask*>& tasks,
-                            const task::GenericTask* except)
+void HeldLevels::holdTasks(const QPAssembler& first, const std::vector<WeightedRows>& tasks)
 {
     const auto ny = first.problem().getNumberOfVariables() - first.problem().getNumberOfSlackVariables();
-    for (const auto* task : tasks) {
-        if (task == except)
-            continue;
-        const auto& norm = task->getEuclidianNorm();
+    for (const auto& task : tasks) {
+        const auto& norm = *task.function;
         auto rows = appendRows(norm.rows());
-        first.mapToReduced(norm.E(), task->getSegments(), rows.leftCols(ny), offset_.head(norm.rows()));
+        first.mapToVariables(norm.E(), *task.columns, rows.leftCols(ny), offset_.head(norm.rows()));
         for (int i = 0; i < norm.rows(); ++i) // (an expression of W would be evaluated into a temporary)
             rows.row(i) *= std::sqrt(norm.getNormWeights()[i]);
     }
 }
 
-void HeldOptimum::holdSlacks(const ReducedProblem& first,
-                             const std::vector<constraint::GenericConstraint*>& constraints)
+void HeldLevels::holdSlacks(const QPAssembler& first, const std::vector<BoundedRows>& constraints)
 {
     const auto ny = first.problem().getNumberOfVariables() - first.problem().getNumberOfSlackVariables();
     auto slack = ny;
-    for (const auto* constraint : constraints) {
-        if (!constraint->isSoft())
+    for (const auto& constraint : constraints) {
+        if (!constraint.isSoft())
             continue;
-        const auto& function = constraint->getConstraintFunction();
+        const auto& function = *constraint.function;
         auto rows = appendRows(function.rows());
-        first.mapToReduced(function.C(), constraint->getSegments(), rows.leftCols(ny), offset_.head(function.rows()));
+        first.mapToVariables(function.C(), *constraint.columns, rows.leftCols(ny), offset_.head(function.rows()));
         for (int i = 0; i < function.rows(); ++i) {
             if (function.lowerBound()[i] == function.upperBound()[i])
                 continue; // an equality row: C P v
@@ -65,7 +58,7 @@ void HeldOptimum::holdSlacks(const ReducedProblem& first,
     }
 }
 
-void HeldOptimum::holdAt(const Eigen::VectorXd& v)
+void HeldLevels::takeValuesAt(const Eigen::VectorXd& v)
 {
     h_.head(rows_).noalias() = G_.topRows(rows_) * v;
 }

@@ -1,4 +1,4 @@
-#include "optim/TaskPriorities.h"
+#include "optim/PairwisePriorities.h"
 
 #include <orca/task/GenericTask.h>
 
@@ -14,7 +14,7 @@ double byLevels(const task::GenericTask& higher, const task::GenericTask& lower)
 }
 } // namespace
 
-const TaskPriorities::Pair* TaskPriorities::find(const task::GenericTask& higher,
+const PairwisePriorities::Pair* PairwisePriorities::find(const task::GenericTask& higher,
                                                  const task::GenericTask& lower) const
 {
     for (const auto& pair : pairs_)
@@ -23,12 +23,12 @@ const TaskPriorities::Pair* TaskPriorities::find(const task::GenericTask& higher
     return nullptr;
 }
 
-TaskPriorities::Pair* TaskPriorities::find(const task::GenericTask& higher, const task::GenericTask& lower)
+PairwisePriorities::Pair* PairwisePriorities::find(const task::GenericTask& higher, const task::GenericTask& lower)
 {
-    return const_cast<Pair*>(static_cast<const TaskPriorities&>(*this).find(higher, lower));
+    return const_cast<Pair*>(static_cast<const PairwisePriorities&>(*this).find(higher, lower));
 }
 
-void TaskPriorities::set(const task::GenericTask& higher, const task::GenericTask& lower, double value,
+void PairwisePriorities::set(const task::GenericTask& higher, const task::GenericTask& lower, double value,
                          double duration)
 {
     const double current = get(higher, lower);
@@ -39,18 +39,18 @@ void TaskPriorities::set(const task::GenericTask& higher, const task::GenericTas
         pairs_.push_back(updated);
 }
 
-double TaskPriorities::get(const task::GenericTask& higher, const task::GenericTask& lower) const
+double PairwisePriorities::get(const task::GenericTask& higher, const task::GenericTask& lower) const
 {
     const Pair* pair = find(higher, lower);
     return pair ? pair->value : byLevels(higher, lower);
 }
 
-bool TaskPriorities::inTransition() const
+bool PairwisePriorities::inTransition() const
 {
     return std::any_of(pairs_.begin(), pairs_.end(), [](const Pair& p) { return p.value != p.to; });
 }
 
-void TaskPriorities::advance(double dt)
+void PairwisePriorities::advance(double dt)
 {
     if (!(std::isfinite(dt) && dt > 0.0))
         return; // as the lifecycle ramps: a bad period does not move them
@@ -67,7 +67,7 @@ void TaskPriorities::advance(double dt)
     }
 }
 
-void TaskPriorities::forget(const common::TaskBase& task)
+void PairwisePriorities::forget(const common::TaskBase& task)
 {
     pairs_.erase(std::remove_if(pairs_.begin(), pairs_.end(),
                                 [&](const Pair& p) {

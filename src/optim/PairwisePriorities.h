@@ -20,7 +20,7 @@ namespace orca::optim {
 /// above lower's (a smaller number), else 0. A new value is reached over a
 /// transition duration along (1 - cos(pi s)) / 2, s from 0 to 1, so that
 /// alpha and its rate are continuous at both ends.
-class TaskPriorities {
+class PairwisePriorities {
 public:
     /// From the current value to `value` over `duration` seconds (0: at once).
     void set(const task::GenericTask& higher, const task::GenericTask& lower, double value, double duration);

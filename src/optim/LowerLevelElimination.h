@@ -11,13 +11,13 @@
 
 namespace orca::optim {
 
-/// A level below the first of the MultiLevelWeighted cascade, on the
-/// reduced problem. The first level's ReducedProblem has already eliminated
-/// what every level shares (the dynamics, the contacts, every equality
-/// constraint): its variables v (y, then the soft constraints' slacks),
-/// its inequalities and its bounds are the same at every level. A lower
-/// level only adds its cost on v and the optimum of the levels above,
-///     G v = h  (HeldOptimum),
+/// A level below the first of a cascade (QPAssembler::buildLowerLevel). The
+/// first level's QP has already eliminated what every level shares (with the
+/// reduction: the dynamics, the contacts, every equality constraint): its
+/// variables v (y, then the soft constraints' slacks), its inequalities and
+/// its bounds are the same at every level. A lower level only adds its cost
+/// on v and the optimum of the levels above,
+///     G v = h  (HeldLevels),
 /// which EqualityPartition solves for pivots of v: v_pivot = v0_pivot - K u,
 /// v = N u + v0. The solver gets, on u,
 ///     min 1/2 u' N'HN u + u' N'(g + H v0)
@@ -25,9 +25,9 @@ namespace orca::optim {
 ///          and those of the pivots as rows of -K.
 /// So the factorisations of the shared equalities are made once per cycle,
 /// not once per level, and each level eliminates only its new rows.
-class LevelReduction {
+class LowerLevelElimination {
 public:
-    /// The level's cost on v, for the caller to fill (ReducedProblem::buildCost).
+    /// The level's cost on v, for the assembler to fill.
     Eigen::MatrixXd& hessian() { return H_; }
     Eigen::VectorXd& gradient() { return g_; }
 

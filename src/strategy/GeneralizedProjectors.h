@@ -1,21 +1,12 @@
 #pragma once
 
-#include <orca/optim/ControlVariableMapping.h>
-
-#include "optim/PriorityView.h"
+#include <orca/formulation/Formulation.h>
 
 #include <Eigen/Core>
 
-#include <memory>
 #include <vector>
 
-namespace orca::task {
-class GenericTask;
-}
-
 namespace orca::optim {
-
-class TaskPriorities;
 
 /// The tasks of ResolutionStrategy::Generalized, as its one QP sees them.
 ///
@@ -30,7 +21,7 @@ class TaskPriorities;
 ///     P_i = I - sum_k alpha_k b_k b_k'.
 /// With every alpha 1, P_i is the projector onto the null space of the tasks
 /// above i; with every alpha 0 it is I; in between it shrinks those
-/// directions by 1 - alpha, continuously. Each alpha_ij is taken times the
+/// directions by 1 - alpha, continuously. Each alpha_ij comes times the
 /// ramp factor of j, so that a task being activated takes its priority as it
 /// comes in.
 ///
@@ -38,7 +29,7 @@ class TaskPriorities;
 /// the acceleration, dnu = sum_i P_i dnu_i, each copy minimising its task
 /// alone. Here the projector acts on what a task sees instead: with dnu_i*
 /// the least acceleration task i asks for, its cost is (for a task on dnu)
-///     w_i || W_i^1/2 E_i P_i (dnu - dnu_i*) ||^2        (PriorityView),
+///     w_i || W_i^1/2 E_i P_i (dnu - dnu_i*) ||^2,
 /// in the one weighted QP on X of OneLevelWeighted, with every constraint
 /// hard and the reduction of the problem as usual. A task blind to the
 /// directions of the tasks above it cannot pull on them: with alpha 1 those
@@ -56,22 +47,22 @@ class TaskPriorities;
 /// as they are.
 class GeneralizedProjectors {
 public:
-    /// This cycle's task list for the QP: `tasks`, each task on dnu with a
-    /// task above it replaced by its view. No allocation after a task's first
-    /// cycle, whatever the priorities do.
-    const std::vector<task::GenericTask*>& see(const std::shared_ptr<const ControlVariableMapping>& mapping,
-                                               const std::vector<task::GenericTask*>& tasks,
-                                               const task::GenericTask& regularisation,
-                                               const TaskPriorities& priorities);
-    /// After X's layout changed.
-    void follow(const std::shared_ptr<const ControlVariableMapping>& mapping);
-    /// A task left the controller.
-    void forget(const common::TaskBase& task);
+    /// This cycle's cost rows for the QP: the regularisation, then each task
+    /// as it is, or, for a task on dnu with a task above it, as it sees dnu
+    /// through its projector: on the whole X (dnu alone when the task is on
+    /// dnu alone),
+    ///     w || W^1/2 (E_a P dnu + E_r r + f) + W^1/2 E_a (I - P) dnu* ||^2,
+    /// E_a its columns on dnu, E_r those on the rest r of X, dnu* =
+    /// (W^1/2 E_a)^+ (-W^1/2 f) the least acceleration it asks for (up to a
+    /// constant when E_a has dependent rows). No allocation after a task's
+    /// first cycle, whatever the priorities do.
+    const std::vector<WeightedRows>& project(const Formulation& formulation);
 
 private:
     /// A task on dnu: its rows there and elsewhere, and how it sees dnu.
     struct Prioritised {
-        task::GenericTask* task;
+        const WeightedRows* task;
+        int index;                       ///< in the formulation's tasks
         Eigen::MatrixXd on_acceleration; ///< W^1/2 E_a (rows x nv)
         Eigen::MatrixXd on_rest;         ///< W^1/2 E on X's other columns
         Eigen::VectorXd sqrt_weights;    ///< W^1/2 (its diagonal)
@@ -87,6 +78,8 @@ private:
         Eigen::VectorXd desired_above;   ///< B dnu*
         Eigen::MatrixXd seen;            ///< W^1/2 E_a P
         Eigen::VectorXd seen_offset;     ///< the view's offset
+        math::WeightedEuclidianNormFunction view; ///< [W^1/2 E_a P | W^1/2 E_r], its offset, W = 1
+        std::vector<Segment> view_columns;        ///< dnu, or all of X
     };
     /// B and A of task `own`: P = I - B' A B.
     void generalizedProjector(int own);
@@ -94,11 +87,11 @@ private:
     static void leastAcceleration(Prioritised& p);
     /// The view's rows and offset.
     static void seeThroughProjector(Prioritised& p);
-    PriorityView& viewOf(const task::GenericTask& task, const std::shared_ptr<const ControlVariableMapping>& mapping);
+    /// The view as rows on its columns, with the task's weight.
+    WeightedRows viewOf(Prioritised& p, int size) const;
 
     std::vector<Prioritised> prioritised_;
-    std::vector<std::unique_ptr<PriorityView>> views_;
-    std::vector<task::GenericTask*> seen_;
+    std::vector<WeightedRows> cost_;
     Eigen::MatrixXd alpha_; ///< alpha(i, j): how strictly prioritised task j is above i
     Eigen::MatrixXd stack_;
     Eigen::VectorXd residual_;

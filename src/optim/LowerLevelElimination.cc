@@ -1,4 +1,4 @@
-#include "optim/LevelReduction.h"
+#include "optim/LowerLevelElimination.h"
 
 #include "math/Gather.h"
 
@@ -10,7 +10,7 @@ namespace orca::optim {
 using math::gatherColumns;
 using math::gatherRows;
 
-ReturnCode LevelReduction::build(const Problem& first, const Eigen::Ref<const Eigen::MatrixXd>& G,
+ReturnCode LowerLevelElimination::build(const Problem& first, const Eigen::Ref<const Eigen::MatrixXd>& G,
                                  const Eigen::Ref<const Eigen::VectorXd>& h, const Eigen::VectorXd& v_star)
 {
     if (!partition_.solve(G, h))
@@ -88,7 +88,7 @@ ReturnCode LevelReduction::build(const Problem& first, const Eigen::Ref<const Ei
     return ReturnCode::Success;
 }
 
-void LevelReduction::recover(const Eigen::VectorXd& u, Eigen::VectorXd& v) const
+void LowerLevelElimination::recover(const Eigen::VectorXd& u, Eigen::VectorXd& v) const
 {
     const auto& free = partition_.free();
     const auto& pivots = partition_.pivots();

@@ -1,0 +1,81 @@
+#include "strategy/MultiLevelWeighted.h"
+
+#include <algorithm>
+
+namespace orca::optim {
+
+void MultiLevelWeighted::gatherLevel(const Formulation& formulation, int level)
+{
+    cost_.clear();
+    cost_.push_back(formulation.regularisation);
+    for (const auto& task : formulation.tasks)
+        if (task.level == level)
+            cost_.push_back(task);
+}
+
+void MultiLevelWeighted::gatherHeld(const Formulation& formulation, int level)
+{
+    held_tasks_.clear();
+    for (const auto& task : formulation.tasks)
+        if (task.level == level)
+            held_tasks_.push_back(task);
+}
+
+ReturnCode MultiLevelWeighted::solve(const Formulation& formulation, Eigen::VectorXd& x)
+{
+    solved_levels_ = 0;
+    levels_.clear();
+    for (const auto& task : formulation.tasks)
+        levels_.push_back(task.level);
+    std::sort(levels_.begin(), levels_.end());
+    levels_.erase(std::unique(levels_.begin(), levels_.end()), levels_.end());
+    if (levels_.empty())
+        levels_.push_back(0);
+
+    gatherLevel(formulation, levels_.front());
+    ReturnCode code = solveFirstLevel(cost_, formulation, x);
+    const Problem& first = assembler_.problem();
+    if (code != ReturnCode::Success || levels_.size() == 1 || first.getNumberOfVariables() == 0)
+        return code; // (with no variable the equalities determine X: no level below can change it)
+
+    // The levels below hold the soft constraints' slacks and the tasks of
+    // every level above, all at the last level's solution v.
+    v_ = solver_->getPrimalSolution();
+    held_.clear(first.getNumberOfVariables());
+    held_.holdSlacks(assembler_, formulation.constraints);
+    while (lower_solvers_.size() + 1 < levels_.size())
+        lower_solvers_.push_back(QPSolver::create(solver_->getImplType()));
+    for (std::size_t k = 1; k < levels_.size(); ++k) {
+        gatherHeld(formulation, levels_[k - 1]);
+        held_.holdTasks(assembler_, held_tasks_);
+        held_.takeValuesAt(v_);
+        gatherLevel(formulation, levels_[k]);
+        ++solved_levels_;
+        code = assembler_.buildLowerLevel(k, cost_, held_, v_);
+        if (code != ReturnCode::Success)
+            return code;
+        const Problem& problem = assembler_.lowerLevelProblem(k);
+        if (!problem.isFinite())
+            return ReturnCode::NumericalFailure;
+        if (problem.getNumberOfVariables() == 0)
+            continue; // the levels above determine v, and v satisfies them: it stays
+        auto& solver = *lower_solvers_[k - 1];
+        solver.setTolerance(solver_->getTolerance());
+        solver.setIterationBudget(solver_->getIterationBudget());
+        solver.setTimeBudget(solver_->getTimeBudget());
+        code = solver.solve(problem);
+        if (code != ReturnCode::Success)
+            return code;
+        assembler_.recoverLowerLevel(k, solver.getPrimalSolution(), v_);
+    }
+    assembler_.recover(v_, x);
+    return ReturnCode::Success;
+}
+
+const Problem& MultiLevelWeighted::solvedProblem() const
+{
+    return solved_levels_ <= 1 ? assembler_.problem()
+                               : assembler_.lowerLevelProblem(static_cast<std::size_t>(solved_levels_ - 1));
+}
+
+} // namespace orca::optim
