@@ -9,7 +9,7 @@ PREFIX_PATH = $$($(PYTHON) -m orca --cmake-prefix-path)
 # use the orca (and dependencies) of the current Python environment.
 CONFIGURE = cmake -U "*_DIR" -DCMAKE_PREFIX_PATH="$(PREFIX_PATH)"
 
-.PHONY: system-packages install install-test demo demo-cpp test test-cpp test-python test-sanitizers fuzz bench clean
+.PHONY: system-packages install install-test demo demo-cpp test test-cpp test-python test-sanitizers fuzz bench check-modules clean
 
 system-packages:
 	bash scripts/install-system-packages.sh
@@ -62,6 +62,11 @@ bench: install
 	# (libtsid's own run path is only $$ORIGIN: its dependencies are found through the wheels' lib directory)
 	OMP_NUM_THREADS=1 LD_LIBRARY_PATH="$$($(PYTHON) -m cmeel cmake)/lib" \
 	  $(BUILD)/bench/bench_controller --cycles 5000 --warmup 500
+
+# Each module includes only the modules before it (the order is in the script).
+# Not part of `make test` until the tree follows it.
+check-modules:
+	$(PYTHON) scripts/check-module-order.py
 
 clean:
 	rm -rf $(BUILD)
