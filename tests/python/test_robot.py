@@ -1,0 +1,71 @@
+"""orca.robot from Python: package URIs, and the Panda's RobotModel against Pinocchio."""
+
+from pathlib import Path
+
+import numpy as np
+import pinocchio
+import pytest
+
+import orca
+
+from panda_helpers import HAND, NDOF, PANDA, Q0, panda, random_state
+
+
+def test_package_uris_resolve():
+    path = orca.robot.resolvePackageUri(PANDA)
+    assert Path(path).is_file() and path.endswith("panda.urdf")
+    assert any(Path(root).is_dir() for root in orca.robot.packageSearchRoots())
+    with pytest.raises(RuntimeError, match="no-such-package"):
+        orca.robot.resolvePackageUri("package://no-such-package/robot.urdf")
+
+
+def test_robot_model_matches_pinocchio(reference):
+    model, data = reference
+    q, v = random_state(2)
+    robot = panda(q, v)
+
+    assert robot.getNrOfDegreesOfFreedom() == model.nv == NDOF
+    assert robot.getJointNames() == list(model.names[1:])
+    np.testing.assert_array_equal(robot.getJointPos(), q)
+    np.testing.assert_array_equal(robot.getJointVel(), v)
+    np.testing.assert_allclose(robot.getJointPosMin(), model.lowerPositionLimit)
+    np.testing.assert_allclose(robot.getJointPosMax(), model.upperPositionLimit)
+    np.testing.assert_allclose(robot.getJointVelMax(), model.velocityLimit)
+    np.testing.assert_allclose(robot.getJointTorqueMax(), model.effortLimit)
+    assert robot.getTotalMass() == pytest.approx(pinocchio.computeTotalMass(model))
+
+    M = pinocchio.crba(model, data, q)
+    M = np.triu(M) + np.triu(M, 1).T
+    np.testing.assert_allclose(robot.getMassMatrix(), M, atol=1e-10)
+    nle = pinocchio.nonLinearEffects(model, data, q, v)
+    np.testing.assert_allclose(robot.getGeneralizedBiasForces(), nle, atol=1e-9)
+    gravity = pinocchio.computeGeneralizedGravity(model, data, q)
+    np.testing.assert_allclose(robot.getGeneralizedGravityTorques(), gravity, atol=1e-9)
+    np.testing.assert_allclose(robot.getCenterOfMassPosition(), pinocchio.centerOfMass(model, data, q), atol=1e-12)
+
+    pinocchio.forwardKinematics(model, data, q, v, np.zeros(NDOF))
+    pinocchio.computeJointJacobians(model, data, q)
+    pinocchio.updateFramePlacements(model, data)
+    frame = model.getFrameId(HAND)
+    index = robot.getFrameIndex(HAND)
+    assert robot.getFrameNames()[index] == HAND
+    world = pinocchio.ReferenceFrame.LOCAL_WORLD_ALIGNED
+    J = pinocchio.getFrameJacobian(model, data, frame, world)
+    bias = pinocchio.getFrameClassicalAcceleration(model, data, frame, world).vector
+    velocity = pinocchio.getFrameVelocity(model, data, frame, world).vector
+    # Frame queries by name and by index are both reachable and agree.
+    for key in (HAND, index):
+        np.testing.assert_allclose(robot.getTransform(key), data.oMf[frame].homogeneous, atol=1e-12)
+        np.testing.assert_allclose(robot.getFrameFreeFloatingJacobian(key), J, atol=1e-12)
+        np.testing.assert_allclose(robot.getFrameBiasAcc(key), bias, atol=1e-10)
+        np.testing.assert_allclose(robot.getFrameVelocity(key), velocity, atol=1e-12)
+
+
+def test_robot_getters_are_copies_not_views():
+    robot = panda()
+    M = robot.getMassMatrix()
+    M[:] = 0.0
+    assert np.all(np.diag(robot.getMassMatrix()) > 0.0)
+    q_before = robot.getJointPos()
+    robot.setRobotState(Q0 + 0.1, np.zeros(NDOF))
+    np.testing.assert_array_equal(q_before, Q0)
