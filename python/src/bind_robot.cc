@@ -77,12 +77,12 @@ void bindRobot(nb::module_& m)
              "rigid); the last valid state is kept and a controller's update reports InvalidInput.")
         .def("getStateError", &RobotModel::getStateError, "Why the last state was refused; empty when it was valid.")
         .def("getNrOfDegreesOfFreedom", &RobotModel::getNrOfDegreesOfFreedom)
-        .def("getGeneralisedVelocitySize", &RobotModel::getGeneralisedVelocitySize,
+        .def("getGeneralizedVelocitySize", &RobotModel::getGeneralizedVelocitySize,
              "ndof + 6 on a floating base, ndof on a fixed one.")
         .def("getJointNames", &RobotModel::getJointNames)
         .def("getJointPos", &RobotModel::getJointPos)
         .def("getJointVel", &RobotModel::getJointVel)
-        .def("getGeneralisedVelocity", &RobotModel::getGeneralisedVelocity, "nu = [nu_fb ; qdot].")
+        .def("getGeneralizedVelocity", &RobotModel::getGeneralizedVelocity, "nu = [nu_fb ; qdot].")
         .def("getJointPosMin", &RobotModel::getJointPosMin)
         .def("getJointPosMax", &RobotModel::getJointPosMax)
         .def("getJointVelMax", &RobotModel::getJointVelMax)
@@ -105,7 +105,7 @@ void bindRobot(nb::module_& m)
         .def(
             "getFrameFreeFloatingJacobian",
             [](const RobotModel& r, int i) {
-                Eigen::MatrixXd J(6, r.getGeneralisedVelocitySize());
+                Eigen::MatrixXd J(6, r.getGeneralizedVelocitySize());
                 r.getFrameFreeFloatingJacobian(checkedFrame(r, i), J);
                 return J;
             },

@@ -89,7 +89,7 @@ void Contact::onUpdateConstraintFunction(double, double)
     auto& C = constraintFunction().C();
     auto& lb = constraintFunction().lowerBound();
     auto& ub = constraintFunction().upperBound();
-    const int nv = robot().getGeneralisedVelocitySize();
+    const int nv = robot().getGeneralizedVelocitySize();
     const int friction_rows = friction_.getNumberOfRows();
     existence_.computeRows(C.topLeftCorner(kExistenceRows, nv), lb.head(kExistenceRows), ub.head(kExistenceRows));
     friction_.computeRows(C.block(kExistenceRows, nv, friction_rows, 6), lb.segment(kExistenceRows, friction_rows),

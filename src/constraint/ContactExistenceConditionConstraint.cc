@@ -62,7 +62,7 @@ void ContactExistenceConditionConstraint::computeRows(Eigen::Ref<Eigen::MatrixXd
 {
     robot().getFrameFreeFloatingJacobian(frame_index_, C);
     lb.noalias() = -robot().getFrameBiasAcc(frame_index_);
-    lb.noalias() -= kd_ * (C * robot().getGeneralisedVelocity());
+    lb.noalias() -= kd_ * (C * robot().getGeneralizedVelocity());
     ub = lb;
 }
 

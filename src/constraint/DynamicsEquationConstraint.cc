@@ -39,7 +39,7 @@ optim::DeterminedColumns DynamicsEquationConstraint::determinedColumns() const
 void DynamicsEquationConstraint::onResize()
 {
     const auto& layout = mapping();
-    const int nv = robot().getGeneralisedVelocitySize();
+    const int nv = robot().getGeneralizedVelocitySize();
     constraintFunction().resize(nv, getVariableSize());
     // S_tau is constant: the joint torques enter their own rows, the floating
     // base (not actuated) has zero columns.

@@ -286,7 +286,7 @@ const Eigen::VectorXd& Controller::safeCommand()
     const int n = static_cast<int>(safe_command_.size());
     if (robot_->isStateValid()) {
         last_gravity_ = robot_->getGeneralizedGravityTorques().tail(n);
-        safe_command_ = last_gravity_ - policy.joint_damping * robot_->getGeneralisedVelocity().tail(n);
+        safe_command_ = last_gravity_ - policy.joint_damping * robot_->getGeneralizedVelocity().tail(n);
     } else {
         safe_command_ = last_gravity_; // no velocity to damp
     }

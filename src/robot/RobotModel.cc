@@ -67,36 +67,44 @@ struct RobotModel::Impl {
     Eigen::VectorXd q, v;
     Eigen::VectorXd joint_pos, joint_vel;
     Eigen::VectorXd pos_min, pos_max, vel_max, torque_max;
-    bool dirty = true;
     bool valid = true;
     std::string state_error; ///< why the last state was refused
 
     double total_mass = 0.0;
-    /// The placements, Jacobians, M, bias forces and centroidal quantities
-    /// of the current state (compute()), on the tree unpacked from the model.
+    /// The placements, Jacobians, M, bias forces and centre of mass of the
+    /// current state (computeState), on the tree unpacked from the model.
     WorldFrameDynamics dynamics;
-    // The CoM's Jacobian, velocity and bias acceleration and the centroidal
-    // momentum matrix, made on the first read of a state (centroidal()).
-    Eigen::MatrixXd com_jacobian, Ag;
-    Eigen::Vector3d com_velocity, com_bias_acceleration;
-    bool centroidal_dirty = true;
+    /// The centroidal momentum (Ag, h, its rate) and the CoM's Jacobian,
+    /// velocity and bias acceleration: a cache, made on the first read of a
+    /// state (a controller without a CoM or momentum task never pays for it).
+    struct Centroidal {
+        WorldFrameDynamics::Centroidal momentum;
+        Eigen::MatrixXd com_jacobian;
+        Eigen::Vector3d com_velocity, com_bias_acceleration;
+        bool current = false;
+    };
+    mutable Centroidal centroidal_cache;
 
-    void compute()
+    /// Every per-state quantity the cycle reads, at the state (q, v) and the
+    /// gravity just set: the one place they are computed.
+    void computeState()
     {
         dynamics.compute(q, v, model.gravity.linear());
-        dirty = false;
-        centroidal_dirty = true;
+        centroidal_cache.current = false;
     }
 
-    void computeCentroidal()
+    const Centroidal& centroidal() const
     {
-        dynamics.computeCentroidal(v, model.gravity.linear());
+        auto& c = centroidal_cache;
+        if (c.current)
+            return c;
+        dynamics.computeCentroidal(v, model.gravity.linear(), c.momentum);
         // The linear rows of Ag are each dof's share of m dc.
-        Ag = dynamics.centroidalMomentumMatrix();
-        com_jacobian = Ag.topRows<3>() / total_mass;
-        com_velocity = dynamics.centroidalMomentum().head<3>() / total_mass;
-        com_bias_acceleration = dynamics.centroidalMomentumBiasRate().head<3>() / total_mass;
-        centroidal_dirty = false;
+        c.com_jacobian = c.momentum.Ag.topRows<3>() / total_mass;
+        c.com_velocity = c.momentum.momentum.head<3>() / total_mass;
+        c.com_bias_acceleration = c.momentum.bias_rate.head<3>() / total_mass;
+        c.current = true;
+        return c;
     }
 
     /// Where frame f is, in the world, from its joint's placement.
@@ -239,6 +247,7 @@ void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseT
         if (!impl->unbounded[i])
             impl->joint_pos[i] = impl->q[impl->q_index[i]];
     impl->joint_vel.setZero(ndof);
+    impl->computeState();
     // The root link's frame: the first body frame (attached to the free
     // flyer on a floating base, to the universe on a fixed one).
     for (std::size_t f = 0; f < model.frames.size(); ++f) {
@@ -263,20 +272,16 @@ const RobotModel::Impl& RobotModel::loaded(const char* what) const
     return *impl_;
 }
 
-const RobotModel::Impl& RobotModel::computed() const
+RobotModel::Impl& RobotModel::loaded(const char* what)
 {
-    auto& impl = const_cast<Impl&>(loaded("a state query"));
-    if (impl.dirty)
-        impl.compute();
-    return impl;
+    if (!impl_)
+        throw Error("RobotModel '" + name_ + "': " + what + " needs a loaded model; call loadModelFromFile first");
+    return *impl_;
 }
 
-const RobotModel::Impl& RobotModel::centroidal() const
+const RobotModel::Impl& RobotModel::computed() const
 {
-    auto& impl = const_cast<Impl&>(computed());
-    if (impl.centroidal_dirty)
-        impl.computeCentroidal();
-    return impl;
+    return loaded("a state query");
 }
 
 BaseType RobotModel::getBaseType() const { return loaded("getBaseType").base; }
@@ -285,7 +290,7 @@ const std::string& RobotModel::getBaseFrame() const { return loaded("getBaseFram
 
 void RobotModel::setBaseFrame(const std::string& frame)
 {
-    auto& impl = const_cast<Impl&>(loaded("setBaseFrame"));
+    auto& impl = loaded("setBaseFrame");
     const int id = getFrameIndex(frame);
     const auto& f = impl.model.frames[id];
     if (impl.base == BaseType::Floating) {
@@ -299,11 +304,11 @@ void RobotModel::setBaseFrame(const std::string& frame)
 
 void RobotModel::setGravity(const Eigen::Vector3d& gravity)
 {
-    auto& impl = const_cast<Impl&>(loaded("setGravity"));
+    auto& impl = loaded("setGravity");
     if (!gravity.allFinite())
         throw Error("RobotModel '" + name_ + "': gravity must be finite");
     impl.model.gravity.linear(gravity);
-    impl.dirty = true;
+    impl.computeState();
 }
 
 Eigen::Vector3d RobotModel::getGravity() const
@@ -313,7 +318,7 @@ Eigen::Vector3d RobotModel::getGravity() const
 
 void RobotModel::setRobotState(const Eigen::VectorXd& joint_pos, const Eigen::VectorXd& joint_vel)
 {
-    auto& impl = const_cast<Impl&>(loaded("setRobotState"));
+    auto& impl = loaded("setRobotState");
     if (impl.base == BaseType::Floating) {
         refuseState(impl, "it has a floating base: the state needs the base pose and velocity too "
                           "(setRobotState(world_H_base, joint_pos, base_vel, joint_vel, gravity))");
@@ -334,7 +339,7 @@ void RobotModel::setRobotState(const Eigen::Matrix4d& world_H_base, const Eigen:
 {
     // A state is input of the control loop: a bad one is refused (the model
     // keeps the last valid state, the controller reports InvalidInput), never thrown.
-    auto& impl = const_cast<Impl&>(loaded("setRobotState"));
+    auto& impl = loaded("setRobotState");
     if (joint_pos.size() != impl.ndof)
         return refuseState(impl, sizeMismatch("the joint position vector", joint_pos.size(), impl.ndof));
     if (joint_vel.size() != impl.ndof)
@@ -377,17 +382,17 @@ void RobotModel::setRobotState(const Eigen::Matrix4d& world_H_base, const Eigen:
     }
     impl.joint_pos = joint_pos;
     impl.joint_vel = joint_vel;
-    impl.dirty = true;
+    impl.computeState();
 }
 
 bool RobotModel::isStateValid() const { return loaded("isStateValid").valid; }
 const std::string& RobotModel::getStateError() const { return loaded("getStateError").state_error; }
 int RobotModel::getNrOfDegreesOfFreedom() const { return loaded("getNrOfDegreesOfFreedom").ndof; }
-int RobotModel::getGeneralisedVelocitySize() const { return loaded("getGeneralisedVelocitySize").model.nv; }
+int RobotModel::getGeneralizedVelocitySize() const { return loaded("getGeneralizedVelocitySize").model.nv; }
 const std::vector<std::string>& RobotModel::getJointNames() const { return loaded("getJointNames").joint_names; }
 const Eigen::VectorXd& RobotModel::getJointPos() const { return loaded("getJointPos").joint_pos; }
 const Eigen::VectorXd& RobotModel::getJointVel() const { return loaded("getJointVel").joint_vel; }
-const Eigen::VectorXd& RobotModel::getGeneralisedVelocity() const { return loaded("getGeneralisedVelocity").v; }
+const Eigen::VectorXd& RobotModel::getGeneralizedVelocity() const { return loaded("getGeneralizedVelocity").v; }
 const Eigen::VectorXd& RobotModel::getJointPosMin() const { return loaded("getJointPosMin").pos_min; }
 const Eigen::VectorXd& RobotModel::getJointPosMax() const { return loaded("getJointPosMax").pos_max; }
 const Eigen::VectorXd& RobotModel::getJointVelMax() const { return loaded("getJointVelMax").vel_max; }
@@ -398,20 +403,23 @@ const Eigen::VectorXd& RobotModel::getGeneralizedBiasForces() const { return com
 const Eigen::VectorXd& RobotModel::getGeneralizedGravityTorques() const { return computed().dynamics.gravityTorques(); }
 double RobotModel::getTotalMass() const { return loaded("getTotalMass").total_mass; }
 Eigen::Vector3d RobotModel::getCenterOfMassPosition() const { return computed().dynamics.centerOfMass(); }
-Eigen::Vector3d RobotModel::getCenterOfMassVelocity() const { return centroidal().com_velocity; }
-const Eigen::MatrixXd& RobotModel::getCenterOfMassJacobian() const { return centroidal().com_jacobian; }
-Eigen::Vector3d RobotModel::getCenterOfMassBiasAcc() const { return centroidal().com_bias_acceleration; }
+Eigen::Vector3d RobotModel::getCenterOfMassVelocity() const { return computed().centroidal().com_velocity; }
+const Eigen::MatrixXd& RobotModel::getCenterOfMassJacobian() const { return computed().centroidal().com_jacobian; }
+Eigen::Vector3d RobotModel::getCenterOfMassBiasAcc() const
+{
+    return computed().centroidal().com_bias_acceleration;
+}
 
-const Eigen::MatrixXd& RobotModel::getCentroidalMomentumMatrix() const { return centroidal().Ag; }
+const Eigen::MatrixXd& RobotModel::getCentroidalMomentumMatrix() const { return computed().centroidal().momentum.Ag; }
 
 const math::Vector6d& RobotModel::getCentroidalMomentum() const
 {
-    return centroidal().dynamics.centroidalMomentum();
+    return computed().centroidal().momentum.momentum;
 }
 
 const math::Vector6d& RobotModel::getCentroidalMomentumBiasRate() const
 {
-    return centroidal().dynamics.centroidalMomentumBiasRate();
+    return computed().centroidal().momentum.bias_rate;
 }
 
 bool RobotModel::hasFrame(const std::string& frame) const
@@ -471,7 +479,7 @@ Eigen::Matrix4d RobotModel::getTransform(const std::string& frame) const { retur
 
 Eigen::MatrixXd RobotModel::getFrameFreeFloatingJacobian(const std::string& frame) const
 {
-    Eigen::MatrixXd J(6, getGeneralisedVelocitySize());
+    Eigen::MatrixXd J(6, getGeneralizedVelocitySize());
     getFrameFreeFloatingJacobian(getFrameIndex(frame), J);
     return J;
 }

@@ -182,24 +182,22 @@ void WorldFrameDynamics::compute(const Eigen::VectorXd& q, const Eigen::VectorXd
     // rows are each dof's share of m dc).
     com_ = world.m > 0.0 ? Eigen::Vector3d(world.h / world.m) : Eigen::Vector3d::Zero();
     gravity_torques_.noalias() = Ag_.topRows<3>().transpose() * (-gravity);
-    centroidal_current_ = false;
 }
 
-void WorldFrameDynamics::computeCentroidal(const Eigen::VectorXd& v, const Eigen::Vector3d& gravity)
+void WorldFrameDynamics::computeCentroidal(const Eigen::VectorXd& v, const Eigen::Vector3d& gravity,
+                                           Centroidal& out) const
 {
-    if (centroidal_current_)
-        return;
     // Ag from the origin to the centre of mass; sum_i f_i = dh_O - Y g, so
     // the rate is the forces' sum plus the gravity wrench (m g, h x g),
     // about the origin, then about the CoM.
     const State& world = state_[0];
-    for (Eigen::Index col = 0; col < Ag_.cols(); ++col)
-        Ag_.col(col).tail<3>() += Ag_.col(col).head<3>().cross(com_);
-    momentum_.noalias() = Ag_ * v;
+    out.Ag = Ag_;
+    for (Eigen::Index col = 0; col < out.Ag.cols(); ++col)
+        out.Ag.col(col).tail<3>() += out.Ag.col(col).head<3>().cross(com_);
+    out.momentum.noalias() = out.Ag * v;
     const Eigen::Vector3d rate_lin = world.f + world.m * gravity;
-    momentum_bias_rate_.head<3>() = rate_lin;
-    momentum_bias_rate_.tail<3>() = world.n + world.h.cross(gravity) + rate_lin.cross(com_);
-    centroidal_current_ = true;
+    out.bias_rate.head<3>() = rate_lin;
+    out.bias_rate.tail<3>() = world.n + world.h.cross(gravity) + rate_lin.cross(com_);
 }
 
 void WorldFrameDynamics::frameJacobian(int joint, const Eigen::Vector3d& point, Eigen::Ref<Eigen::MatrixXd> J) const

@@ -53,9 +53,17 @@ public:
     WorldFrameDynamics(std::vector<TreeJoint> joints, const Eigen::VectorXd& armature);
 
     void compute(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::Vector3d& gravity);
-    /// The centroidal quantities of the state compute() was given (once per
-    /// state; most controllers never read them).
-    void computeCentroidal(const Eigen::VectorXd& v, const Eigen::Vector3d& gravity);
+
+    /// The centroidal momentum matrix Ag, with the centroidal momentum
+    /// h = Ag nu [linear; angular about the CoM] and its rate at dnu = 0.
+    struct Centroidal {
+        Eigen::MatrixXd Ag; ///< 6 x nv
+        Eigen::Matrix<double, 6, 1> momentum = Eigen::Matrix<double, 6, 1>::Zero();
+        Eigen::Matrix<double, 6, 1> bias_rate = Eigen::Matrix<double, 6, 1>::Zero();
+    };
+    /// Those of the state compute() was given, into `out` (no allocation
+    /// once sized; most controllers never need them).
+    void computeCentroidal(const Eigen::VectorXd& v, const Eigen::Vector3d& gravity, Centroidal& out) const;
 
     const Eigen::Matrix3d& jointRotation(int joint) const { return state_[joint].R; }
     const Eigen::Vector3d& jointTranslation(int joint) const { return state_[joint].p; }
@@ -71,12 +79,6 @@ public:
     const Eigen::VectorXd& biasForces() const { return bias_; }                ///< C + G
     const Eigen::VectorXd& gravityTorques() const { return gravity_torques_; } ///< G
     const Eigen::Vector3d& centerOfMass() const { return com_; }
-    /// After computeCentroidal: Ag, with the centroidal momentum h = Ag nu
-    /// [linear; angular about the CoM], and its rate.
-    const Eigen::Matrix<double, 6, Eigen::Dynamic>& centroidalMomentumMatrix() const { return Ag_; }
-    const Eigen::Matrix<double, 6, 1>& centroidalMomentum() const { return momentum_; }
-    /// dh at dnu = 0.
-    const Eigen::Matrix<double, 6, 1>& centroidalMomentumBiasRate() const { return momentum_bias_rate_; }
 
 private:
     /// Per joint: the joint frame's placement, the spatial velocity and
@@ -107,13 +109,10 @@ private:
     std::vector<State> state_;
     Eigen::VectorXd armature_;
     Eigen::Matrix<double, 6, Eigen::Dynamic> J_;  ///< S_i, joint by joint, [linear; angular]
-    Eigen::Matrix<double, 6, Eigen::Dynamic> Ag_; ///< about the origin until computeCentroidal
+    Eigen::Matrix<double, 6, Eigen::Dynamic> Ag_; ///< about the origin
     Eigen::MatrixXd M_;
     Eigen::VectorXd bias_, gravity_torques_;
     Eigen::Vector3d com_ = Eigen::Vector3d::Zero();
-    Eigen::Matrix<double, 6, 1> momentum_ = Eigen::Matrix<double, 6, 1>::Zero();
-    Eigen::Matrix<double, 6, 1> momentum_bias_rate_ = Eigen::Matrix<double, 6, 1>::Zero();
-    bool centroidal_current_ = false;
 };
 
 } // namespace orca::robot

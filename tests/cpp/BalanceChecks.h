@@ -32,7 +32,7 @@ inline Eigen::VectorXd expectBalanceConsistent(const optim::Controller& controll
 {
     const auto& mapping = controller.getControlVariableMapping();
     const Eigen::VectorXd& x = controller.getSolution();
-    const int nv = robot.getGeneralisedVelocitySize();
+    const int nv = robot.getGeneralizedVelocitySize();
     const Eigen::VectorXd dnu = x.segment(mapping.getIndex(optim::ControlVariable::GeneralisedAcceleration), nv);
     const Eigen::VectorXd tau = x.segment(mapping.getIndex(optim::ControlVariable::GeneralisedTorque), nv);
     Eigen::VectorXd rhs = tau;

@@ -114,7 +114,7 @@ TEST_P(DynamicsAgainstRnea, MatchesRneaAndCrbaAtRandomStates)
     dynamics.resize();
 
     std::mt19937 rng(7);
-    const int nv = robot->getGeneralisedVelocitySize();
+    const int nv = robot->getGeneralizedVelocitySize();
     const int n = robot->getNrOfDegreesOfFreedom();
     for (int trial = 0; trial < 20; ++trial) {
         Eigen::VectorXd pin_q, pin_v;
@@ -166,7 +166,7 @@ TEST_P(DynamicsAgainstRnea, CentreOfMassAndCentroidalMomentumMatchPinocchio)
     auto robot = test::loadRobot(url, base);
     const Reference ref = loadReference(*robot);
     std::mt19937 rng(11);
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot->getGeneralisedVelocitySize());
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot->getGeneralizedVelocitySize());
     for (int trial = 0; trial < 10; ++trial) {
         Eigen::VectorXd pin_q, pin_v;
         setRandomState(*robot, ref, rng, pin_q, pin_v);

@@ -76,7 +76,7 @@ TEST(Contacts, SolutionsRespectEveryContactConstraintAndCarryTheWeight)
             EXPECT_LE(py, kYMax + tol);
             // The foot does not accelerate.
             const math::Vector6d foot_acc =
-                robot->getFrameFreeFloatingJacobian(foot->getContactFrame()) * x.head(robot->getGeneralisedVelocitySize()) +
+                robot->getFrameFreeFloatingJacobian(foot->getContactFrame()) * x.head(robot->getGeneralizedVelocitySize()) +
                 robot->getFrameBiasAcc(foot->getContactFrame());
             EXPECT_LT(foot_acc.norm(), 1e-6);
         }
@@ -84,7 +84,7 @@ TEST(Contacts, SolutionsRespectEveryContactConstraintAndCarryTheWeight)
         // task asked it to stay, so the feet carry the weight.
         const double mass = robot->getTotalMass();
         const Eigen::Vector3d com_acc =
-            robot->getCenterOfMassJacobian() * x.head(robot->getGeneralisedVelocitySize()) + robot->getCenterOfMassBiasAcc();
+            robot->getCenterOfMassJacobian() * x.head(robot->getGeneralizedVelocitySize()) + robot->getCenterOfMassBiasAcc();
         EXPECT_LT((total_force - mass * (com_acc - gravity)).norm(), 1e-5 * mass * 9.81);
         EXPECT_LT((total_force + mass * gravity).norm(), 1e-3 * mass * 9.81) << "trial " << trial;
     }
@@ -113,7 +113,7 @@ TEST(Contacts, AnInactiveContactExertsNothingAndForcesRampOnActivation)
     const double mass = robot->getTotalMass(), weight = mass * 9.81;
     // Newton, vertically: the feet's forces and gravity accelerate the CoM.
     const auto vertical_newton_residual = [&] {
-        const Eigen::VectorXd dnu = controller.getSolution().head(robot->getGeneralisedVelocitySize());
+        const Eigen::VectorXd dnu = controller.getSolution().head(robot->getGeneralizedVelocitySize());
         const double com_acc_z = (robot->getCenterOfMassJacobian() * dnu + robot->getCenterOfMassBiasAcc())[2];
         return left->getWrench()[2] + right->getWrench()[2] - mass * (com_acc_z + 9.81);
     };

@@ -79,16 +79,16 @@ TEST_P(FiniteDifferences, JacobianAndBiasAccelerationMatchTheMotion)
             const std::string& frame = frames[rng() % frames.size()];
             motion.setState(*robot, 0.0);
             const Eigen::MatrixXd J = robot->getFrameFreeFloatingJacobian(frame);
-            const Eigen::VectorXd nu = robot->getGeneralisedVelocity();
+            const Eigen::VectorXd nu = robot->getGeneralizedVelocity();
             const math::Vector6d twist = J * nu;
             const math::Vector6d bias = robot->getFrameBiasAcc(frame);
 
             motion.setState(*robot, h);
             const Eigen::Matrix4d T_plus = robot->getTransform(frame);
-            const math::Vector6d twist_plus = robot->getFrameFreeFloatingJacobian(frame) * robot->getGeneralisedVelocity();
+            const math::Vector6d twist_plus = robot->getFrameFreeFloatingJacobian(frame) * robot->getGeneralizedVelocity();
             motion.setState(*robot, -h);
             const Eigen::Matrix4d T_minus = robot->getTransform(frame);
-            const math::Vector6d twist_minus = robot->getFrameFreeFloatingJacobian(frame) * robot->getGeneralisedVelocity();
+            const math::Vector6d twist_minus = robot->getFrameFreeFloatingJacobian(frame) * robot->getGeneralizedVelocity();
 
             // Velocity of the origin and angular velocity, both in world axes.
             const math::Vector6d fd_twist = math::poseError(T_plus, T_minus) / (2 * h);
@@ -117,15 +117,15 @@ TEST_P(FiniteDifferences, CentreOfMassJacobianAndBiasAccelerationMatchTheMotion)
                                       test::randomWithin(robot->getJointPosMin(), robot->getJointPosMax(), rng),
                                       test::randomVector(n, rng)};
         motion.setState(*robot, 0.0);
-        const Eigen::Vector3d velocity = robot->getCenterOfMassJacobian() * robot->getGeneralisedVelocity();
+        const Eigen::Vector3d velocity = robot->getCenterOfMassJacobian() * robot->getGeneralizedVelocity();
         EXPECT_LT((velocity - robot->getCenterOfMassVelocity()).norm(), 1e-10);
         const Eigen::Vector3d bias = robot->getCenterOfMassBiasAcc();
         motion.setState(*robot, h);
         const Eigen::Vector3d c_plus = robot->getCenterOfMassPosition();
-        const Eigen::Vector3d v_plus = robot->getCenterOfMassJacobian() * robot->getGeneralisedVelocity();
+        const Eigen::Vector3d v_plus = robot->getCenterOfMassJacobian() * robot->getGeneralizedVelocity();
         motion.setState(*robot, -h);
         const Eigen::Vector3d c_minus = robot->getCenterOfMassPosition();
-        const Eigen::Vector3d v_minus = robot->getCenterOfMassJacobian() * robot->getGeneralisedVelocity();
+        const Eigen::Vector3d v_minus = robot->getCenterOfMassJacobian() * robot->getGeneralizedVelocity();
         EXPECT_LT((velocity - (c_plus - c_minus) / (2 * h)).norm(), 1e-6 * (1.0 + velocity.norm()));
         EXPECT_LT((bias - (v_plus - v_minus) / (2 * h)).norm(), 1e-5 * (1.0 + bias.norm()));
     }
@@ -145,7 +145,7 @@ TEST_P(FiniteDifferences, CentroidalMomentumRateMatchesTheMotion)
         motion.setState(*robot, 0.0);
         const math::Vector6d momentum = robot->getCentroidalMomentum();
         // h = Ag nu, and its linear part is m times the CoM velocity.
-        EXPECT_LT((robot->getCentroidalMomentumMatrix() * robot->getGeneralisedVelocity() - momentum).norm(), 1e-10);
+        EXPECT_LT((robot->getCentroidalMomentumMatrix() * robot->getGeneralizedVelocity() - momentum).norm(), 1e-10);
         EXPECT_LT((momentum.head<3>() - robot->getTotalMass() * robot->getCenterOfMassVelocity()).norm(),
                   1e-9 * (1.0 + momentum.norm()));
         const math::Vector6d bias_rate = robot->getCentroidalMomentumBiasRate();

@@ -62,7 +62,7 @@ TEST(CartesianTask, AffineFunctionIsJacobianAndBiasMinusDesiredAcceleration)
     math::Vector6d error;
     error << dp, theta * axis;
     const Eigen::MatrixXd J = robot->getFrameFreeFloatingJacobian(frame);
-    const math::Vector6d velocity = J * robot->getGeneralisedVelocity();
+    const math::Vector6d velocity = J * robot->getGeneralizedVelocity();
     const math::Vector6d a_des = a_ff + kp.cwiseProduct(error) + kd.cwiseProduct(v_des - velocity);
 
     EXPECT_LT((task.getE() - J).norm(), 1e-12);
@@ -220,7 +220,7 @@ TEST(CoMTask, AffineFunctionAndTheAccelerationItRealises)
     // With no external force the CoM of a floating robot falls freely: the
     // dynamics (and tau_fb = 0) leave gravity as its only acceleration,
     // whatever the task asks.
-    const Eigen::VectorXd dnu = controller.getSolution().head(robot->getGeneralisedVelocitySize());
+    const Eigen::VectorXd dnu = controller.getSolution().head(robot->getGeneralizedVelocitySize());
     const Eigen::Vector3d achieved = robot->getCenterOfMassJacobian() * dnu + robot->getCenterOfMassBiasAcc();
     EXPECT_LT((achieved - robot->getGravity()).norm(), 1e-6);
 }
@@ -325,7 +325,7 @@ TEST(AngularMomentumTask, AffineFunctionIsTheCentroidalMomentumRate)
     const Eigen::Vector3d rate_des = rate_ref + 4.0 * (L_ref - L);
     EXPECT_LT((task.getDesiredRate() - rate_des).norm(), 1e-12);
     // Any dnu: E dnu + f is the momentum rate it produces minus the one asked for.
-    const Eigen::VectorXd dnu = test::randomVector(robot->getGeneralisedVelocitySize(), rng);
+    const Eigen::VectorXd dnu = test::randomVector(robot->getGeneralizedVelocitySize(), rng);
     const Eigen::Vector3d rate = (robot->getCentroidalMomentumMatrix() * dnu).tail<3>() +
                                  robot->getCentroidalMomentumBiasRate().tail<3>();
     EXPECT_LT((task.getE() * dnu + task.getf() - (rate - rate_des)).norm(), 1e-9);

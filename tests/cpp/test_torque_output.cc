@@ -79,7 +79,7 @@ TEST(TorqueOutput, HoldsTheLastCommandThenSendsGravityCompensationWithDamping)
     EXPECT_FALSE(p.controller.update(4 * kDt, kDt));
     EXPECT_EQ(p.controller.getCommandSource(), optim::CommandSource::SafeCommand);
     const Eigen::VectorXd safe =
-        p.robot->getGeneralizedGravityTorques() - 2.0 * p.robot->getGeneralisedVelocity();
+        p.robot->getGeneralizedGravityTorques() - 2.0 * p.robot->getGeneralizedVelocity();
     EXPECT_LT((p.controller.getJointTorqueCommand() - safe).norm(), 1e-12 * safe.norm());
 
     // A NaN state on top: the gravity torques of the last valid state, undamped.

@@ -13,10 +13,12 @@ namespace orca::robot {
 
 /// A robot's kinematic and dynamic model (the description parsed by Pinocchio) and its current state.
 ///
-/// The description is loaded once; each call to setRobotState invalidates the
-/// per-state results (placements, Jacobians, mass matrix, bias forces, centre
-/// of mass), which are then computed once, on first use, and shared by every
-/// task and constraint of the cycle.
+/// The description is loaded once. Each setRobotState (and setGravity)
+/// computes the per-state results in one pass (placements, Jacobians, mass
+/// matrix, bias forces, centre of mass), which every task and constraint of
+/// the cycle then reads; the centroidal quantities (the CoM's Jacobian,
+/// velocity and bias acceleration, the centroidal momentum) are made on
+/// their first read of a state.
 ///
 /// Conventions. The generalised velocity is nu = [nu_fb (6) ; qdot (ndof)]
 /// where nu_fb is the root link's twist expressed in the root link's frame
@@ -73,12 +75,12 @@ public:
 
     int getNrOfDegreesOfFreedom() const;
     /// ndof + 6 on a floating base, ndof on a fixed one.
-    int getGeneralisedVelocitySize() const;
+    int getGeneralizedVelocitySize() const;
     const std::vector<std::string>& getJointNames() const;
     const Eigen::VectorXd& getJointPos() const;
     const Eigen::VectorXd& getJointVel() const;
     /// nu = [nu_fb ; qdot] as defined above.
-    const Eigen::VectorXd& getGeneralisedVelocity() const;
+    const Eigen::VectorXd& getGeneralizedVelocity() const;
     /// Limits from the URDF, one per degree of freedom (+-inf where absent).
     const Eigen::VectorXd& getJointPosMin() const;
     const Eigen::VectorXd& getJointPosMax() const;
@@ -122,9 +124,11 @@ private:
     struct Impl;
     void refuseState(Impl& impl, const std::string& why) const;
     void load(const std::string& urdf_xml, const std::string& url, BaseType base);
-    const Impl& computed() const;
-    const Impl& centroidal() const; ///< computed(), and the centroidal quantities
+    /// The model and its state's results (what names the caller, for the
+    /// error when no model is loaded).
     const Impl& loaded(const char* what) const;
+    Impl& loaded(const char* what);
+    const Impl& computed() const;
 
     std::string name_;
     std::unique_ptr<Impl> impl_;
