@@ -47,8 +47,6 @@ set(ORCA_SOURCES
   src/common/ControllerConfiguration.cc
   src/common/Factory.cc
   src/common/PIDController.cc
-  src/common/TaskBase.cc
-  src/common/TaskState.cc
   src/constraint/Contact.cc
   src/constraint/ContactExistenceConditionConstraint.cc
   src/constraint/DynamicsEquationConstraint.cc
@@ -61,35 +59,35 @@ set(ORCA_SOURCES
   src/constraint/JointVelocityLimitConstraint.cc
   src/constraint/LinearizedCoulombConstraint.cc
   src/constraint/ViableJointLimitConstraint.cc
+  src/controller/Controller.cc
+  src/controller/PairwisePriorities.cc
+  src/controller/TorqueOutput.cc
+  src/formulation/ControlVariable.cc
+  src/formulation/ControlVariableMapping.cc
   src/formulation/Formulation.cc
   src/math/ConstraintFunction.cc
   src/math/SE3Error.cc
   src/math/WeightedEuclidianNormFunction.cc
-  src/optim/Controller.cc
-  src/optim/ControlVariable.cc
-  src/optim/ControlVariableMapping.cc
   src/optim/EiquadprogSolver.cc
   src/optim/EqualityPartition.cc
   src/optim/HeldLevels.cc
   src/optim/LowerLevelElimination.cc
-  src/optim/PairwisePriorities.cc
   src/optim/Problem.cc
   src/optim/ProxQPSolver.cc
-  src/optim/QPOASESSolver.cc
   src/optim/QPAssembler.cc
+  src/optim/QPOASESSolver.cc
   src/optim/QPSolver.cc
-  src/optim/TorqueOutput.cc
   src/optim/QPSolverImplType.cc
-  src/optim/ResolutionStrategy.cc
   src/optim/ReturnCode.cc
   src/robot/PackagePaths.cc
   src/robot/RobotModel.cc
-  src/robot/WorldFrameDynamics.cc
   src/robot/UrdfTree.cc
+  src/robot/WorldFrameDynamics.cc
   src/strategy/Generalized.cc
   src/strategy/GeneralizedProjectors.cc
   src/strategy/MultiLevelWeighted.cc
   src/strategy/OneLevelWeighted.cc
+  src/strategy/ResolutionStrategy.cc
   src/strategy/Strategy.cc
   src/task/AngularMomentumTask.cc
   src/task/CartesianTask.cc
@@ -98,6 +96,8 @@ set(ORCA_SOURCES
   src/task/JointAccelerationTask.cc
   src/task/JointTorqueTask.cc
   src/task/RegularisationTask.cc
+  src/task/TaskBase.cc
+  src/task/TaskState.cc
   src/task/WrenchTask.cc
   src/trajectory/MinJerkPoseTrajectory.cc
   src/trajectory/MinJerkTrajectory.cc
@@ -139,7 +139,7 @@ option(ORCA_NATIVE_ARITHMETIC "Build the library with AVX2 and FMA (the building
        ${ORCA_MACHINE_HAS_AVX2_FMA})
 if(ORCA_NATIVE_ARITHMETIC)
   set(orca_dense_sources ${ORCA_SOURCES})
-  list(FILTER orca_dense_sources INCLUDE REGEX "^src/optim/|^src/strategy/|^src/robot/RobotModel.cc$|^src/robot/WorldFrameDynamics.cc$")
+  list(FILTER orca_dense_sources INCLUDE REGEX "^src/optim/|^src/strategy/|^src/controller/|^src/robot/RobotModel.cc$|^src/robot/WorldFrameDynamics.cc$")
   set_source_files_properties(${orca_dense_sources} PROPERTIES
     COMPILE_OPTIONS "-mavx2;-mfma"
     COMPILE_DEFINITIONS "EIGEN_MAX_ALIGN_BYTES=16;EIGEN_MALLOC_ALREADY_ALIGNED=1")

@@ -1,13 +1,4 @@
 #pragma once
 
-namespace orca::optim {
-
-/// How tasks are combined:
-/// - OneLevelWeighted: one QP, the cost is the weighted sum of every task;
-/// - MultiLevelWeighted: strict priority levels, one QP per level;
-/// - Generalized: continuous pairwise priorities in [0, 1].
-enum class ResolutionStrategy { OneLevelWeighted, MultiLevelWeighted, Generalized };
-
-const char* toString(ResolutionStrategy strategy);
-
-} // namespace orca::optim
+// The header now lives at <orca/strategy/ResolutionStrategy.h>.
+#include <orca/strategy/ResolutionStrategy.h>

@@ -1,4 +1,4 @@
-#include "optim/PairwisePriorities.h"
+#include "controller/PairwisePriorities.h"
 
 #include <orca/task/GenericTask.h>
 

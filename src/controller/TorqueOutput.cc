@@ -1,4 +1,4 @@
-#include "optim/TorqueOutput.h"
+#include "controller/TorqueOutput.h"
 
 #include <cmath>
 

@@ -5,9 +5,9 @@
 #include <orca/robot/RobotModel.h>
 #include <orca/task/RegularisationTask.h>
 
-#include "optim/PairwisePriorities.h"
+#include "controller/PairwisePriorities.h"
 #include "optim/QPAssembler.h"
-#include "optim/TorqueOutput.h"
+#include "controller/TorqueOutput.h"
 #include "strategy/Strategy.h"
 
 #include <algorithm>
