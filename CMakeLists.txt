@@ -42,11 +42,9 @@ if(NOT TARGET qpOASES::qpOASES)
 endif()
 
 set(ORCA_SOURCES
-  src/common/CartesianAccelerationPID.cc
-  src/common/ConfigurationNode.cc
-  src/common/ControllerConfiguration.cc
-  src/common/Factory.cc
-  src/common/PIDController.cc
+  src/configuration/ConfigurationNode.cc
+  src/configuration/ControllerConfiguration.cc
+  src/configuration/Factory.cc
   src/constraint/Contact.cc
   src/constraint/ContactExistenceConditionConstraint.cc
   src/constraint/DynamicsEquationConstraint.cc
@@ -83,6 +81,8 @@ set(ORCA_SOURCES
   src/robot/RobotModel.cc
   src/robot/UrdfTree.cc
   src/robot/WorldFrameDynamics.cc
+  src/servo/CartesianAccelerationPID.cc
+  src/servo/PIDController.cc
   src/strategy/Generalized.cc
   src/strategy/GeneralizedProjectors.cc
   src/strategy/MultiLevelWeighted.cc

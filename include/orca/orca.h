@@ -2,14 +2,12 @@
 
 // Everything ORCA offers, in one include.
 
-#include <orca/common/CartesianAccelerationPID.h>
-#include <orca/common/ConfigurationNode.h>
-#include <orca/common/ControllerConfiguration.h>
 #include <orca/common/Error.h>
-#include <orca/common/Factory.h>
-#include <orca/common/PIDController.h>
 #include <orca/common/TaskBase.h>
 #include <orca/common/TaskState.h>
+#include <orca/configuration/ConfigurationNode.h>
+#include <orca/configuration/ControllerConfiguration.h>
+#include <orca/configuration/Factory.h>
 #include <orca/constraint/Contact.h>
 #include <orca/constraint/ContactExistenceConditionConstraint.h>
 #include <orca/constraint/DynamicsEquationConstraint.h>
@@ -38,6 +36,8 @@
 #include <orca/robot/BaseType.h>
 #include <orca/robot/PackagePaths.h>
 #include <orca/robot/RobotModel.h>
+#include <orca/servo/CartesianAccelerationPID.h>
+#include <orca/servo/PIDController.h>
 #include <orca/task/AngularMomentumTask.h>
 #include <orca/task/CartesianTask.h>
 #include <orca/task/CoMTask.h>

@@ -1,5 +1,5 @@
-#include <orca/common/ConfigurationNode.h>
 #include <orca/common/Error.h>
+#include <orca/configuration/ConfigurationNode.h>
 #include <orca/robot/RobotModel.h>
 #include <orca/task/JointTorqueTask.h>
 

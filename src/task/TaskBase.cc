@@ -1,6 +1,6 @@
-#include <orca/common/ConfigurationNode.h>
 #include <orca/common/Error.h>
 #include <orca/common/TaskBase.h>
+#include <orca/configuration/ConfigurationNode.h>
 #include <orca/robot/RobotModel.h>
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <orca/common/PIDController.h>
+#include <orca/servo/PIDController.h>
 #include <orca/task/GenericTask.h>
 
 #include <Eigen/Core>

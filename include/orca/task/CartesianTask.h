@@ -1,6 +1,6 @@
 #pragma once
 
-#include <orca/common/CartesianAccelerationPID.h>
+#include <orca/servo/CartesianAccelerationPID.h>
 #include <orca/task/GenericTask.h>
 
 #include <memory>

@@ -1,7 +1,7 @@
 #pragma once
 
-#include <orca/common/PIDController.h>
 #include <orca/math/Types.h>
+#include <orca/servo/PIDController.h>
 #include <orca/task/GenericTask.h>
 
 #include <memory>

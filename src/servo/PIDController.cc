@@ -1,6 +1,6 @@
-#include <orca/common/ConfigurationNode.h>
 #include <orca/common/Error.h>
-#include <orca/common/PIDController.h>
+#include <orca/configuration/ConfigurationNode.h>
+#include <orca/servo/PIDController.h>
 
 #include <limits>
 

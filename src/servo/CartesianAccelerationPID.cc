@@ -1,8 +1,8 @@
-#include <orca/common/CartesianAccelerationPID.h>
-#include <orca/common/ConfigurationNode.h>
 #include <orca/common/Error.h>
+#include <orca/configuration/ConfigurationNode.h>
 #include <orca/math/SE3Error.h>
 #include <orca/robot/RobotModel.h>
+#include <orca/servo/CartesianAccelerationPID.h>
 
 #include <Eigen/LU>
 

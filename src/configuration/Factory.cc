@@ -1,10 +1,10 @@
-#include <orca/common/ConfigurationNode.h>
-#include <orca/common/Factory.h>
+#include <orca/configuration/ConfigurationNode.h>
+#include <orca/configuration/Factory.h>
 #include <orca/constraint/Contact.h>
 #include <orca/constraint/JointAccelerationLimitConstraint.h>
 #include <orca/constraint/JointPositionLimitConstraint.h>
-#include <orca/constraint/JointVelocityLimitConstraint.h>
 #include <orca/constraint/JointTorqueLimitConstraint.h>
+#include <orca/constraint/JointVelocityLimitConstraint.h>
 #include <orca/task/AngularMomentumTask.h>
 #include <orca/task/CartesianTask.h>
 #include <orca/task/CoMTask.h>

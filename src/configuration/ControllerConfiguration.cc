@@ -1,7 +1,7 @@
-#include <orca/common/ConfigurationNode.h>
-#include <orca/common/ControllerConfiguration.h>
 #include <orca/common/Error.h>
-#include <orca/common/Factory.h>
+#include <orca/configuration/ConfigurationNode.h>
+#include <orca/configuration/ControllerConfiguration.h>
+#include <orca/configuration/Factory.h>
 #include <orca/constraint/GenericConstraint.h>
 #include <orca/optim/Controller.h>
 #include <orca/robot/RobotModel.h>
