@@ -43,8 +43,11 @@ endif()
 
 set(ORCA_SOURCES
   src/configuration/ConfigurationNode.cc
+  src/configuration/ConstraintLoaders.cc
   src/configuration/ControllerConfiguration.cc
   src/configuration/Factory.cc
+  src/configuration/ServoLoaders.cc
+  src/configuration/TaskLoaders.cc
   src/constraint/Contact.cc
   src/constraint/ContactExistenceConditionConstraint.cc
   src/constraint/DynamicsEquationConstraint.cc

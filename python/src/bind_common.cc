@@ -94,9 +94,6 @@ void bindCommon(nb::module_& m)
         .def("setControlVariableMapping", &TaskBase::setControlVariableMapping, "mapping"_a,
              "Given by the controller when added to it.")
         .def("hasRobotModel", &TaskBase::hasRobotModel)
-        .def("configure", &TaskBase::configure, "node"_a,
-             "Reads the parameters from a ConfigurationNode (a Python task may override it: call "
-             "super().configure(node) first, then read its own keys).")
         .def("getRobotModel", &TaskBase::getRobotModel, "The robot, or None before it is added to a controller.")
         .def(
             "robot",

@@ -26,7 +26,6 @@ public:
         checkSizes("onResize");
     }
     void onActivation() override { NB_OVERRIDE(onActivation); }
-    void configure(const common::ConfigurationNode& node) override { NB_OVERRIDE(configure, node); }
     void onUpdateAffineFunction(double current_time, double dt) override
     {
         callOnUpdateAffineFunction(current_time, dt);

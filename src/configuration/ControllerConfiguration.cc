@@ -48,10 +48,11 @@ std::shared_ptr<robot::RobotModel> loadRobot(const ConfigurationNode& node, Eige
     return robot;
 }
 
-/// Creates, attaches and configures each task or constraint of a list.
-template <class Object, class Create, class Add>
+/// Creates each task or constraint of a list, attaches it (so that sizes and
+/// frames can be checked), then reads its keys.
+template <class Object, class Create, class Add, class Load>
 void loadObjects(const ConfigurationNode& controller_node, const char* key, const std::vector<std::string>& types,
-                 Create create, Add add)
+                 Create create, Add add, Load load)
 {
     for (const auto& node : controller_node.sequence(key)) {
         const std::string name = node.getString("name");
@@ -70,7 +71,7 @@ void loadObjects(const ConfigurationNode& controller_node, const char* key, cons
             node.skipUnknownKeyCheck();
             continue;
         }
-        node.guard("", [&] { object->configure(node); });
+        node.guard("", [&] { load(type, *object, node); });
     }
 }
 
@@ -139,13 +140,19 @@ ControllerConfiguration ControllerConfiguration::fromNode(const ConfigurationNod
         [&](const std::string& type, const std::string& task_name, const ConfigurationNode& n) {
             return factory.createTask(type, task_name, n);
         },
-        [&](const std::shared_ptr<task::GenericTask>& task) { controller.addTask(task); });
+        [&](const std::shared_ptr<task::GenericTask>& task) { controller.addTask(task); },
+        [&](const std::string& type, task::GenericTask& task, const ConfigurationNode& n) {
+            factory.loadTask(type, task, n);
+        });
     loadObjects<constraint::GenericConstraint>(
         node, "constraints", factory.getConstraintTypes(),
         [&](const std::string& type, const std::string& constraint_name, const ConfigurationNode& n) {
             return factory.createConstraint(type, constraint_name, n);
         },
-        [&](const std::shared_ptr<constraint::GenericConstraint>& constraint) { controller.addConstraint(constraint); });
+        [&](const std::shared_ptr<constraint::GenericConstraint>& constraint) { controller.addConstraint(constraint); },
+        [&](const std::string& type, constraint::GenericConstraint& constraint, const ConfigurationNode& n) {
+            factory.loadConstraint(type, constraint, n);
+        });
     // Generalized: pairwise priorities over those of the priority levels.
     for (const ConfigurationNode& pair : node.sequence("task_priorities")) {
         const std::string higher = pair.getString("higher");

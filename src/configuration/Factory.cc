@@ -13,15 +13,22 @@
 #include <orca/task/RegularisationTask.h>
 #include <orca/task/WrenchTask.h>
 
+#include "configuration/Loaders.h"
+
 #include <map>
 #include <mutex>
 
 namespace orca::common {
 
 struct Factory::Registry {
+    template <class Creator, class Loader>
+    struct Type {
+        Creator create;
+        Loader load;
+    };
     mutable std::mutex mutex;
-    std::map<std::string, TaskCreator> tasks;
-    std::map<std::string, ConstraintCreator> constraints;
+    std::map<std::string, Type<TaskCreator, TaskLoader>> tasks;
+    std::map<std::string, Type<ConstraintCreator, ConstraintLoader>> constraints;
 };
 
 namespace {
@@ -51,21 +58,17 @@ std::shared_ptr<task::GenericTask> createRegularisationTask(const std::string& n
     }
 }
 
-/// Calls the creator registered for `type` (outside the lock: it may be a
-/// user's, even a Python one), or returns nullptr for an unknown type.
+/// The entry registered for `type` (a copy, so that its creator and loader
+/// run outside the lock: they may be a user's, even Python ones), or nullptr
+/// for an unknown type.
 template <class Map>
-auto create(const Map& creators, std::mutex& mutex, const std::string& type, const std::string& name,
-            const ConfigurationNode& node) -> decltype(creators.begin()->second(name, node))
+std::unique_ptr<typename Map::mapped_type> lookUp(const Map& types, std::mutex& mutex, const std::string& type)
 {
-    typename Map::mapped_type creator;
-    {
-        std::lock_guard<std::mutex> lock(mutex);
-        const auto it = creators.find(type);
-        if (it == creators.end())
-            return nullptr;
-        creator = it->second;
-    }
-    return creator(name, node);
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto it = types.find(type);
+    if (it == types.end())
+        return nullptr;
+    return std::make_unique<typename Map::mapped_type>(it->second);
 }
 
 template <class Map>
@@ -83,20 +86,25 @@ std::vector<std::string> keysOf(const Map& map, std::mutex& mutex)
 Factory::Factory()
     : registry_(std::make_shared<Registry>())
 {
-    registerTask<task::AngularMomentumTask>("AngularMomentumTask");
-    registerTask<task::CartesianTask>("CartesianTask");
-    registerTask<task::CoMTask>("CoMTask");
-    registerTask<task::JointAccelerationTask>("JointAccelerationTask");
-    registerTask<task::JointTorqueTask>("JointTorqueTask");
+    registerTask<task::AngularMomentumTask>("AngularMomentumTask", loadAngularMomentumTask);
+    registerTask<task::CartesianTask>("CartesianTask", loadCartesianTask);
+    registerTask<task::CoMTask>("CoMTask", loadCoMTask);
+    registerTask<task::JointAccelerationTask>("JointAccelerationTask", loadJointAccelerationTask);
+    registerTask<task::JointTorqueTask>("JointTorqueTask", loadJointTorqueTask);
     registerTask("RegularisationTask", createRegularisationTask);
-    registerTask<task::WrenchTask>("WrenchTask");
-    registerConstraint<constraint::JointTorqueLimitConstraint>("JointTorqueLimitConstraint");
-    registerConstraint<constraint::Contact>("Contact");
-    registerConstraint<constraint::JointAccelerationLimitConstraint>("JointAccelerationLimitConstraint");
-    registerConstraint<constraint::JointPositionLimitConstraint>("JointPositionLimitConstraint");
-    registerConstraint<constraint::JointVelocityLimitConstraint>("JointVelocityLimitConstraint");
-    registerConstraint<constraint::ContactExistenceConditionConstraint>("ContactExistenceConditionConstraint");
-    registerConstraint<constraint::LinearizedCoulombConstraint>("LinearizedCoulombConstraint");
+    registerTask<task::WrenchTask>("WrenchTask", loadWrenchTask);
+    registerConstraint<constraint::JointTorqueLimitConstraint>("JointTorqueLimitConstraint", loadJointBoundConstraint);
+    registerConstraint<constraint::Contact>("Contact", loadContact);
+    registerConstraint<constraint::JointAccelerationLimitConstraint>("JointAccelerationLimitConstraint",
+                                                                     loadJointBoundConstraint);
+    registerConstraint<constraint::JointPositionLimitConstraint>("JointPositionLimitConstraint",
+                                                                 loadViableJointLimitConstraint);
+    registerConstraint<constraint::JointVelocityLimitConstraint>("JointVelocityLimitConstraint",
+                                                                 loadViableJointLimitConstraint);
+    registerConstraint<constraint::ContactExistenceConditionConstraint>("ContactExistenceConditionConstraint",
+                                                                        loadContactExistenceConditionConstraint);
+    registerConstraint<constraint::LinearizedCoulombConstraint>("LinearizedCoulombConstraint",
+                                                                loadLinearizedCoulombConstraint);
 }
 
 Factory& Factory::instance()
@@ -105,29 +113,48 @@ Factory& Factory::instance()
     return factory;
 }
 
-void Factory::registerTask(const std::string& type, TaskCreator creator)
+void Factory::registerTask(const std::string& type, TaskCreator creator, TaskLoader load)
 {
     std::lock_guard<std::mutex> lock(registry_->mutex);
-    registry_->tasks[type] = std::move(creator);
+    registry_->tasks[type] = {std::move(creator), std::move(load)};
 }
 
-void Factory::registerConstraint(const std::string& type, ConstraintCreator creator)
+void Factory::registerConstraint(const std::string& type, ConstraintCreator creator, ConstraintLoader load)
 {
     std::lock_guard<std::mutex> lock(registry_->mutex);
-    registry_->constraints[type] = std::move(creator);
+    registry_->constraints[type] = {std::move(creator), std::move(load)};
 }
 
 std::shared_ptr<task::GenericTask> Factory::createTask(const std::string& type, const std::string& name,
                                                        const ConfigurationNode& node) const
 {
-    return create(registry_->tasks, registry_->mutex, type, name, node);
+    const auto entry = lookUp(registry_->tasks, registry_->mutex, type);
+    return entry ? entry->create(name, node) : nullptr;
 }
 
 std::shared_ptr<constraint::GenericConstraint> Factory::createConstraint(const std::string& type,
                                                                          const std::string& name,
                                                                          const ConfigurationNode& node) const
 {
-    return create(registry_->constraints, registry_->mutex, type, name, node);
+    const auto entry = lookUp(registry_->constraints, registry_->mutex, type);
+    return entry ? entry->create(name, node) : nullptr;
+}
+
+void Factory::loadTask(const std::string& type, task::GenericTask& task, const ConfigurationNode& node) const
+{
+    loadTaskKeys(task, node);
+    const auto entry = lookUp(registry_->tasks, registry_->mutex, type);
+    if (entry && entry->load)
+        entry->load(task, node);
+}
+
+void Factory::loadConstraint(const std::string& type, constraint::GenericConstraint& constraint,
+                             const ConfigurationNode& node) const
+{
+    loadConstraintKeys(constraint, node);
+    const auto entry = lookUp(registry_->constraints, registry_->mutex, type);
+    if (entry && entry->load)
+        entry->load(constraint, node);
 }
 
 std::vector<std::string> Factory::getTaskTypes() const { return keysOf(registry_->tasks, registry_->mutex); }

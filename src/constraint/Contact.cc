@@ -1,5 +1,4 @@
 #include <orca/common/Error.h>
-#include <orca/configuration/ConfigurationNode.h>
 #include <orca/constraint/Contact.h>
 #include <orca/robot/RobotModel.h>
 
@@ -46,21 +45,6 @@ void Contact::setContactRectangle(double x_min, double x_max, double y_min, doub
         throw Error("Contact '" + getName() + "': the rectangle must contain the frame origin "
                     "(x_min <= 0 <= x_max, y_min <= 0 <= y_max)");
     x_min_ = x_min, x_max_ = x_max, y_min_ = y_min, y_max_ = y_max;
-}
-
-void Contact::configure(const common::ConfigurationNode& node)
-{
-    // The parts read their own keys; the contact frame is set on both, and
-    // the TaskBase keys (ramp_duration) apply to the contact itself.
-    GenericConstraint::configure(node);
-    existence_.configure(node);
-    friction_.configure(node);
-    if (node.has("number_of_faces") && hasRobotModel())
-        resize();
-    if (node.has("contact_rectangle")) {
-        const Eigen::VectorXd r = node.getVector("contact_rectangle", 4);
-        node.guard("contact_rectangle", [&] { setContactRectangle(r[0], r[1], r[2], r[3]); });
-    }
 }
 
 void Contact::onResize()

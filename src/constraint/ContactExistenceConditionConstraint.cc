@@ -1,5 +1,4 @@
 #include <orca/common/Error.h>
-#include <orca/configuration/ConfigurationNode.h>
 #include <orca/constraint/ContactExistenceConditionConstraint.h>
 #include <orca/robot/RobotModel.h>
 
@@ -24,18 +23,6 @@ void ContactExistenceConditionConstraint::setExistenceDamping(double kd)
     if (!(kd >= 0.0) || !std::isfinite(kd))
         throw Error("'" + getName() + "': existence damping " + std::to_string(kd) + ", expected >= 0");
     kd_ = kd;
-}
-
-void ContactExistenceConditionConstraint::configure(const common::ConfigurationNode& node)
-{
-    GenericConstraint::configure(node);
-    const std::string frame = node.getString("contact_frame");
-    if (!frame.empty())
-        node.guard("contact_frame", [&] { setContactFrame(frame); });
-    if (node.has("existence_damping")) {
-        const double kd = node.getDouble("existence_damping", kd_);
-        node.guard("existence_damping", [&] { setExistenceDamping(kd); });
-    }
 }
 
 void ContactExistenceConditionConstraint::resolveFrame()

@@ -1,5 +1,4 @@
 #include <orca/common/Error.h>
-#include <orca/configuration/ConfigurationNode.h>
 #include <orca/constraint/GenericConstraint.h>
 
 #include <cmath>
@@ -32,15 +31,6 @@ void GenericConstraint::updateViolation(const Eigen::VectorXd& x)
     violation_.resize(function_.rows());
     violation_.noalias() = function_.C() * variable_value_;
     function_.violations(violation_);
-}
-
-void GenericConstraint::configure(const common::ConfigurationNode& node)
-{
-    if (node.has("soft_weight")) {
-        const double weight = node.getDouble("soft_weight", soft_weight_);
-        node.guard("soft_weight", [&] { weight == 0.0 ? makeHard() : makeSoft(weight); });
-    }
-    TaskBase::configure(node);
 }
 
 } // namespace orca::constraint

@@ -1,5 +1,4 @@
 #include <orca/common/Error.h>
-#include <orca/configuration/ConfigurationNode.h>
 #include <orca/constraint/JointBoundConstraint.h>
 #include <orca/robot/RobotModel.h>
 
@@ -22,17 +21,6 @@ void JointBoundConstraint::setLimits(const Eigen::VectorXd& min, const Eigen::Ve
         constraintFunction().lowerBound() = min_;
         constraintFunction().upperBound() = max_;
     }
-}
-
-void JointBoundConstraint::configure(const common::ConfigurationNode& node)
-{
-    GenericConstraint::configure(node);
-    if (!node.has("min") && !node.has("max"))
-        return;
-    const int ndof = robot().getNrOfDegreesOfFreedom();
-    const Eigen::VectorXd min = node.getVector("min", ndof, true, min_);
-    const Eigen::VectorXd max = node.getVector("max", ndof, true, max_);
-    node.guard(node.has("min") ? "min" : "max", [&] { setLimits(min, max); });
 }
 
 void JointBoundConstraint::onResize()

@@ -1,9 +1,7 @@
 #include <orca/common/Error.h>
-#include <orca/configuration/ConfigurationNode.h>
 #include <orca/constraint/LinearizedCoulombConstraint.h>
 #include <orca/robot/RobotModel.h>
 
-#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 #include <cmath>
@@ -67,38 +65,6 @@ void LinearizedCoulombConstraint::setNormalForceLimits(double f_min, double f_ma
                     std::to_string(f_max) + "], expected 0 <= f_min <= f_max");
     f_min_ = f_min;
     f_max_ = f_max;
-}
-
-void LinearizedCoulombConstraint::configure(const common::ConfigurationNode& node)
-{
-    GenericConstraint::configure(node);
-    const std::string frame = node.getString("contact_frame");
-    if (!frame.empty())
-        node.guard("contact_frame", [&] { setContactFrame(frame); });
-    if (node.has("friction_coeff")) {
-        const double mu = node.getDouble("friction_coeff", mu_);
-        node.guard("friction_coeff", [&] { setFrictionCoeff(mu); });
-    }
-    if (node.has("margin")) {
-        const double margin = node.getDouble("margin", margin_);
-        node.guard("margin", [&] { setMargin(margin); });
-    }
-    if (node.has("number_of_faces")) {
-        const int faces = node.getInt("number_of_faces", faces_);
-        node.guard("number_of_faces", [&] { setNumberOfFaces(faces); });
-    }
-    if (node.has("cone_orientation")) {
-        const Eigen::VectorXd q = node.getVector("cone_orientation", 4);
-        node.guard("cone_orientation", [&] {
-            if (!(q.norm() > 0.0))
-                throw Error("the quaternion [w, x, y, z] must be non-zero");
-            setConeOrientation(Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix());
-        });
-    }
-    if (node.has("normal_force_limits")) {
-        const Eigen::VectorXd f = node.getVector("normal_force_limits", 2);
-        node.guard("normal_force_limits", [&] { setNormalForceLimits(f[0], f[1]); });
-    }
 }
 
 void LinearizedCoulombConstraint::resolveFrame()

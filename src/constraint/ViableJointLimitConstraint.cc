@@ -1,5 +1,4 @@
 #include <orca/common/Error.h>
-#include <orca/configuration/ConfigurationNode.h>
 #include <orca/constraint/ViableJointLimitConstraint.h>
 #include <orca/robot/RobotModel.h>
 
@@ -48,21 +47,6 @@ void ViableJointLimitConstraint::setMaximumAcceleration(const Eigen::VectorXd& a
         throw Error("'" + getName() + "': maximum accelerations must be finite and > 0");
     capacity_ = acceleration;
     user_capacity_ = true;
-}
-
-void ViableJointLimitConstraint::configure(const common::ConfigurationNode& node)
-{
-    GenericConstraint::configure(node);
-    const int ndof = robot().getNrOfDegreesOfFreedom();
-    if (node.has("min") || node.has("max")) {
-        const Eigen::VectorXd min = node.getVector("min", ndof, true, min_);
-        const Eigen::VectorXd max = node.getVector("max", ndof, true, max_);
-        node.guard(node.has("min") ? "min" : "max", [&] { setLimits(min, max); });
-    }
-    if (node.has("max_acceleration")) {
-        const Eigen::VectorXd a = node.getVector("max_acceleration", ndof, true, capacity_);
-        node.guard("max_acceleration", [&] { setMaximumAcceleration(a); });
-    }
 }
 
 void ViableJointLimitConstraint::onResize()

@@ -1,5 +1,4 @@
 #include <orca/common/Error.h>
-#include <orca/configuration/ConfigurationNode.h>
 #include <orca/math/SE3Error.h>
 #include <orca/robot/RobotModel.h>
 #include <orca/servo/CartesianAccelerationPID.h>
@@ -59,27 +58,6 @@ void CartesianAccelerationPID::setDesired(const Eigen::Matrix4d& pose, const mat
 void CartesianAccelerationPID::setDesiredPose(const Eigen::Matrix4d& pose)
 {
     setDesired(pose, math::Vector6d::Zero(), math::Vector6d::Zero());
-}
-
-void CartesianAccelerationPID::configure(const ConfigurationNode& node)
-{
-    const auto readFrame = [&](const char* key, bool required, void (CartesianAccelerationPID::*set)(const std::string&)) {
-        if (!required && !node.has(key))
-            return;
-        const std::string frame = node.getString(key);
-        if (frame.empty())
-            return;
-        if (robot_ && !robot_->hasFrame(frame)) {
-            node.guard(key, [&] { robot_->getFrameIndex(frame); }); // its message lists the frames
-            return;
-        }
-        (this->*set)(frame);
-    };
-    readFrame("control_frame", true, &CartesianAccelerationPID::setControlFrame);
-    readFrame("base_frame", false, &CartesianAccelerationPID::setBaseFrame);
-    pid_->configure(node);
-    if (node.has("desired_pose"))
-        setDesiredPose(node.getPose("desired_pose"));
 }
 
 void CartesianAccelerationPID::resolveFrames()

@@ -1,5 +1,4 @@
 #include <orca/common/Error.h>
-#include <orca/configuration/ConfigurationNode.h>
 #include <orca/servo/PIDController.h>
 
 #include <limits>
@@ -83,21 +82,6 @@ const Eigen::VectorXd& PIDController::computeCommand(const Eigen::Ref<const Eige
         integral_ = (integral_ + error * dt).cwiseMax(-windup_).cwiseMin(windup_);
     command_ = kp_.cwiseProduct(error) + kd_.cwiseProduct(error_derivative) + ki_.cwiseProduct(integral_);
     return command_;
-}
-
-void PIDController::configure(const ConfigurationNode& node)
-{
-    const auto read = [&](const char* key, const Eigen::VectorXd& current,
-                          void (PIDController::*set)(const Eigen::VectorXd&)) {
-        if (!node.has(key))
-            return;
-        const Eigen::VectorXd value = node.getVector(key, dimension_ > 0 ? dimension_ : -1, true, current);
-        node.guard(key, [&] { (this->*set)(value); });
-    };
-    read("kp", kp_, &PIDController::setProportionalGain);
-    read("kd", kd_, &PIDController::setDerivativeGain);
-    read("ki", ki_, &PIDController::setIntegralGain);
-    read("windup_limit", windup_, &PIDController::setWindupLimit);
 }
 
 void PIDController::reset()

@@ -1,5 +1,4 @@
 #include <orca/common/Error.h>
-#include <orca/configuration/ConfigurationNode.h>
 #include <orca/robot/RobotModel.h>
 #include <orca/task/AngularMomentumTask.h>
 
@@ -17,16 +16,6 @@ void AngularMomentumTask::setDesired(const Eigen::Vector3d& momentum, const Eige
         throw Error("AngularMomentumTask '" + getName() + "': the desired momentum and its rate must be finite");
     momentum_des_ = momentum;
     rate_des_ = momentum_rate;
-}
-
-void AngularMomentumTask::configure(const common::ConfigurationNode& node)
-{
-    GenericTask::configure(node);
-    pid_->configure(node);
-    if (node.has("desired_momentum")) {
-        const Eigen::VectorXd L = node.getVector("desired_momentum", 3);
-        node.guard("desired_momentum", [&] { setDesired(L, Eigen::Vector3d::Zero()); });
-    }
 }
 
 void AngularMomentumTask::onResize()

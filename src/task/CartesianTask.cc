@@ -1,5 +1,4 @@
 #include <orca/common/Error.h>
-#include <orca/configuration/ConfigurationNode.h>
 #include <orca/robot/RobotModel.h>
 #include <orca/task/CartesianTask.h>
 
@@ -44,20 +43,6 @@ void CartesianTask::attachServo()
     // configuration): then they are checked when they are set.
     if (!servo_->getControlFrame().empty())
         servo_->resolveFrames();
-}
-
-void CartesianTask::configure(const common::ConfigurationNode& node)
-{
-    GenericTask::configure(node);
-    if (node.has("selection")) {
-        const Eigen::VectorXd selection = node.getVector("selection", 6);
-        node.guard("selection", [&] { setSelection(selection); });
-    }
-    // Frames are checked by the servo's configure, which reports them with their YAML path.
-    if (!servo_)
-        servo_ = std::make_shared<common::CartesianAccelerationPID>(getName() + "_servo");
-    attachServo();
-    servo_->configure(node.child("servo"));
 }
 
 void CartesianTask::onResize()

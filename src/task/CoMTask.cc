@@ -1,5 +1,4 @@
 #include <orca/common/Error.h>
-#include <orca/configuration/ConfigurationNode.h>
 #include <orca/robot/RobotModel.h>
 #include <orca/task/CoMTask.h>
 
@@ -20,14 +19,6 @@ void CoMTask::setDesired(const Eigen::Vector3d& position, const Eigen::Vector3d&
     velocity_des_ = velocity;
     acceleration_des_ = acceleration;
     has_desired_ = true;
-}
-
-void CoMTask::configure(const common::ConfigurationNode& node)
-{
-    GenericTask::configure(node);
-    pid_->configure(node);
-    if (node.has("desired_position"))
-        setDesired(node.getVector("desired_position", 3), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
 }
 
 void CoMTask::onResize()

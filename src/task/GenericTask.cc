@@ -1,5 +1,4 @@
 #include <orca/common/Error.h>
-#include <orca/configuration/ConfigurationNode.h>
 #include <orca/task/GenericTask.h>
 
 #include <cmath>
@@ -34,23 +33,6 @@ void GenericTask::setPriorityLevel(int level)
         throw Error("task '" + getName() + "': priority level is " + std::to_string(level) +
                     ", expected >= 0 (0 is the highest)");
     priority_level_ = level;
-}
-
-void GenericTask::configure(const common::ConfigurationNode& node)
-{
-    TaskBase::configure(node);
-    if (node.has("weight")) {
-        const double weight = node.getDouble("weight", weight_);
-        node.guard("weight", [&] { setWeight(weight); });
-    }
-    if (node.has("priority_level")) {
-        const int level = node.getInt("priority_level", priority_level_);
-        node.guard("priority_level", [&] { setPriorityLevel(level); });
-    }
-    if (node.has("norm_weights")) {
-        const Eigen::VectorXd weights = node.getVector("norm_weights", norm_.rows(), true, norm_.getNormWeights());
-        node.guard("norm_weights", [&] { setNormWeights(weights); });
-    }
 }
 
 void GenericTask::onUpdate(double current_time, double dt)

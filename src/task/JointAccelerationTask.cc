@@ -1,5 +1,4 @@
 #include <orca/common/Error.h>
-#include <orca/configuration/ConfigurationNode.h>
 #include <orca/robot/RobotModel.h>
 #include <orca/task/JointAccelerationTask.h>
 
@@ -28,18 +27,6 @@ void JointAccelerationTask::setDesired(const Eigen::VectorXd& joint_pos, const E
     qd_des_ = joint_vel;
     qdd_des_ = joint_acc;
     has_desired_ = true;
-}
-
-void JointAccelerationTask::configure(const common::ConfigurationNode& node)
-{
-    GenericTask::configure(node);
-    pid_->configure(node);
-    if (node.has("desired_position")) {
-        const int ndof = robot().getNrOfDegreesOfFreedom();
-        const Eigen::VectorXd q = node.getVector("desired_position", ndof);
-        if (q.size() == ndof)
-            setDesired(q, Eigen::VectorXd::Zero(ndof), Eigen::VectorXd::Zero(ndof));
-    }
 }
 
 void JointAccelerationTask::onResize()

@@ -1,5 +1,4 @@
 #include <orca/common/Error.h>
-#include <orca/configuration/ConfigurationNode.h>
 #include <orca/robot/RobotModel.h>
 #include <orca/task/JointTorqueTask.h>
 
@@ -18,15 +17,6 @@ void JointTorqueTask::setDesired(const Eigen::VectorXd& torque)
     if (!torque.allFinite())
         throw Error("JointTorqueTask '" + getName() + "': the desired torque must be finite");
     torque_des_ = torque;
-}
-
-void JointTorqueTask::configure(const common::ConfigurationNode& node)
-{
-    GenericTask::configure(node);
-    if (node.has("desired_torque")) {
-        const Eigen::VectorXd torque = node.getVector("desired_torque", robot().getNrOfDegreesOfFreedom(), true);
-        node.guard("desired_torque", [&] { setDesired(torque); });
-    }
 }
 
 void JointTorqueTask::onResize()

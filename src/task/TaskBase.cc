@@ -1,6 +1,5 @@
 #include <orca/common/Error.h>
 #include <orca/common/TaskBase.h>
-#include <orca/configuration/ConfigurationNode.h>
 #include <orca/robot/RobotModel.h>
 
 #include <algorithm>
@@ -93,14 +92,6 @@ void TaskBase::resize()
         throw Error("'" + name_ + "': the robot model has no URDF loaded");
     computeSegments();
     onResize();
-}
-
-void TaskBase::configure(const ConfigurationNode& node)
-{
-    if (node.has("ramp_duration")) {
-        const double duration = node.getDouble("ramp_duration", ramp_duration_);
-        node.guard("ramp_duration", [&] { setRampDuration(duration); });
-    }
 }
 
 bool TaskBase::isActive() const

@@ -1,5 +1,4 @@
 #include <orca/common/Error.h>
-#include <orca/configuration/ConfigurationNode.h>
 #include <orca/robot/RobotModel.h>
 #include <orca/task/WrenchTask.h>
 
@@ -34,19 +33,6 @@ void WrenchTask::setCurrentWrench(const math::Vector6d& wrench)
         return;
     measured_ = wrench;
     has_measurement_ = true;
-}
-
-void WrenchTask::configure(const common::ConfigurationNode& node)
-{
-    GenericTask::configure(node);
-    pid_->configure(node);
-    const std::string frame = node.getString("frame");
-    if (!frame.empty())
-        node.guard("frame", [&] { setFrame(frame); });
-    if (node.has("desired_wrench")) {
-        const Eigen::VectorXd w = node.getVector("desired_wrench", 6);
-        node.guard("desired_wrench", [&] { setDesired(w); });
-    }
 }
 
 void WrenchTask::onResize()

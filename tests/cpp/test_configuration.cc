@@ -170,11 +170,7 @@ public:
         : GenericTask(std::move(name), optim::ControlVariable::JointAcceleration)
     {
     }
-    void configure(const common::ConfigurationNode& node) override
-    {
-        GenericTask::configure(node);
-        stiffness_ = node.getDouble("stiffness");
-    }
+    void setStiffness(double stiffness) { stiffness_ = stiffness; }
     double stiffness() const { return stiffness_; }
 
 protected:
@@ -192,7 +188,10 @@ private:
 
 TEST(ControllerConfiguration, UserTypesJoinTheRegistry)
 {
-    common::Factory::instance().registerTask<UserPostureTask>("UserPostureTask");
+    common::Factory::instance().registerTask<UserPostureTask>(
+        "UserPostureTask", [](UserPostureTask& task, const common::ConfigurationNode& node) {
+            task.setStiffness(node.getDouble("stiffness"));
+        });
     const std::string yaml = replaced(kPandaYaml, "    - name: small_torques\n", R"(    - name: spring
       type: UserPostureTask
       stiffness: 3.5

@@ -41,18 +41,17 @@ public:
     void setNormalForceLimits(double f_min, double f_max) { friction_.setNormalForceLimits(f_min, f_max); }
     void setExistenceDamping(double kd) { existence_.setExistenceDamping(kd); }
 
+    /// The two constraints the contact is built from, for reading their
+    /// parameters into them directly (as a configuration does).
+    ContactExistenceConditionConstraint& existenceConstraint() { return existence_; }
+    LinearizedCoulombConstraint& frictionConstraint() { return friction_; }
+
     /// The wrench of the last solution ([force; torque], world axes, frame origin).
     const math::Vector6d& getWrench() const { return wrench_; }
 
     bool ownsExternalWrench() const override { return true; }
     int getExternalWrenchFrameIndex() const override { return existence_.getContactFrameIndex(); }
     void setExternalWrenchSolution(const Eigen::Ref<const Eigen::VectorXd>& wrench) override { wrench_ = wrench; }
-
-    /// The LinearizedCoulombConstraint and ContactExistenceConditionConstraint
-    /// keys (contact_frame, friction_coeff, number_of_faces, margin,
-    /// cone_orientation, normal_force_limits, existence_damping), and
-    /// contact_rectangle [x_min, x_max, y_min, y_max].
-    void configure(const common::ConfigurationNode& node) override;
 
 protected:
     void onResize() override;

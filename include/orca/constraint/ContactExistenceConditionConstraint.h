@@ -24,9 +24,6 @@ public:
     void setExistenceDamping(double kd);
     double getExistenceDamping() const { return kd_; }
 
-    /// contact_frame, existence_damping, and the TaskBase keys.
-    void configure(const common::ConfigurationNode& node) override;
-
     /// The 6 rows at the robot's current state, written into a caller's block
     /// (C: 6 x nv); how Contact builds its own rows. No allocation.
     void computeRows(Eigen::Ref<Eigen::MatrixXd> C, Eigen::Ref<Eigen::VectorXd> lb, Eigen::Ref<Eigen::VectorXd> ub);

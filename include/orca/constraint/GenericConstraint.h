@@ -70,10 +70,6 @@ public:
     /// Computes getViolation() at the full vector X (no allocation once sized).
     void updateViolation(const Eigen::VectorXd& x);
 
-    /// Reads soft_weight (> 0: soft with that weight, 0: hard), then the
-    /// keys of TaskBase.
-    void configure(const common::ConfigurationNode& node) override;
-
 protected:
     math::ConstraintFunction& constraintFunction() { return function_; }
     virtual void onUpdateConstraintFunction(double current_time, double dt) = 0;

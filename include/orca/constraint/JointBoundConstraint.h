@@ -20,10 +20,6 @@ public:
 
     bool isBound() const override { return true; }
 
-    /// min and max: a number for every degree of freedom or one per degree of
-    /// freedom; each defaults to the robot's default limit.
-    void configure(const common::ConfigurationNode& node) override;
-
 protected:
     /// The limits used until setLimits, sized ndof (the robot is known here).
     virtual void defaultLimits(Eigen::VectorXd& min, Eigen::VectorXd& max) const = 0;

@@ -36,11 +36,6 @@ public:
     double getMinNormalForce() const { return f_min_; }
     double getMaxNormalForce() const { return f_max_; }
 
-    /// contact_frame, friction_coeff, number_of_faces, margin,
-    /// cone_orientation (quaternion w, x, y, z), normal_force_limits [f_min, f_max],
-    /// and the TaskBase keys.
-    void configure(const common::ConfigurationNode& node) override;
-
     /// faces + 1 rows.
     int getNumberOfRows() const { return faces_ + 1; }
     /// The rows at the robot's current state written into a caller's block

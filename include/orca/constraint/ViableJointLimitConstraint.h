@@ -34,10 +34,6 @@ public:
     const Eigen::VectorXd& getMaximumAcceleration() const { return capacity_; }
     bool isBound() const override { return true; }
 
-    /// min, max (a number for every joint or one per joint) and
-    /// max_acceleration, and the TaskBase keys.
-    void configure(const common::ConfigurationNode& node) override;
-
 protected:
     /// The robot's limits used until setLimits, sized ndof.
     virtual void defaultLimits(Eigen::VectorXd& min, Eigen::VectorXd& max) const = 0;

@@ -14,8 +14,6 @@ class RobotModel;
 
 namespace orca::common {
 
-class ConfigurationNode;
-
 /// Desired acceleration of a control frame from a pose reference:
 ///   a_des = a_ff + Kp e + Kd (v_des - v) + Ki integral(e)
 /// with e = [p_des - p ; log3(R_des R')] (see math::poseError), everything
@@ -30,6 +28,8 @@ public:
 
     const std::string& getName() const { return name_; }
     void setRobotModel(std::shared_ptr<robot::RobotModel> robot);
+    /// The robot its frames are looked up in; nullptr until it is given one.
+    const std::shared_ptr<robot::RobotModel>& getRobotModel() const { return robot_; }
 
     void setControlFrame(const std::string& frame);
     const std::string& getControlFrame() const { return control_frame_; }
@@ -56,10 +56,6 @@ public:
     const math::Vector6d& getPoseError() const { return error_; }
     /// world_H_desired used by the last computeCommand.
     const Eigen::Matrix4d& getDesiredPoseInWorld() const { return desired_world_; }
-
-    /// control_frame (required), base_frame, the PID gains (kp, kd, ki,
-    /// windup_limit) and desired_pose {position, orientation [qw, qx, qy, qz]}.
-    void configure(const ConfigurationNode& node);
 
 private:
     std::string name_;

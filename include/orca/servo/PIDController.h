@@ -4,8 +4,6 @@
 
 namespace orca::common {
 
-class ConfigurationNode;
-
 /// u = Kp e + Ki integral(e dt) + Kd e_dot, per axis, with the integral
 /// clamped to +-windup_limit. The caller gives e_dot (a velocity error),
 /// so there is no finite difference and no derivative kick.
@@ -38,9 +36,6 @@ public:
                                           double dt);
     const Eigen::VectorXd& getCommand() const { return command_; }
     void reset();
-
-    /// kp, kd, ki, windup_limit: a number for every axis or one per axis.
-    void configure(const ConfigurationNode& node);
 
 private:
     void setGain(Eigen::VectorXd& gain, const Eigen::VectorXd& value, const char* what);

@@ -25,9 +25,6 @@ public:
     void setDesired(const Eigen::Vector3d& momentum, const Eigen::Vector3d& momentum_rate);
     const Eigen::Vector3d& getDesiredRate() const { return rate_cmd_; }
 
-    /// kp (and ki, windup_limit), desired_momentum, and the GenericTask keys.
-    void configure(const common::ConfigurationNode& node) override;
-
 protected:
     void onResize() override;
     void onActivation() override;

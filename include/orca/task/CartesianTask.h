@@ -24,9 +24,6 @@ public:
     void setSelection(const math::Vector6d& selection);
     const math::Vector6d& getSelection() const { return selection_; }
 
-    /// The GenericTask keys, selection, and `servo:` (see CartesianAccelerationPID::configure).
-    void configure(const common::ConfigurationNode& node) override;
-
 protected:
     void onResize() override;
     void onActivation() override;

@@ -26,9 +26,6 @@ public:
     /// c_des - c at the last update.
     const Eigen::Vector3d& getPositionError() const { return position_error_; }
 
-    /// The GenericTask keys, the PID gains (kp, kd, ki, windup_limit) and desired_position.
-    void configure(const common::ConfigurationNode& node) override;
-
 protected:
     void onResize() override;
     void onActivation() override;

@@ -43,9 +43,6 @@ public:
         return {&norm_, &getSegments(), getEffectiveWeight(), priority_level_, &getName()};
     }
 
-    /// weight, priority_level and norm_weights, then the TaskBase keys.
-    void configure(const common::ConfigurationNode& node) override;
-
 protected:
     math::WeightedEuclidianNormFunction& euclidianNorm() { return norm_; }
     virtual void onUpdateAffineFunction(double current_time, double dt) = 0;

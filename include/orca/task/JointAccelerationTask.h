@@ -20,10 +20,6 @@ public:
                     const Eigen::VectorXd& joint_acc);
     const Eigen::VectorXd& getDesiredAcceleration() const { return desired_acc_; }
 
-    /// The GenericTask keys, the PID gains (kp, kd, ki, windup_limit) and
-    /// desired_position (one entry per degree of freedom).
-    void configure(const common::ConfigurationNode& node) override;
-
 protected:
     void onResize() override;
     void onActivation() override;

@@ -16,9 +16,6 @@ public:
     void setDesired(const Eigen::VectorXd& torque);
     const Eigen::VectorXd& getDesired() const { return torque_des_; }
 
-    /// The GenericTask keys and desired_torque.
-    void configure(const common::ConfigurationNode& node) override;
-
 protected:
     void onResize() override;
     void onUpdateAffineFunction(double, double) override;

@@ -17,8 +17,6 @@ class RobotModel;
 
 namespace orca::common {
 
-class ConfigurationNode;
-
 /// What tasks and constraints share: a name, the robot and the layout of X
 /// they are written on, the control variable (the columns of X they touch)
 /// and the lifecycle.
@@ -101,12 +99,6 @@ public:
     /// Re-reads sizes from the robot and the mapping (allocates). Called by
     /// the controller whenever the layout of X changes.
     void resize();
-
-    /// Reads the parameters from a configuration node (here: ramp_duration).
-    /// The object is already attached to its controller, so sizes and frames
-    /// can be checked. A derived class reads its own keys after calling its
-    /// base's configure; problems are recorded in the node's document.
-    virtual void configure(const ConfigurationNode& node);
 
 protected:
     /// Allocate everything the cycle needs; the sizes are known here.

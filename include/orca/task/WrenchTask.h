@@ -37,9 +37,6 @@ public:
     int getExternalWrenchFrameIndex() const override { return frame_index_; }
     void setExternalWrenchSolution(const Eigen::Ref<const Eigen::VectorXd>& wrench) override { wrench_ = wrench; }
 
-    /// frame, desired_wrench, the PID gains (kp, ki, windup_limit) and the GenericTask keys.
-    void configure(const common::ConfigurationNode& node) override;
-
 protected:
     void onResize() override;
     void onActivation() override;

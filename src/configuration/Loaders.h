@@ -1,0 +1,76 @@
+#pragma once
+// The readers of the library's own types' keys, registered with the Factory.
+// Each reads the keys of its class only: those every task or constraint has
+// are read by loadTaskKeys / loadConstraintKeys, before it. Problems are
+// recorded in the node's document (see ConfigurationNode).
+#include <orca/configuration/ConfigurationNode.h>
+
+namespace orca::task {
+class GenericTask;
+class AngularMomentumTask;
+class CartesianTask;
+class CoMTask;
+class JointAccelerationTask;
+class JointTorqueTask;
+class WrenchTask;
+} // namespace orca::task
+namespace orca::constraint {
+class GenericConstraint;
+class Contact;
+class ContactExistenceConditionConstraint;
+class JointBoundConstraint;
+class LinearizedCoulombConstraint;
+class ViableJointLimitConstraint;
+} // namespace orca::constraint
+
+namespace orca::common {
+
+class CartesianAccelerationPID;
+class PIDController;
+
+// Servos (ServoLoaders.cc).
+
+/// kp, kd, ki, windup_limit: a number for every axis or one per axis.
+void loadPIDController(PIDController& pid, const ConfigurationNode& node);
+/// control_frame (required), base_frame, the PID gains and desired_pose
+/// {position, orientation [qw, qx, qy, qz]}.
+void loadCartesianAccelerationPID(CartesianAccelerationPID& servo, const ConfigurationNode& node);
+
+// Tasks (TaskLoaders.cc).
+
+/// ramp_duration, weight, priority_level, norm_weights.
+void loadTaskKeys(task::GenericTask& task, const ConfigurationNode& node);
+/// The PID gains and desired_momentum.
+void loadAngularMomentumTask(task::AngularMomentumTask& task, const ConfigurationNode& node);
+/// selection, and `servo:` (see loadCartesianAccelerationPID).
+void loadCartesianTask(task::CartesianTask& task, const ConfigurationNode& node);
+/// The PID gains and desired_position.
+void loadCoMTask(task::CoMTask& task, const ConfigurationNode& node);
+/// The PID gains and desired_position (one entry per degree of freedom).
+void loadJointAccelerationTask(task::JointAccelerationTask& task, const ConfigurationNode& node);
+/// desired_torque.
+void loadJointTorqueTask(task::JointTorqueTask& task, const ConfigurationNode& node);
+/// The PID gains, frame (required) and desired_wrench.
+void loadWrenchTask(task::WrenchTask& task, const ConfigurationNode& node);
+
+// Constraints (ConstraintLoaders.cc).
+
+/// soft_weight (> 0: soft with that weight, 0: hard), ramp_duration.
+void loadConstraintKeys(constraint::GenericConstraint& constraint, const ConfigurationNode& node);
+/// contact_frame (required), existence_damping.
+void loadContactExistenceConditionConstraint(constraint::ContactExistenceConditionConstraint& constraint,
+                                             const ConfigurationNode& node);
+/// contact_frame (required), friction_coeff, margin, number_of_faces,
+/// cone_orientation [qw, qx, qy, qz], normal_force_limits [f_min, f_max].
+void loadLinearizedCoulombConstraint(constraint::LinearizedCoulombConstraint& constraint,
+                                     const ConfigurationNode& node);
+/// The keys of both parts, read into each as they are alone, and
+/// contact_rectangle [x_min, x_max, y_min, y_max].
+void loadContact(constraint::Contact& contact, const ConfigurationNode& node);
+/// min, max: a number for every joint or one per joint.
+void loadJointBoundConstraint(constraint::JointBoundConstraint& constraint, const ConfigurationNode& node);
+/// min, max and max_acceleration: a number for every joint or one per joint.
+void loadViableJointLimitConstraint(constraint::ViableJointLimitConstraint& constraint,
+                                    const ConfigurationNode& node);
+
+} // namespace orca::common
