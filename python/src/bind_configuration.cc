@@ -10,7 +10,27 @@ using common::ConfigurationDocument;
 using common::ConfigurationNode;
 using common::ControllerConfiguration;
 using common::Factory;
+using constraint::GenericConstraint;
+using task::GenericTask;
 using namespace nb::literals;
+
+namespace {
+
+/// A loader written in Python. It takes the object by pointer: nanobind
+/// passes a reference argument by copy (tasks cannot be copied), a pointer as
+/// the Python object that already holds it (a Python subclass stays itself).
+template <class Object>
+using PythonLoader = std::function<void(Object*, const ConfigurationNode&)>;
+
+template <class Object>
+std::function<void(Object&, const ConfigurationNode&)> fromPython(PythonLoader<Object> load)
+{
+    if (!load)
+        return {};
+    return [load = std::move(load)](Object& object, const ConfigurationNode& node) { load(&object, node); };
+}
+
+} // namespace
 
 void bindConfiguration(nb::module_& m)
 {
@@ -73,21 +93,37 @@ void bindConfiguration(nb::module_& m)
                     "Builds from the robot and controller keys of root, recording problems in its document.")
         .def_static("check", &ControllerConfiguration::check, "path"_a, "Every problem of a file ([] if valid).");
 
-    nb::class_<Factory>(m, "Factory",
-                        "The registry of the task and constraint types a configuration can name in `type:`.")
+    nb::class_<Factory>(
+        m, "Factory",
+        "The registry of the task and constraint types a configuration can name in `type:`, each with a creator "
+        "and a loader. For every object, the keys every task has (ramp_duration, weight, priority_level, "
+        "norm_weights) or every constraint has (soft_weight, ramp_duration) are read first, then the type's "
+        "loader reads its own keys, once the object is attached to its controller.")
         .def_static("instance", &Factory::instance, nb::rv_policy::reference)
         .def(
             "registerTask",
-            [](Factory& f, const std::string& type, Factory::TaskCreator creator) { f.registerTask(type, std::move(creator)); },
-            "type"_a, "creator"_a,
-            "creator(name, node) returns the task (e.g. a Python subclass of GenericTask); its configure(node) "
-            "is then called like the built-in ones'.")
+            [](Factory& f, const std::string& type, Factory::TaskCreator creator, PythonLoader<GenericTask> loader) {
+                f.registerTask(type, std::move(creator), fromPython(std::move(loader)));
+            },
+            "type"_a, "creator"_a, "loader"_a.none() = nb::none(),
+            "creator(name, node) returns the task (e.g. a Python subclass of GenericTask); loader(task, node), "
+            "if given, reads the type's own keys into it once it is added to the controller, e.g.\n"
+            "    Factory.instance().registerTask('Spring', lambda name, node: Spring(name),\n"
+            "        lambda task, node: task.setStiffness(node.getDouble('stiffness')))\n"
+            "A creator may also read keys from the node itself (those it needs to build the object).")
         .def(
             "registerConstraint",
-            [](Factory& f, const std::string& type, Factory::ConstraintCreator creator) {
-                f.registerConstraint(type, std::move(creator));
+            [](Factory& f, const std::string& type, Factory::ConstraintCreator creator,
+               PythonLoader<GenericConstraint> loader) {
+                f.registerConstraint(type, std::move(creator), fromPython(std::move(loader)));
             },
-            "type"_a, "creator"_a)
+            "type"_a, "creator"_a, "loader"_a.none() = nb::none(),
+            "creator(name, node) returns the constraint; loader(constraint, node), if given, reads the type's own "
+            "keys into it once it is added to the controller.")
+        .def("loadTask", &Factory::loadTask, "type"_a, "task"_a, "node"_a,
+             "Reads the keys every task has, then those of the loader registered for type.")
+        .def("loadConstraint", &Factory::loadConstraint, "type"_a, "constraint"_a, "node"_a,
+             "Reads the keys every constraint has, then those of the loader registered for type.")
         .def("getTaskTypes", &Factory::getTaskTypes)
         .def("getConstraintTypes", &Factory::getConstraintTypes);
 }
