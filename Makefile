@@ -29,7 +29,7 @@ demo-cpp: install
 	cmake --build $(BUILD)/examples -j $(JOBS)
 	$(BUILD)/examples/panda_reach --duration 3
 
-test: install-test test-cpp test-python
+test: check-modules install-test test-cpp test-python
 
 test-cpp:
 	$(CONFIGURE) -S tests -B $(BUILD)/tests

@@ -3,8 +3,6 @@
 // Everything ORCA offers, in one include.
 
 #include <orca/common/Error.h>
-#include <orca/common/TaskBase.h>
-#include <orca/common/TaskState.h>
 #include <orca/configuration/ConfigurationNode.h>
 #include <orca/configuration/ControllerConfiguration.h>
 #include <orca/configuration/Factory.h>
@@ -20,24 +18,27 @@
 #include <orca/constraint/JointVelocityLimitConstraint.h>
 #include <orca/constraint/LinearizedCoulombConstraint.h>
 #include <orca/constraint/ViableJointLimitConstraint.h>
+#include <orca/controller/Controller.h>
+#include <orca/controller/FallbackPolicy.h>
+#include <orca/formulation/BoundedRows.h>
+#include <orca/formulation/ControlVariable.h>
+#include <orca/formulation/ControlVariableMapping.h>
+#include <orca/formulation/Formulation.h>
+#include <orca/formulation/WeightedRows.h>
 #include <orca/math/ConstraintFunction.h>
 #include <orca/math/SE3Error.h>
 #include <orca/math/Types.h>
 #include <orca/math/WeightedEuclidianNormFunction.h>
-#include <orca/optim/ControlVariable.h>
-#include <orca/optim/ControlVariableMapping.h>
-#include <orca/optim/Controller.h>
-#include <orca/optim/FallbackPolicy.h>
 #include <orca/optim/Problem.h>
 #include <orca/optim/QPSolver.h>
 #include <orca/optim/QPSolverImplType.h>
-#include <orca/optim/ResolutionStrategy.h>
 #include <orca/optim/ReturnCode.h>
 #include <orca/robot/BaseType.h>
 #include <orca/robot/PackagePaths.h>
 #include <orca/robot/RobotModel.h>
 #include <orca/servo/CartesianAccelerationPID.h>
 #include <orca/servo/PIDController.h>
+#include <orca/strategy/ResolutionStrategy.h>
 #include <orca/task/AngularMomentumTask.h>
 #include <orca/task/CartesianTask.h>
 #include <orca/task/CoMTask.h>
@@ -45,6 +46,8 @@
 #include <orca/task/JointAccelerationTask.h>
 #include <orca/task/JointTorqueTask.h>
 #include <orca/task/RegularisationTask.h>
+#include <orca/task/TaskBase.h>
+#include <orca/task/TaskState.h>
 #include <orca/task/WrenchTask.h>
 #include <orca/trajectory/MinJerkPoseTrajectory.h>
 #include <orca/trajectory/MinJerkTrajectory.h>

@@ -3,7 +3,7 @@
 #include <orca/configuration/ControllerConfiguration.h>
 #include <orca/configuration/Factory.h>
 #include <orca/constraint/GenericConstraint.h>
-#include <orca/optim/Controller.h>
+#include <orca/controller/Controller.h>
 #include <orca/robot/RobotModel.h>
 #include <orca/task/GenericTask.h>
 

@@ -1,7 +1,7 @@
 #include <orca/common/Error.h>
 #include <orca/constraint/DynamicsEquationConstraint.h>
 #include <orca/constraint/FloatingBaseNotActuatedConstraint.h>
-#include <orca/optim/Controller.h>
+#include <orca/controller/Controller.h>
 #include <orca/robot/RobotModel.h>
 #include <orca/task/RegularisationTask.h>
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <orca/optim/FallbackPolicy.h>
+#include <orca/controller/FallbackPolicy.h>
 
 #include <Eigen/Core>
 

@@ -1,4 +1,4 @@
-#include <orca/optim/ControlVariable.h>
+#include <orca/formulation/ControlVariable.h>
 
 namespace orca::optim {
 

@@ -1,4 +1,4 @@
-#include <orca/optim/ResolutionStrategy.h>
+#include <orca/strategy/ResolutionStrategy.h>
 
 namespace orca::optim {
 

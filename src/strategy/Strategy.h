@@ -4,8 +4,8 @@
 #include <orca/optim/Problem.h>
 #include <orca/optim/QPSolver.h>
 #include <orca/optim/QPSolverImplType.h>
-#include <orca/optim/ResolutionStrategy.h>
 #include <orca/optim/ReturnCode.h>
+#include <orca/strategy/ResolutionStrategy.h>
 
 #include "optim/QPAssembler.h"
 

@@ -1,6 +1,6 @@
 #include <orca/common/Error.h>
-#include <orca/common/TaskBase.h>
 #include <orca/robot/RobotModel.h>
+#include <orca/task/TaskBase.h>
 
 #include <algorithm>
 #include <cmath>

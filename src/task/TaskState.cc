@@ -1,4 +1,4 @@
-#include <orca/common/TaskState.h>
+#include <orca/task/TaskState.h>
 
 namespace orca::common {
 

@@ -1,5 +1,5 @@
 #include <orca/common/Error.h>
-#include <orca/optim/ControlVariableMapping.h>
+#include <orca/formulation/ControlVariableMapping.h>
 
 #include <gtest/gtest.h>
 

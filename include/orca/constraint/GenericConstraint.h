@@ -1,8 +1,8 @@
 #pragma once
 
-#include <orca/common/TaskBase.h>
 #include <orca/formulation/BoundedRows.h>
 #include <orca/math/ConstraintFunction.h>
+#include <orca/task/TaskBase.h>
 
 #include <Eigen/Core>
 

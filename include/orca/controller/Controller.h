@@ -1,13 +1,13 @@
 #pragma once
 
+#include <orca/controller/FallbackPolicy.h>
+#include <orca/formulation/ControlVariableMapping.h>
 #include <orca/formulation/Formulation.h>
-#include <orca/optim/ControlVariableMapping.h>
-#include <orca/optim/FallbackPolicy.h>
 #include <orca/optim/Problem.h>
 #include <orca/optim/QPSolver.h>
 #include <orca/optim/QPSolverImplType.h>
-#include <orca/optim/ResolutionStrategy.h>
 #include <orca/optim/ReturnCode.h>
+#include <orca/strategy/ResolutionStrategy.h>
 
 #include <Eigen/Core>
 

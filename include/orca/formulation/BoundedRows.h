@@ -1,7 +1,7 @@
 #pragma once
 
+#include <orca/formulation/ControlVariableMapping.h>
 #include <orca/math/ConstraintFunction.h>
-#include <orca/optim/ControlVariableMapping.h>
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <orca/optim/ControlVariable.h>
+#include <orca/formulation/ControlVariable.h>
 
 #include <string>
 #include <vector>

@@ -1,8 +1,8 @@
 #pragma once
 
-#include <orca/common/TaskBase.h>
 #include <orca/formulation/WeightedRows.h>
 #include <orca/math/WeightedEuclidianNormFunction.h>
+#include <orca/task/TaskBase.h>
 
 #include <Eigen/Core>
 

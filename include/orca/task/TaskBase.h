@@ -1,8 +1,8 @@
 #pragma once
 
-#include <orca/common/TaskState.h>
-#include <orca/optim/ControlVariable.h>
-#include <orca/optim/ControlVariableMapping.h>
+#include <orca/formulation/ControlVariable.h>
+#include <orca/formulation/ControlVariableMapping.h>
+#include <orca/task/TaskState.h>
 
 #include <Eigen/Core>
 
