@@ -61,6 +61,7 @@ set(ORCA_SOURCES
   src/constraint/LinearizedCoulombConstraint.cc
   src/constraint/ViableJointLimitConstraint.cc
   src/controller/Controller.cc
+  src/controller/ObjectRegistry.cc
   src/controller/PairwisePriorities.cc
   src/controller/TorqueOutput.cc
   src/formulation/ControlVariable.cc

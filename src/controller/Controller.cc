@@ -5,33 +5,18 @@
 #include <orca/robot/RobotModel.h>
 #include <orca/task/RegularisationTask.h>
 
+#include "controller/ObjectRegistry.h"
 #include "controller/PairwisePriorities.h"
-#include "optim/QPAssembler.h"
 #include "controller/TorqueOutput.h"
+#include "optim/QPAssembler.h"
 #include "strategy/Strategy.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace orca::optim {
 
 namespace {
 constexpr double kDefaultGlobalRegularisation = 1e-8;
-
-template <class Object>
-auto findByName(const std::vector<std::shared_ptr<Object>>& objects, const std::string& name)
-{
-    return std::find_if(objects.begin(), objects.end(), [&](const auto& o) { return o->getName() == name; });
-}
-
-template <class Object>
-std::string listNames(const std::vector<std::shared_ptr<Object>>& objects)
-{
-    std::string names;
-    for (const auto& o : objects)
-        names += (names.empty() ? "" : ", ") + o->getName();
-    return names.empty() ? "none" : names;
-}
 } // namespace
 
 Controller::Controller(std::string name, std::shared_ptr<robot::RobotModel> robot, ResolutionStrategy strategy,
@@ -47,16 +32,22 @@ Controller::Controller(std::string name, std::shared_ptr<robot::RobotModel> robo
     reference_ = std::make_unique<QPAssembler>();
     reference_->setReduction(false);
     mapping_ = std::make_shared<ControlVariableMapping>(robot_->getNrOfDegreesOfFreedom(), robot_->isFloatingBase());
+    registry_ = std::make_unique<ObjectRegistry>(name_, robot_, mapping_);
+    registry_->on_layout_changed = [this] {
+        dynamics_->setExternalWrenchOwners({registry_->wrenchOwners().begin(), registry_->wrenchOwners().end()});
+        solution_.setZero(mapping_->getTotalSize());
+    };
+    registry_->on_removed = [this](const common::TaskBase& object) { priorities_->forget(object); };
 
     dynamics_ = std::make_shared<constraint::DynamicsEquationConstraint>("DynamicsEquation");
-    addConstraint(dynamics_);
+    registry_->addConstraint(dynamics_, true);
     if (robot_->isFloatingBase()) {
         floating_base_ = std::make_shared<constraint::FloatingBaseNotActuatedConstraint>();
-        addConstraint(floating_base_);
+        registry_->addConstraint(floating_base_, true);
     }
     global_regularisation_ = std::make_shared<task::RegularisationTask<ControlVariable::X>>("GlobalRegularisation");
     global_regularisation_->setWeight(kDefaultGlobalRegularisation);
-    addTask(global_regularisation_);
+    registry_->addTask(global_regularisation_, true);
 
     const int ndof = robot_->getNrOfDegreesOfFreedom();
     solution_.setZero(mapping_->getTotalSize());
@@ -66,179 +57,41 @@ Controller::Controller(std::string name, std::shared_ptr<robot::RobotModel> robo
     safe_command_.setZero(ndof);
     last_gravity_.setZero(ndof);
     output_ = std::make_unique<TorqueOutput>();
-    output_->resize(ndof, robot_->getJointTorqueMax());
+    output_->resize(name_, ndof, robot_->getJointTorqueMax());
 }
 
 Controller::~Controller() = default;
 
-bool Controller::isBuiltIn(const common::TaskBase& object) const
-{
-    return &object == global_regularisation_.get() || &object == dynamics_.get() || &object == floating_base_.get();
-}
-
-void Controller::attach(common::TaskBase& object)
-{
-    object.setRobotModel(robot_);
-    object.setControlVariableMapping(mapping_);
-    if (!object.ownsExternalWrench()) {
-        object.resize();
-        return;
-    }
-    // X grows by one wrench: every object re-reads its columns.
-    object.setExternalWrenchIndex(mapping_->addExternalWrench(object.getName()));
-    try {
-        object.resize();
-    } catch (...) {
-        mapping_->removeExternalWrench(object.getExternalWrenchIndex());
-        throw;
-    }
-    wrench_owners_.push_back(&object);
-    layoutChanged();
-}
-
-void Controller::detach(common::TaskBase& object)
-{
-    if (!object.ownsExternalWrench())
-        return;
-    const int index = object.getExternalWrenchIndex();
-    mapping_->removeExternalWrench(index);
-    wrench_owners_.erase(wrench_owners_.begin() + index);
-    for (std::size_t i = index; i < wrench_owners_.size(); ++i)
-        wrench_owners_[i]->setExternalWrenchIndex(static_cast<int>(i));
-    layoutChanged();
-}
-
-void Controller::layoutChanged()
-{
-    dynamics_->setExternalWrenchOwners({wrench_owners_.begin(), wrench_owners_.end()});
-    for (auto& task : tasks_)
-        task->resize();
-    for (auto& constraint : constraints_)
-        constraint->resize();
-    solution_.setZero(mapping_->getTotalSize());
-}
-
-void Controller::addTask(std::shared_ptr<task::GenericTask> task)
-{
-    if (!task)
-        throw Error("Controller '" + name_ + "': addTask got a null task");
-    if (findByName(tasks_, task->getName()) != tasks_.end())
-        throw Error("Controller '" + name_ + "': a task named '" + task->getName() + "' is already added");
-    attach(*task);
-    tasks_.push_back(std::move(task));
-}
+void Controller::addTask(std::shared_ptr<task::GenericTask> task) { registry_->addTask(std::move(task)); }
 
 void Controller::addConstraint(std::shared_ptr<constraint::GenericConstraint> constraint)
 {
-    if (!constraint)
-        throw Error("Controller '" + name_ + "': addConstraint got a null constraint");
-    if (findByName(constraints_, constraint->getName()) != constraints_.end())
-        throw Error("Controller '" + name_ + "': a constraint named '" + constraint->getName() +
-                    "' is already added");
-    attach(*constraint);
-    constraints_.push_back(std::move(constraint));
+    registry_->addConstraint(std::move(constraint));
 }
 
 std::shared_ptr<task::GenericTask> Controller::getTask(const std::string& name) const
 {
-    const auto it = findByName(tasks_, name);
-    if (it == tasks_.end())
-        throw Error("Controller '" + name_ + "': no task named '" + name + "' (tasks: " + listNames(tasks_) + ")");
-    return *it;
+    return registry_->getTask(name);
 }
 
 std::shared_ptr<constraint::GenericConstraint> Controller::getConstraint(const std::string& name) const
 {
-    const auto it = findByName(constraints_, name);
-    if (it == constraints_.end())
-        throw Error("Controller '" + name_ + "': no constraint named '" + name +
-                    "' (constraints: " + listNames(constraints_) + ")");
-    return *it;
+    return registry_->getConstraint(name);
 }
 
-void Controller::removeTask(const std::string& name)
+void Controller::removeTask(const std::string& name) { registry_->removeTask(name); }
+void Controller::removeConstraint(const std::string& name) { registry_->removeConstraint(name); }
+
+const std::vector<std::shared_ptr<task::GenericTask>>& Controller::getTasks() const { return registry_->tasks(); }
+
+const std::vector<std::shared_ptr<constraint::GenericConstraint>>& Controller::getConstraints() const
 {
-    const auto task = getTask(name);
-    if (task == global_regularisation_)
-        throw Error("Controller '" + name_ + "': the global regularisation cannot be removed; "
-                    "set its weight with setGlobalRegularisationWeight");
-    remove(tasks_, name);
+    return registry_->constraints();
 }
 
-void Controller::removeConstraint(const std::string& name)
-{
-    const auto constraint = getConstraint(name);
-    if (isBuiltIn(*constraint))
-        throw Error("Controller '" + name_ + "': '" + name + "' is part of every controller and cannot be removed");
-    remove(constraints_, name);
-}
-
-template <class Objects>
-void Controller::remove(Objects& objects, const std::string& name)
-{
-    const auto it = findByName(objects, name);
-    common::TaskBase* object = it->get();
-    if (std::find(pending_removal_.begin(), pending_removal_.end(), object) != pending_removal_.end())
-        return; // already on its way out
-    if (object->isActive() && object->getRampDuration() > 0.0) {
-        object->deactivate();
-        pending_removal_.push_back(object);
-        return;
-    }
-    const auto keep_alive = *it; // detach may still read it
-    objects.erase(it);
-    priorities_->forget(*object);
-    detach(*keep_alive);
-}
-
-void Controller::removeDeactivated()
-{
-    for (std::size_t i = 0; i < pending_removal_.size();) {
-        common::TaskBase* object = pending_removal_[i];
-        const auto state = object->getState();
-        if (state == common::TaskState::Activating || state == common::TaskState::Activated) {
-            pending_removal_.erase(pending_removal_.begin() + i); // activated again: it stays
-            continue;
-        }
-        if (object->isActive()) { // still ramping down
-            ++i;
-            continue;
-        }
-        pending_removal_.erase(pending_removal_.begin() + i);
-        const auto same = [&](const auto& o) { return o.get() == object; };
-        if (auto t = std::find_if(tasks_.begin(), tasks_.end(), same); t != tasks_.end())
-            remove(tasks_, object->getName());
-        else if (auto c = std::find_if(constraints_.begin(), constraints_.end(), same); c != constraints_.end())
-            remove(constraints_, object->getName());
-    }
-}
-
-void Controller::activateTasksAndConstraints()
-{
-    for (auto& task : tasks_)
-        task->activate();
-    for (auto& constraint : constraints_)
-        constraint->activate();
-}
-
-void Controller::deactivateTasksAndConstraints()
-{
-    // The built-in objects have no ramp: switching them off would leave the
-    // ramping tasks without the equation of motion.
-    for (auto& task : tasks_)
-        if (!isBuiltIn(*task))
-            task->deactivate();
-    for (auto& constraint : constraints_)
-        if (!isBuiltIn(*constraint))
-            constraint->deactivate();
-}
-
-bool Controller::tasksAndConstraintsDeactivated() const
-{
-    const auto inactive = [&](const auto& o) { return !o->isActive() || isBuiltIn(*o); };
-    return std::all_of(tasks_.begin(), tasks_.end(), inactive) &&
-           std::all_of(constraints_.begin(), constraints_.end(), inactive);
-}
+void Controller::activateTasksAndConstraints() { registry_->activateAll(); }
+void Controller::deactivateTasksAndConstraints() { registry_->deactivateAll(); }
+bool Controller::tasksAndConstraintsDeactivated() const { return registry_->allDeactivated(); }
 
 void Controller::setGlobalRegularisationWeight(double weight)
 {
@@ -295,34 +148,10 @@ const Eigen::VectorXd& Controller::safeCommand()
     return safe_command_;
 }
 
-void Controller::setFallbackPolicy(const FallbackPolicy& policy)
-{
-    if (policy.hold_cycles < 0)
-        throw Error("Controller '" + name_ + "': fallback hold_cycles " + std::to_string(policy.hold_cycles) +
-                    ": expected a number of cycles >= 0");
-    if (!(std::isfinite(policy.joint_damping) && policy.joint_damping >= 0.0))
-        throw Error("Controller '" + name_ + "': fallback joint_damping " + std::to_string(policy.joint_damping) +
-                    ": expected a finite value >= 0");
-    output_->setFallbackPolicy(policy);
-}
-
+void Controller::setFallbackPolicy(const FallbackPolicy& policy) { output_->setFallbackPolicy(policy); }
 const FallbackPolicy& Controller::getFallbackPolicy() const { return output_->getFallbackPolicy(); }
-
-void Controller::setTorqueRateLimit(const Eigen::VectorXd& max_rate)
-{
-    const int n = robot_->getNrOfDegreesOfFreedom();
-    if (max_rate.size() != 0 && max_rate.size() != n)
-        throw Error("Controller '" + name_ + "': torque rate limit of size " + std::to_string(max_rate.size()) +
-                    ": expected " + std::to_string(n) + " values (one per joint), or none");
-    for (Eigen::Index i = 0; i < max_rate.size(); ++i)
-        if (!(max_rate[i] > 0.0))
-            throw Error("Controller '" + name_ + "': torque rate limit of joint " + std::to_string(i) + " is " +
-                        std::to_string(max_rate[i]) + ": expected a value > 0 (N.m/s; +inf for none)");
-    output_->setRateLimit(max_rate);
-}
-
+void Controller::setTorqueRateLimit(const Eigen::VectorXd& max_rate) { output_->setRateLimit(max_rate); }
 const Eigen::VectorXd& Controller::getTorqueRateLimit() const { return output_->getRateLimit(); }
-
 CommandSource Controller::getCommandSource() const { return output_->source(); }
 
 void Controller::setProblemReduction(bool reduce) { strategy_->setProblemReduction(reduce); }
@@ -419,12 +248,11 @@ void Controller::diagnoseFailure()
 
 bool Controller::updateTasksAndSolve(double current_time, double dt)
 {
-    if (!pending_removal_.empty())
-        removeDeactivated();
+    registry_->removeDeactivated();
     if (on_update_begin_)
         on_update_begin_(current_time, dt);
     active_tasks_.clear();
-    for (auto& task : tasks_) {
+    for (auto& task : registry_->tasks()) {
         if (!task->isActive())
             continue;
         task->update(current_time, dt);
@@ -432,7 +260,7 @@ bool Controller::updateTasksAndSolve(double current_time, double dt)
             active_tasks_.push_back(task.get());
     }
     active_constraints_.clear();
-    for (auto& constraint : constraints_) {
+    for (auto& constraint : registry_->constraints()) {
         if (!constraint->isActive())
             continue;
         constraint->update(current_time, dt);
@@ -454,7 +282,7 @@ bool Controller::updateTasksAndSolve(double current_time, double dt)
     const auto& x = solution_;
     const auto torque = mapping_->getSegment(ControlVariable::JointTorque);
     const auto acceleration = mapping_->getSegment(ControlVariable::JointAcceleration);
-    for (auto* owner : wrench_owners_)
+    for (auto* owner : registry_->wrenchOwners())
         owner->setExternalWrenchSolution(
             x.segment(mapping_->getIndex(ControlVariable::ExternalWrench, owner->getExternalWrenchIndex()), 6));
     solution_torque_ = x.segment(torque.start, torque.size);

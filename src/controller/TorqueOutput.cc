@@ -1,5 +1,7 @@
 #include "controller/TorqueOutput.h"
 
+#include <orca/common/Error.h>
+
 #include <cmath>
 
 namespace orca::optim {
@@ -15,8 +17,9 @@ const char* toString(CommandSource source)
     return "unknown";
 }
 
-void TorqueOutput::resize(int ndof, const Eigen::VectorXd& torque_max)
+void TorqueOutput::resize(const std::string& owner, int ndof, const Eigen::VectorXd& torque_max)
 {
+    owner_ = owner;
     torque_max_ = torque_max;
     command_.setZero(ndof);
     last_valid_.setZero(ndof);
@@ -24,6 +27,30 @@ void TorqueOutput::resize(int ndof, const Eigen::VectorXd& torque_max)
     sent_ = false;
     failures_ = 0;
     source_ = CommandSource::NoCommand;
+}
+
+void TorqueOutput::setFallbackPolicy(const FallbackPolicy& policy)
+{
+    if (policy.hold_cycles < 0)
+        throw Error("Controller '" + owner_ + "': fallback hold_cycles " + std::to_string(policy.hold_cycles) +
+                    ": expected a number of cycles >= 0");
+    if (!(std::isfinite(policy.joint_damping) && policy.joint_damping >= 0.0))
+        throw Error("Controller '" + owner_ + "': fallback joint_damping " + std::to_string(policy.joint_damping) +
+                    ": expected a finite value >= 0");
+    policy_ = policy;
+}
+
+void TorqueOutput::setRateLimit(const Eigen::VectorXd& max_rate)
+{
+    const auto n = command_.size();
+    if (max_rate.size() != 0 && max_rate.size() != n)
+        throw Error("Controller '" + owner_ + "': torque rate limit of size " + std::to_string(max_rate.size()) +
+                    ": expected " + std::to_string(n) + " values (one per joint), or none");
+    for (Eigen::Index i = 0; i < max_rate.size(); ++i)
+        if (!(max_rate[i] > 0.0))
+            throw Error("Controller '" + owner_ + "': torque rate limit of joint " + std::to_string(i) + " is " +
+                        std::to_string(max_rate[i]) + ": expected a value > 0 (N.m/s; +inf for none)");
+    max_rate_ = max_rate;
 }
 
 void TorqueOutput::fromSolution(const Eigen::VectorXd& torque, double dt)

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include <string>
+
 namespace orca::optim {
 
 /// The last stage of a cycle, between the solution and the motors:
@@ -16,12 +18,15 @@ namespace orca::optim {
 /// by the previous command (zero before any).
 class TorqueOutput {
 public:
-    /// ndof torques, within +-torque_max (non-finite or non-positive entries: no limit).
-    void resize(int ndof, const Eigen::VectorXd& torque_max);
-    void setFallbackPolicy(const FallbackPolicy& policy) { policy_ = policy; }
+    /// ndof torques, within +-torque_max (non-finite or non-positive entries:
+    /// no limit), for the controller named `owner` (in error messages).
+    void resize(const std::string& owner, int ndof, const Eigen::VectorXd& torque_max);
+    /// orca::Error for a negative hold count or a negative or non-finite damping.
+    void setFallbackPolicy(const FallbackPolicy& policy);
     const FallbackPolicy& getFallbackPolicy() const { return policy_; }
     /// N.m/s per joint; infinite entries, or an empty vector, for none.
-    void setRateLimit(const Eigen::VectorXd& max_rate) { max_rate_ = max_rate; }
+    /// orca::Error for a wrong size or a value <= 0.
+    void setRateLimit(const Eigen::VectorXd& max_rate);
     const Eigen::VectorXd& getRateLimit() const { return max_rate_; }
 
     /// This cycle's solution gave `torque`.
@@ -36,6 +41,7 @@ public:
 private:
     void output(const Eigen::VectorXd& candidate, double dt);
 
+    std::string owner_;
     FallbackPolicy policy_;
     Eigen::VectorXd torque_max_, max_rate_;
     Eigen::VectorXd command_, last_valid_;

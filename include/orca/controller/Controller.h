@@ -29,6 +29,7 @@ class DynamicsEquationConstraint;
 
 namespace orca::optim {
 
+class ObjectRegistry;
 class Strategy;
 class QPAssembler;
 class PairwisePriorities;
@@ -106,11 +107,8 @@ public:
     /// again cancels the removal.
     void removeTask(const std::string& name);
     void removeConstraint(const std::string& name);
-    const std::vector<std::shared_ptr<task::GenericTask>>& getTasks() const { return tasks_; }
-    const std::vector<std::shared_ptr<constraint::GenericConstraint>>& getConstraints() const
-    {
-        return constraints_;
-    }
+    const std::vector<std::shared_ptr<task::GenericTask>>& getTasks() const;
+    const std::vector<std::shared_ptr<constraint::GenericConstraint>>& getConstraints() const;
 
     void activateTasksAndConstraints();
     /// Deactivates the user's tasks and constraints (with their ramps); the
@@ -189,16 +187,6 @@ public:
     bool priorityTransitionInProgress() const;
 
 private:
-    void attach(common::TaskBase& object);
-    void detach(common::TaskBase& object);
-    /// X gained or lost a wrench: every object re-reads its columns (allocates).
-    void layoutChanged();
-    /// The objects every controller holds (dynamics, tau_fb = 0, regularisation).
-    bool isBuiltIn(const common::TaskBase& object) const;
-    /// Removes the objects whose removal waited for their ramp to end.
-    void removeDeactivated();
-    template <class Objects>
-    void remove(Objects& objects, const std::string& name);
     /// The task named, for the pairwise priorities (checks the strategy).
     const task::GenericTask& prioritisedTask(const std::string& name) const;
 
@@ -215,13 +203,10 @@ private:
     std::shared_ptr<robot::RobotModel> robot_;
     std::shared_ptr<ControlVariableMapping> mapping_;
 
-    std::vector<std::shared_ptr<task::GenericTask>> tasks_;
-    std::vector<std::shared_ptr<constraint::GenericConstraint>> constraints_;
+    std::unique_ptr<ObjectRegistry> registry_;
     std::shared_ptr<task::GenericTask> global_regularisation_;
     std::shared_ptr<constraint::DynamicsEquationConstraint> dynamics_;
     std::shared_ptr<constraint::GenericConstraint> floating_base_; ///< tau_fb = 0, on a floating base
-    std::vector<common::TaskBase*> wrench_owners_; ///< in the order of their wrenches in X
-    std::vector<common::TaskBase*> pending_removal_;
     /// This cycle's active tasks (but the regularisation), in the order of
     /// formulation_.tasks, and constraints.
     std::vector<task::GenericTask*> active_tasks_;
