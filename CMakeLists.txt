@@ -187,3 +187,9 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/orcaConfig.cmake
 if(ORCA_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
+
+option(ORCA_BUILD_UNIT_TESTS "Build the unit tests of the private pieces (tests/unit)" OFF)
+if(ORCA_BUILD_UNIT_TESTS)
+  enable_testing()
+  add_subdirectory(tests/unit)
+endif()
