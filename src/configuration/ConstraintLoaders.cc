@@ -16,14 +16,12 @@ namespace orca::common {
 
 void loadConstraintKeys(constraint::GenericConstraint& constraint, const ConfigurationNode& node)
 {
-    if (node.has("soft_weight")) {
-        const double weight = node.getDouble("soft_weight", constraint.getSoftWeight());
-        node.guard("soft_weight", [&] { weight == 0.0 ? constraint.makeHard() : constraint.makeSoft(weight); });
-    }
-    if (node.has("ramp_duration")) {
-        const double duration = node.getDouble("ramp_duration", constraint.getRampDuration());
-        node.guard("ramp_duration", [&] { constraint.setRampDuration(duration); });
-    }
+    setIfPresent(node, "soft_weight", constraint.getSoftWeight(), [&](double weight) {
+        weight == 0.0 ? constraint.makeHard() : constraint.makeSoft(weight);
+    });
+    setIfPresent(node, "ramp_duration", constraint.getRampDuration(), [&](double duration) {
+        constraint.setRampDuration(duration);
+    });
 }
 
 void loadContactExistenceConditionConstraint(constraint::ContactExistenceConditionConstraint& constraint,
@@ -32,10 +30,9 @@ void loadContactExistenceConditionConstraint(constraint::ContactExistenceConditi
     const std::string frame = node.getString("contact_frame");
     if (!frame.empty())
         node.guard("contact_frame", [&] { constraint.setContactFrame(frame); });
-    if (node.has("existence_damping")) {
-        const double kd = node.getDouble("existence_damping", constraint.getExistenceDamping());
-        node.guard("existence_damping", [&] { constraint.setExistenceDamping(kd); });
-    }
+    setIfPresent(node, "existence_damping", constraint.getExistenceDamping(), [&](double kd) {
+        constraint.setExistenceDamping(kd);
+    });
 }
 
 void loadLinearizedCoulombConstraint(constraint::LinearizedCoulombConstraint& constraint,
@@ -44,18 +41,13 @@ void loadLinearizedCoulombConstraint(constraint::LinearizedCoulombConstraint& co
     const std::string frame = node.getString("contact_frame");
     if (!frame.empty())
         node.guard("contact_frame", [&] { constraint.setContactFrame(frame); });
-    if (node.has("friction_coeff")) {
-        const double mu = node.getDouble("friction_coeff", constraint.getFrictionCoeff());
-        node.guard("friction_coeff", [&] { constraint.setFrictionCoeff(mu); });
-    }
-    if (node.has("margin")) {
-        const double margin = node.getDouble("margin", constraint.getMargin());
-        node.guard("margin", [&] { constraint.setMargin(margin); });
-    }
-    if (node.has("number_of_faces")) {
-        const int faces = node.getInt("number_of_faces", constraint.getNumberOfFaces());
-        node.guard("number_of_faces", [&] { constraint.setNumberOfFaces(faces); });
-    }
+    setIfPresent(node, "friction_coeff", constraint.getFrictionCoeff(), [&](double mu) {
+        constraint.setFrictionCoeff(mu);
+    });
+    setIfPresent(node, "margin", constraint.getMargin(), [&](double margin) { constraint.setMargin(margin); });
+    setIfPresent(node, "number_of_faces", constraint.getNumberOfFaces(), [&](int faces) {
+        constraint.setNumberOfFaces(faces);
+    });
     if (node.has("cone_orientation")) {
         const Eigen::VectorXd q = node.getVector("cone_orientation", 4);
         node.guard("cone_orientation", [&] {

@@ -5,6 +5,8 @@
 // recorded in the node's document (see ConfigurationNode).
 #include <orca/configuration/ConfigurationNode.h>
 
+#include <string>
+
 namespace orca::task {
 class GenericTask;
 class AngularMomentumTask;
@@ -24,6 +26,26 @@ class ViableJointLimitConstraint;
 } // namespace orca::constraint
 
 namespace orca::common {
+
+/// If the node has `key`: the number there (`current`, and a problem
+/// recorded, when it is not one) given to `set`, whose orca::Error is
+/// recorded as a problem at the key.
+template <class Set>
+void setIfPresent(const ConfigurationNode& node, const std::string& key, double current, Set set)
+{
+    if (!node.has(key))
+        return;
+    const double value = node.getDouble(key, current);
+    node.guard(key, [&] { set(value); });
+}
+template <class Set>
+void setIfPresent(const ConfigurationNode& node, const std::string& key, int current, Set set)
+{
+    if (!node.has(key))
+        return;
+    const int value = node.getInt(key, current);
+    node.guard(key, [&] { set(value); });
+}
 
 class CartesianAccelerationPID;
 class PIDController;

@@ -17,18 +17,11 @@ namespace orca::common {
 
 void loadTaskKeys(task::GenericTask& task, const ConfigurationNode& node)
 {
-    if (node.has("ramp_duration")) {
-        const double duration = node.getDouble("ramp_duration", task.getRampDuration());
-        node.guard("ramp_duration", [&] { task.setRampDuration(duration); });
-    }
-    if (node.has("weight")) {
-        const double weight = node.getDouble("weight", task.getWeight());
-        node.guard("weight", [&] { task.setWeight(weight); });
-    }
-    if (node.has("priority_level")) {
-        const int level = node.getInt("priority_level", task.getPriorityLevel());
-        node.guard("priority_level", [&] { task.setPriorityLevel(level); });
-    }
+    setIfPresent(node, "ramp_duration", task.getRampDuration(), [&](double duration) {
+        task.setRampDuration(duration);
+    });
+    setIfPresent(node, "weight", task.getWeight(), [&](double weight) { task.setWeight(weight); });
+    setIfPresent(node, "priority_level", task.getPriorityLevel(), [&](int level) { task.setPriorityLevel(level); });
     if (node.has("norm_weights")) {
         const auto& norm = task.getEuclidianNorm();
         const Eigen::VectorXd weights = node.getVector("norm_weights", norm.rows(), true, norm.getNormWeights());
