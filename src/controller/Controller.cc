@@ -230,9 +230,10 @@ void Controller::gatherFormulation()
     const auto n = static_cast<Eigen::Index>(active_tasks_.size());
     formulation_.priorities.resize(n, n);
     for (Eigen::Index i = 0; i < n; ++i)
-        for (Eigen::Index j = 0; j < n; ++j)
-            formulation_.priorities(i, j) =
-                i == j ? 0.0 : priorities_->get(*active_tasks_[j], *active_tasks_[i]) * active_tasks_[j]->getRampFactor();
+        for (Eigen::Index j = 0; j < n; ++j) {
+            const auto& above = *active_tasks_[j];
+            formulation_.priorities(i, j) = i == j ? 0.0 : priorities_->get(above, *active_tasks_[i]) * above.getRampFactor();
+        }
 }
 
 void Controller::diagnoseFailure()
