@@ -155,6 +155,7 @@ ReturnCode QPAssembler::buildSubstitution()
     if (!same_columns) {
         substitution_.setZero();
         substitution_columns_.clear();
+        determined_checked_ = false;
         // A block whose constraint has no free column (tau_fb = 0) leaves
         // its rows of T zero: X there is the constant t.
         constant_row_.assign(substitution_.rows(), 0);
@@ -182,7 +183,13 @@ ReturnCode QPAssembler::buildSubstitution()
                 const int fi = z_index_[col];
                 if (fi < 0) {
                     // A determined column: the identity on the block's own,
-                    // zero on every other block's.
+                    // zero on every other block's (checked when the blocks
+                    // or their columns change: a row or so per entry of C
+                    // each cycle otherwise, a fiftieth of a Talos cycle).
+                    if (determined_checked_) {
+                        ++j;
+                        continue;
+                    }
                     const int k = col - block.block.columns.start;
                     const auto c = function.C().col(offset + j).segment(first_row, rows);
                     const bool own = k >= 0 && k < rows;
@@ -205,12 +212,14 @@ ReturnCode QPAssembler::buildSubstitution()
             }
             offset += segment.size;
         }
-        if (own_columns != rows || !(function.lowerBound().segment(first_row, rows).array() ==
-                                     function.upperBound().segment(first_row, rows).array())
-                                        .all())
+        if (!determined_checked_ &&
+            (own_columns != rows || !(function.lowerBound().segment(first_row, rows).array() ==
+                                      function.upperBound().segment(first_row, rows).array())
+                                         .all()))
             return notDetermining(block);
         substitution_offset_.segment(first, rows) = function.lowerBound().segment(first_row, rows);
     }
+    determined_checked_ = true;
     return ReturnCode::Success;
 }
 

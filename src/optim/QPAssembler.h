@@ -108,8 +108,9 @@ private:
     /// This cycle's determined blocks; true when they changed.
     bool gatherDetermined(const std::vector<BoundedRows>& constraints);
     void classifyColumns(int size);
-    /// Step 1: the determined columns' rows of T and t. InvalidInput when a block is not the
-    /// identity on its columns, or involves another determined column.
+    /// Step 1: the determined columns' rows of T and t. InvalidInput when a
+    /// block is not the identity on its columns, or involves another
+    /// determined column (checked when the blocks or their columns change).
     ReturnCode buildSubstitution();
     /// InvalidInput, and error() saying why: the block is not the identity
     /// on its columns, or involves a column another block gives.
@@ -167,6 +168,7 @@ private:
     Eigen::VectorXd substitution_offset_; ///< t there
     std::vector<char> constant_row_; ///< per row of substitution_: structurally zero (X there is t)
     std::vector<std::vector<Segment>> substitution_columns_; ///< the columns it was last written on, per block
+    bool determined_checked_ = false; ///< the blocks were found to determine their columns
     Eigen::VectorXd column_lower_, column_upper_; ///< the variable bounds on X, intersected
     Eigen::MatrixXd equalities_; ///< B: the remaining equalities B z = c
     Eigen::VectorXd equality_targets_; ///< c

@@ -42,7 +42,7 @@ public:
     virtual bool isBound() const { return false; }
     /// The rows of C that give some columns of X outright (see
     /// optim::DeterminedColumns); none by default. The reduction substitutes
-    /// them, and checks that C is the identity there.
+    /// them, after checking that C is the identity there.
     virtual optim::DeterminedColumns determinedColumns() const { return {}; }
     /// This cycle's rows for the problem: C and its bounds on the
     /// constraint's columns, and what they determine.

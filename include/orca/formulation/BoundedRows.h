@@ -12,7 +12,9 @@ namespace orca::optim {
 /// columns.size) of a constraint read  X[columns] + (terms in the other,
 /// non-determined columns) = b,  i.e. their matrix is the identity on
 /// `columns` (the joint rows of the dynamics give tau_j). The reduction
-/// substitutes them instead of solving for them; it checks the identity.
+/// substitutes them instead of solving for them; it checks that they are
+/// equalities with the identity there, and zero on the columns other rows
+/// determine, whenever the declarations or the layout of X change.
 struct DeterminedColumns {
     int first_row = 0;
     Segment columns; ///< empty: the constraint determines nothing
