@@ -13,9 +13,9 @@ namespace orca::optim {
 /// Generalized hierarchical control (Liu, Tan, Padois, "Generalized
 /// hierarchical control", Autonomous Robots 40, 2016) gives every ordered
 /// pair of tasks a priority alpha_ij in [0, 1], how strictly task j is above
-/// task i (TaskPriorities), and builds for each task a generalized projector:
-/// stack the rows of every task j with alpha_ij > 0 (W^1/2 E_j on the
-/// generalised acceleration dnu), in order of decreasing alpha_ij, and
+/// task i (Formulation::priorities), and builds for each task a generalized
+/// projector: stack the rows of every task j with alpha_ij > 0 (W^1/2 E_j on
+/// the generalised acceleration dnu), in order of decreasing alpha_ij, and
 /// orthonormalise them (Gram-Schmidt; a row dependent on those before adds
 /// nothing): rows b_k, each with the alpha of the row it came from. Then
 ///     P_i = I - sum_k alpha_k b_k b_k'.

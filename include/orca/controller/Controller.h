@@ -52,7 +52,7 @@ class TorqueOutput;
 /// Each cycle (update) reads in this order: the robot's state, the servos
 /// and the active tasks and constraints, which write their rows; the rows
 /// gathered into one Formulation; the resolution strategy's QPs
-/// (src/strategy/); the output stage (src/optim/TorqueOutput.h).
+/// (src/strategy/); the output stage (src/controller/TorqueOutput.h).
 ///
 /// With ResolutionStrategy::MultiLevelWeighted the tasks are grouped by
 /// priority level (GenericTask::setPriorityLevel, 0 the highest) and solved
