@@ -5,13 +5,15 @@ import numpy as np
 
 import orca
 
-
-def test_contacts_from_yaml_carry_the_weight():
-    config = orca.common.ControllerConfiguration.fromString("""
+TALOS = """
 robot:
   urdf_url: package://example-robot-data/robots/talos_data/robots/talos_reduced.urdf
   base_type: floating
-controller:
+"""
+
+
+def test_contacts_from_yaml_carry_the_weight():
+    config = orca.common.ControllerConfiguration.fromString(TALOS + """controller:
   tasks:
     - {name: com, type: CoMTask, kp: 10}
     - {name: posture, type: JointAccelerationTask, weight: 1.0e-3}
@@ -38,11 +40,7 @@ controller:
 
 
 def test_the_humanoid_objects_from_yaml_take_their_keys():
-    config = orca.common.ControllerConfiguration.fromString("""
-robot:
-  urdf_url: package://example-robot-data/robots/talos_data/robots/talos_reduced.urdf
-  base_type: floating
-controller:
+    config = orca.common.ControllerConfiguration.fromString(TALOS + """controller:
   tasks:
     - {name: torso, type: CartesianTask, selection: [0, 0, 0, 1, 1, 1], servo: {control_frame: torso_2_link}}
     - {name: momentum, type: AngularMomentumTask, kp: 5, desired_momentum: [0, 0, 0.5]}
