@@ -9,7 +9,7 @@ PREFIX_PATH = $$($(PYTHON) -m orca --cmake-prefix-path)
 # use the orca (and dependencies) of the current Python environment.
 CONFIGURE = cmake -U "*_DIR" -DCMAKE_PREFIX_PATH="$(PREFIX_PATH)"
 
-.PHONY: system-packages install install-test demo demo-cpp test test-unit test-cpp test-python test-sanitizers fuzz bench check-modules clean
+.PHONY: system-packages install install-test wheel demo demo-cpp test test-unit test-cpp test-python test-sanitizers fuzz bench check-modules clean
 
 system-packages:
 	bash scripts/install-system-packages.sh
@@ -19,6 +19,12 @@ install: system-packages
 
 install-test: system-packages
 	$(PYTHON) -m pip install ".[test]"
+
+# A wheel to keep: another environment installs it in seconds with
+#   python -m pip install dist/orca_wbc-*.whl
+# (built for this machine's processor: see ORCA_NATIVE_ARITHMETIC in docs/benchmark.md).
+wheel: system-packages
+	$(PYTHON) -m pip wheel . --no-deps --wheel-dir dist
 
 demo: install
 	$(PYTHON) -m orca sim examples/panda_reach.yaml --out $(BUILD)/panda_reach --video $(BUILD)/panda_reach/panda_reach.gif
