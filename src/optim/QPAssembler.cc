@@ -40,20 +40,13 @@ void forEachPiece(const Runs& runs, const std::vector<Segment>& columns, Visit v
         offset += segment.size;
     }
 }
-
-bool sameSegments(const std::vector<Segment>& a, const std::vector<Segment>& b)
-{
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](const Segment& x, const Segment& y) {
-               return x.start == y.start && x.size == y.size;
-           });
-}
 } // namespace
 
 QPAssembler::RowRange QPAssembler::determinedRows(const math::ConstraintFunction* function) const
 {
     for (const auto& block : determined_)
         if (block.function == function)
-            return {block.block.first_row, block.block.first_row + block.block.columns.size};
+            return {block.determined.first_row, block.determined.first_row + block.determined.columns.size};
     return {0, 0};
 }
 
@@ -78,16 +71,15 @@ bool QPAssembler::gatherDetermined(const std::vector<BoundedRows>& constraints)
     for (const auto& rows : constraints) {
         if (!reduce_ || rows.bound || rows.isSoft() || rows.determined.columns.size == 0)
             continue;
-        const Determined now{rows.function, rows.columns, rows.determined, rows.name};
         if (count == determined_.size()) {
-            determined_.push_back(now);
+            determined_.push_back(rows);
             changed = true;
         } else {
             auto& before = determined_[count];
-            changed = changed || before.function != now.function || before.block.first_row != now.block.first_row ||
-                      before.block.columns.start != now.block.columns.start ||
-                      before.block.columns.size != now.block.columns.size;
-            before = now;
+            changed = changed || before.function != rows.function ||
+                      before.determined.first_row != rows.determined.first_row ||
+                      before.determined.columns != rows.determined.columns;
+            before = rows;
         }
         ++count;
     }
@@ -111,8 +103,8 @@ void QPAssembler::classifyColumns(int size)
     determined_row_.assign(size, -1);
     int d = 0;
     for (const auto& block : determined_)
-        for (int k = 0; k < block.block.columns.size; ++k)
-            determined_row_[block.block.columns.start + k] = d++;
+        for (int k = 0; k < block.determined.columns.size; ++k)
+            determined_row_[block.determined.columns.start + k] = d++;
     nz_ = 0;
     z_runs_.clear();
     for (int col = 0; col < size; ++col) {
@@ -124,20 +116,20 @@ void QPAssembler::classifyColumns(int size)
     substitution_offset_.setZero(d);
 }
 
-ReturnCode QPAssembler::notDetermining(const Determined& block)
+ReturnCode QPAssembler::notDetermining(const BoundedRows& block)
 {
-    error_ = "constraint '" + *block.name + "': rows " + std::to_string(block.block.first_row) + " to " +
-             std::to_string(block.block.first_row + block.block.columns.size - 1) +
-             " are declared to determine columns " + std::to_string(block.block.columns.start) + " to " +
-             std::to_string(block.block.columns.start + block.block.columns.size - 1) +
+    error_ = "constraint '" + *block.name + "': rows " + std::to_string(block.determined.first_row) + " to " +
+             std::to_string(block.determined.first_row + block.determined.columns.size - 1) +
+             " are declared to determine columns " + std::to_string(block.determined.columns.start) + " to " +
+             std::to_string(block.determined.columns.start + block.determined.columns.size - 1) +
              " of X, but they are not equalities with the identity on those columns";
     return ReturnCode::InvalidInput;
 }
 
-ReturnCode QPAssembler::involvesDetermined(const Determined& block, int column)
+ReturnCode QPAssembler::involvesDetermined(const BoundedRows& block, int column)
 {
-    const auto other = std::find_if(determined_.begin(), determined_.end(), [&](const Determined& d) {
-        return column >= d.block.columns.start && column < d.block.columns.start + d.block.columns.size;
+    const auto other = std::find_if(determined_.begin(), determined_.end(), [&](const BoundedRows& d) {
+        return column >= d.determined.columns.start && column < d.determined.columns.start + d.determined.columns.size;
     });
     error_ = "constraint '" + *block.name + "': its determining rows involve column " + std::to_string(column) +
              " of X, which constraint '" + *other->name +
@@ -151,7 +143,7 @@ ReturnCode QPAssembler::buildSubstitution()
     // others stay 0 unless those columns change (X keeping its size).
     bool same_columns = substitution_columns_.size() == determined_.size();
     for (std::size_t b = 0; same_columns && b < determined_.size(); ++b)
-        same_columns = sameSegments(*determined_[b].columns, substitution_columns_[b]);
+        same_columns = *determined_[b].columns == substitution_columns_[b];
     if (!same_columns) {
         substitution_.setZero();
         substitution_columns_.clear();
@@ -165,17 +157,17 @@ ReturnCode QPAssembler::buildSubstitution()
             for (const auto& segment : *block.columns)
                 for (int j = 0; j < segment.size; ++j)
                     constant = constant && z_index_[segment.start + j] < 0;
-            const int first = determined_row_[block.block.columns.start];
-            std::fill_n(constant_row_.begin() + first, block.block.columns.size, constant ? 1 : 0);
+            const int first = determined_row_[block.determined.columns.start];
+            std::fill_n(constant_row_.begin() + first, block.determined.columns.size, constant ? 1 : 0);
         }
     }
     // Row k of a block: X[col_k] + sum_{free j} C(k, j) X[j] = b_k, so
     // X[col_k] = b_k - sum_j C(k, j) z_j.
     for (const auto& block : determined_) {
         const auto& function = *block.function;
-        const int rows = block.block.columns.size;
-        const int first_row = block.block.first_row;
-        const int first = determined_row_[block.block.columns.start];
+        const int rows = block.determined.columns.size;
+        const int first_row = block.determined.first_row;
+        const int first = determined_row_[block.determined.columns.start];
         int offset = 0, own_columns = 0;
         for (const auto& segment : *block.columns) {
             for (int j = 0; j < segment.size;) {
@@ -190,7 +182,7 @@ ReturnCode QPAssembler::buildSubstitution()
                         ++j;
                         continue;
                     }
-                    const int k = col - block.block.columns.start;
+                    const int k = col - block.determined.columns.start;
                     const auto c = function.C().col(offset + j).segment(first_row, rows);
                     const bool own = k >= 0 && k < rows;
                     own_columns += own ? 1 : 0;
@@ -420,8 +412,8 @@ ReturnCode QPAssembler::build(int size, const std::vector<WeightedRows>& cost,
         // A column is given by one block at most.
         for (std::size_t a = 0; a < determined_.size(); ++a)
             for (std::size_t b = 0; b < a; ++b) {
-                const auto& x = determined_[a].block.columns;
-                const auto& y = determined_[b].block.columns;
+                const auto& x = determined_[a].determined.columns;
+                const auto& y = determined_[b].determined.columns;
                 if (x.start < y.start + y.size && y.start < x.start + x.size) {
                     error_ = "constraints '" + *determined_[b].name + "' and '" + *determined_[a].name +
                              "' both declare that they determine column " + std::to_string(std::max(x.start, y.start)) +

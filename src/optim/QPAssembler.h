@@ -98,12 +98,6 @@ private:
         int first, end;
         bool contains(int row) const { return row >= first && row < end; }
     };
-    struct Determined {
-        const math::ConstraintFunction* function;
-        const std::vector<Segment>* columns;
-        DeterminedColumns block;
-        const std::string* name;
-    };
 
     /// This cycle's determined blocks; true when they changed.
     bool gatherDetermined(const std::vector<BoundedRows>& constraints);
@@ -114,8 +108,8 @@ private:
     ReturnCode buildSubstitution();
     /// InvalidInput, and error() saying why: the block is not the identity
     /// on its columns, or involves a column another block gives.
-    ReturnCode notDetermining(const Determined& block);
-    ReturnCode involvesDetermined(const Determined& block, int column);
+    ReturnCode notDetermining(const BoundedRows& block);
+    ReturnCode involvesDetermined(const BoundedRows& block, int column);
     RowRange determinedRows(const math::ConstraintFunction* function) const;
     /// out (rows x nz, zero on entry) += C T and constant = C t on the
     /// columns `columns` of X, C: rows x (their total size).
@@ -158,7 +152,7 @@ private:
     bool reduce_ = true;
     std::string error_;
 
-    std::vector<Determined> determined_;
+    std::vector<BoundedRows> determined_; ///< the hard rows that declare determined columns
     // Per column of X: its index in z (-1 if determined), or its row of T.
     std::vector<int> z_index_, determined_row_;
     std::vector<Run> z_runs_; ///< X = T z + t, run by run

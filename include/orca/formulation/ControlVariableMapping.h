@@ -11,6 +11,9 @@ namespace orca::optim {
 struct Segment {
     int start = 0;
     int size = 0;
+
+    bool operator==(const Segment& other) const { return start == other.start && size == other.size; }
+    bool operator!=(const Segment& other) const { return !(*this == other); }
 };
 
 /// Where each control variable sits in the optimisation vector
