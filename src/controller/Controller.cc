@@ -165,7 +165,7 @@ const Problem& Controller::getProblem() const
 {
     if (!reference_current_) {
         std::vector<WeightedRows> cost{formulation_.regularisation};
-        cost.insert(cost.end(), formulation_.tasks.begin(), formulation_.tasks.end());
+        formulation_.appendTasks(cost);
         reference_->build(formulation_.size, cost, formulation_.constraints);
         reference_current_ = true;
     }

@@ -9,6 +9,13 @@ void Formulation::clear()
     regularisation = WeightedRows();
 }
 
+void Formulation::appendTasks(std::vector<WeightedRows>& rows, int level) const
+{
+    for (const auto& task : tasks)
+        if (level < 0 || task.level == level)
+            rows.push_back(task);
+}
+
 bool Formulation::findNonFinite(std::string& message) const
 {
     const auto nonFinite = [](const WeightedRows& rows) {

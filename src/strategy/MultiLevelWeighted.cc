@@ -8,17 +8,7 @@ void MultiLevelWeighted::gatherLevel(const Formulation& formulation, int level)
 {
     cost_.clear();
     cost_.push_back(formulation.regularisation);
-    for (const auto& task : formulation.tasks)
-        if (task.level == level)
-            cost_.push_back(task);
-}
-
-void MultiLevelWeighted::gatherHeld(const Formulation& formulation, int level)
-{
-    held_tasks_.clear();
-    for (const auto& task : formulation.tasks)
-        if (task.level == level)
-            held_tasks_.push_back(task);
+    formulation.appendTasks(cost_, level);
 }
 
 ReturnCode MultiLevelWeighted::solve(const Formulation& formulation, Eigen::VectorXd& x)
@@ -46,7 +36,8 @@ ReturnCode MultiLevelWeighted::solve(const Formulation& formulation, Eigen::Vect
     while (lower_solvers_.size() + 1 < levels_.size())
         lower_solvers_.push_back(QPSolver::create(solver_->getImplType()));
     for (std::size_t k = 1; k < levels_.size(); ++k) {
-        gatherHeld(formulation, levels_[k - 1]);
+        held_tasks_.clear();
+        formulation.appendTasks(held_tasks_, levels_[k - 1]);
         held_.holdTasks(assembler_, held_tasks_);
         held_.takeValuesAt(v_);
         gatherLevel(formulation, levels_[k]);

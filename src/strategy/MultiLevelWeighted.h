@@ -25,8 +25,6 @@ public:
 private:
     /// The regularisation and the tasks of `level`, into cost_.
     void gatherLevel(const Formulation& formulation, int level);
-    /// The tasks of `level` alone, into held_tasks_.
-    void gatherHeld(const Formulation& formulation, int level);
 
     std::vector<int> levels_; ///< this cycle's levels, highest first
     /// The backends of the levels below the first, each keeping its warm start.

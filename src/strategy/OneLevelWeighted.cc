@@ -7,7 +7,7 @@ ReturnCode OneLevelWeighted::solve(const Formulation& formulation, Eigen::Vector
     solved_levels_ = 0;
     cost_.clear();
     cost_.push_back(formulation.regularisation);
-    cost_.insert(cost_.end(), formulation.tasks.begin(), formulation.tasks.end());
+    formulation.appendTasks(cost_);
     return solveFirstLevel(cost_, formulation, x);
 }
 

@@ -29,6 +29,9 @@ struct Formulation {
 
     /// Forgets the rows, keeping the capacity (no allocation next cycle).
     void clear();
+    /// Appends the tasks of priority level `level` to `rows`, or every task
+    /// for a negative level (no allocation once `rows` has the capacity).
+    void appendTasks(std::vector<WeightedRows>& rows, int level = -1) const;
     /// Whether some rows have a NaN or an infinity in E or f, in C, or a
     /// NaN bound; `message` then names the first task or constraint.
     bool findNonFinite(std::string& message) const;
