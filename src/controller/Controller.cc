@@ -41,10 +41,8 @@ Controller::Controller(std::string name, std::shared_ptr<robot::RobotModel> robo
 
     dynamics_ = std::make_shared<constraint::DynamicsEquationConstraint>("DynamicsEquation");
     registry_->addConstraint(dynamics_, true);
-    if (robot_->isFloatingBase()) {
-        floating_base_ = std::make_shared<constraint::FloatingBaseNotActuatedConstraint>();
-        registry_->addConstraint(floating_base_, true);
-    }
+    if (robot_->isFloatingBase())
+        registry_->addConstraint(std::make_shared<constraint::FloatingBaseNotActuatedConstraint>(), true);
     global_regularisation_ = std::make_shared<task::RegularisationTask<ControlVariable::X>>("GlobalRegularisation");
     global_regularisation_->setWeight(kDefaultGlobalRegularisation);
     registry_->addTask(global_regularisation_, true);

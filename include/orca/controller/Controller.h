@@ -206,7 +206,6 @@ private:
     std::unique_ptr<ObjectRegistry> registry_;
     std::shared_ptr<task::GenericTask> global_regularisation_;
     std::shared_ptr<constraint::DynamicsEquationConstraint> dynamics_;
-    std::shared_ptr<constraint::GenericConstraint> floating_base_; ///< tau_fb = 0, on a floating base
     /// This cycle's active tasks (but the regularisation), in the order of
     /// formulation_.tasks, and constraints.
     std::vector<task::GenericTask*> active_tasks_;
