@@ -109,7 +109,7 @@ void GeneralizedProjectors::seeThroughProjector(Prioritised& p)
     p.seen_offset.noalias() += EBA * Bd;
 }
 
-WeightedRows GeneralizedProjectors::viewOf(Prioritised& p, int size) const
+WeightedRows GeneralizedProjectors::viewOf(Prioritised& p) const
 {
     // E = [W^1/2 E_a P | W^1/2 E_r] on dnu then the rest of X (or dnu alone),
     // W = 1, with the task's weight: the task's own weight carries its ramp.
@@ -117,7 +117,7 @@ WeightedRows GeneralizedProjectors::viewOf(Prioritised& p, int size) const
     auto& E = p.view.E();
     E.leftCols(nv_) = p.seen;
     if (whole)
-        E.rightCols(size - nv_) = p.on_rest;
+        E.rightCols(E.cols() - nv_) = p.on_rest;
     p.view.f() = p.seen_offset;
     return {&p.view, &p.view_columns, p.task->weight, p.task->level, p.task->name};
 }
@@ -219,7 +219,7 @@ const std::vector<WeightedRows>& GeneralizedProjectors::project(const Formulatio
         generalizedProjector(i);
         leastAcceleration(p);
         seeThroughProjector(p);
-        cost_.push_back(viewOf(p, formulation.size));
+        cost_.push_back(viewOf(p));
     }
     return cost_;
 }

@@ -88,7 +88,7 @@ private:
     /// The view's rows and offset.
     static void seeThroughProjector(Prioritised& p);
     /// The view as rows on its columns, with the task's weight.
-    WeightedRows viewOf(Prioritised& p, int size) const;
+    WeightedRows viewOf(Prioritised& p) const;
 
     std::vector<Prioritised> prioritised_;
     std::vector<WeightedRows> cost_;
