@@ -17,6 +17,7 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <utility>
 
 namespace orca::robot {
 
@@ -274,8 +275,7 @@ const RobotModel::Impl& RobotModel::loaded(const char* what) const
 
 RobotModel::Impl& RobotModel::loaded(const char* what)
 {
-    if (!impl_)
-        throw Error("RobotModel '" + name_ + "': " + what + " needs a loaded model; call loadModelFromFile first");
+    std::as_const(*this).loaded(what); // throws without a model
     return *impl_;
 }
 

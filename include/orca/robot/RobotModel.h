@@ -124,10 +124,11 @@ private:
     struct Impl;
     void refuseState(Impl& impl, const std::string& why) const;
     void load(const std::string& urdf_xml, const std::string& url, BaseType base);
-    /// The model and its state's results (what names the caller, for the
-    /// error when no model is loaded).
+    /// The model and its current state's results (`what` names the caller,
+    /// for the error when no model is loaded).
     const Impl& loaded(const char* what) const;
     Impl& loaded(const char* what);
+    /// loaded(), for the getters of the state's results.
     const Impl& computed() const;
 
     std::string name_;
