@@ -14,6 +14,30 @@
 
 namespace orca::common {
 
+namespace {
+/// contact_frame, when given (required at activation, not here).
+template <class FrameConstraint>
+void loadContactFrame(FrameConstraint& constraint, const ConfigurationNode& node)
+{
+    const std::string frame = node.getString("contact_frame");
+    if (!frame.empty())
+        node.guard("contact_frame", [&] { constraint.setContactFrame(frame); });
+}
+
+/// min and max, one number for every joint or one per joint; a side not
+/// given keeps its value.
+template <class JointLimits>
+void loadLimits(JointLimits& constraint, const ConfigurationNode& node)
+{
+    if (!node.has("min") && !node.has("max"))
+        return;
+    const int ndof = constraint.robot().getNrOfDegreesOfFreedom();
+    const Eigen::VectorXd min = node.getVector("min", ndof, true, constraint.getMinLimit());
+    const Eigen::VectorXd max = node.getVector("max", ndof, true, constraint.getMaxLimit());
+    node.guard(node.has("min") ? "min" : "max", [&] { constraint.setLimits(min, max); });
+}
+} // namespace
+
 void loadConstraintKeys(constraint::GenericConstraint& constraint, const ConfigurationNode& node)
 {
     setIfPresent(node, "soft_weight", constraint.getSoftWeight(), [&](double weight) {
@@ -27,9 +51,7 @@ void loadConstraintKeys(constraint::GenericConstraint& constraint, const Configu
 void loadContactExistenceConditionConstraint(constraint::ContactExistenceConditionConstraint& constraint,
                                              const ConfigurationNode& node)
 {
-    const std::string frame = node.getString("contact_frame");
-    if (!frame.empty())
-        node.guard("contact_frame", [&] { constraint.setContactFrame(frame); });
+    loadContactFrame(constraint, node);
     setIfPresent(node, "existence_damping", constraint.getExistenceDamping(), [&](double kd) {
         constraint.setExistenceDamping(kd);
     });
@@ -38,9 +60,7 @@ void loadContactExistenceConditionConstraint(constraint::ContactExistenceConditi
 void loadLinearizedCoulombConstraint(constraint::LinearizedCoulombConstraint& constraint,
                                      const ConfigurationNode& node)
 {
-    const std::string frame = node.getString("contact_frame");
-    if (!frame.empty())
-        node.guard("contact_frame", [&] { constraint.setContactFrame(frame); });
+    loadContactFrame(constraint, node);
     setIfPresent(node, "friction_coeff", constraint.getFrictionCoeff(), [&](double mu) {
         constraint.setFrictionCoeff(mu);
     });
@@ -81,23 +101,14 @@ void loadContact(constraint::Contact& contact, const ConfigurationNode& node)
 
 void loadJointBoundConstraint(constraint::JointBoundConstraint& constraint, const ConfigurationNode& node)
 {
-    if (!node.has("min") && !node.has("max"))
-        return;
-    const int ndof = constraint.robot().getNrOfDegreesOfFreedom();
-    const Eigen::VectorXd min = node.getVector("min", ndof, true, constraint.getMinLimit());
-    const Eigen::VectorXd max = node.getVector("max", ndof, true, constraint.getMaxLimit());
-    node.guard(node.has("min") ? "min" : "max", [&] { constraint.setLimits(min, max); });
+    loadLimits(constraint, node);
 }
 
 void loadViableJointLimitConstraint(constraint::ViableJointLimitConstraint& constraint,
                                     const ConfigurationNode& node)
 {
+    loadLimits(constraint, node);
     const int ndof = constraint.robot().getNrOfDegreesOfFreedom();
-    if (node.has("min") || node.has("max")) {
-        const Eigen::VectorXd min = node.getVector("min", ndof, true, constraint.getMinLimit());
-        const Eigen::VectorXd max = node.getVector("max", ndof, true, constraint.getMaxLimit());
-        node.guard(node.has("min") ? "min" : "max", [&] { constraint.setLimits(min, max); });
-    }
     if (node.has("max_acceleration")) {
         const Eigen::VectorXd a = node.getVector("max_acceleration", ndof, true, constraint.getMaximumAcceleration());
         node.guard("max_acceleration", [&] { constraint.setMaximumAcceleration(a); });
