@@ -15,7 +15,8 @@
 
 #include <fstream>
 #include <limits>
-#include <set>
+#include <map>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -33,14 +34,37 @@ Eigen::VectorXd infiniteWhereUnset(Eigen::VectorXd v)
     return v;
 }
 
-/// The 1-dof joints Pinocchio's URDF parser makes, which WorldFrameDynamics computes.
-bool isRevoluteOrPrismatic(const std::string& kind)
+/// A 1-dof joint of Pinocchio's URDF parser that WorldFrameDynamics computes:
+/// its motion and its axis, read from the joint's type (no joint data is
+/// made: the visitors that would make it cost a dozen seconds of compilation).
+struct OneDofJoint {
+    TreeJoint::Kind kind;
+    Eigen::Vector3d axis;
+};
+
+std::optional<OneDofJoint> oneDofJoint(const pinocchio::JointModel& joint)
 {
-    static const std::set<std::string> kinds = {
-        "JointModelRX",   "JointModelRY",   "JointModelRZ",   "JointModelRevoluteUnaligned",
-        "JointModelRUBX", "JointModelRUBY", "JointModelRUBZ", "JointModelRevoluteUnboundedUnaligned",
-        "JointModelPX",   "JointModelPY",   "JointModelPZ",   "JointModelPrismaticUnaligned"};
-    return kinds.count(kind) > 0;
+    using Kind = TreeJoint::Kind;
+    const std::string kind = joint.shortname();
+    const auto& variant = joint.toVariant();
+    if (kind == "JointModelRevoluteUnaligned")
+        return OneDofJoint{Kind::Revolute, boost::get<pinocchio::JointModelRevoluteUnaligned>(variant).axis};
+    if (kind == "JointModelRevoluteUnboundedUnaligned")
+        return OneDofJoint{Kind::RevoluteUnbounded,
+                           boost::get<pinocchio::JointModelRevoluteUnboundedUnaligned>(variant).axis};
+    if (kind == "JointModelPrismaticUnaligned")
+        return OneDofJoint{Kind::Prismatic, boost::get<pinocchio::JointModelPrismaticUnaligned>(variant).axis};
+    // The aligned kinds name their axis last: JointModelRX, JointModelRUBY, JointModelPZ.
+    static const std::map<std::string, Kind> aligned = {
+        {"JointModelRX", Kind::Revolute},           {"JointModelRY", Kind::Revolute},
+        {"JointModelRZ", Kind::Revolute},           {"JointModelRUBX", Kind::RevoluteUnbounded},
+        {"JointModelRUBY", Kind::RevoluteUnbounded}, {"JointModelRUBZ", Kind::RevoluteUnbounded},
+        {"JointModelPX", Kind::Prismatic},          {"JointModelPY", Kind::Prismatic},
+        {"JointModelPZ", Kind::Prismatic}};
+    const auto found = aligned.find(kind);
+    if (found == aligned.end())
+        return std::nullopt;
+    return OneDofJoint{found->second, Eigen::Vector3d::Unit(kind.back() - 'X')};
 }
 
 std::string sizeMismatch(const char* what, Eigen::Index got, Eigen::Index expected)
@@ -119,13 +143,11 @@ struct RobotModel::Impl {
 
 namespace {
 /// The model's joints as WorldFrameDynamics reads them: the kind and axis
-/// of each from its motion subspace (Pinocchio's revolute, continuous and
-/// prismatic joints, aligned or not, and the free flyer), its place in the
-/// tree, and the body it moves.
+/// of each, its place in the tree, and the body it moves (load has checked
+/// that each is a free flyer or a joint oneDofJoint knows).
 std::vector<TreeJoint> treeJoints(const pinocchio::Model& model)
 {
     std::vector<TreeJoint> joints(model.njoints);
-    const Eigen::VectorXd q = pinocchio::neutral(model);
     for (pinocchio::JointIndex i = 1; i < static_cast<pinocchio::JointIndex>(model.njoints); ++i) {
         const auto& joint_model = model.joints[i];
         TreeJoint& joint = joints[i];
@@ -143,14 +165,9 @@ std::vector<TreeJoint> treeJoints(const pinocchio::Model& model)
             joint.kind = TreeJoint::Kind::FreeFlyer;
             continue;
         }
-        auto joint_data = joint_model.createData();
-        joint_model.calc(joint_data, q);
-        const Eigen::Matrix<double, 6, 1> S = joint_data.S().matrix();
-        const bool revolute = S.tail<3>().norm() > 0.5;
-        joint.axis = revolute ? S.tail<3>() : S.head<3>();
-        joint.kind = !revolute                  ? TreeJoint::Kind::Prismatic
-                     : joint_model.nq() == 2 ? TreeJoint::Kind::RevoluteUnbounded
-                                             : TreeJoint::Kind::Revolute;
+        const OneDofJoint one_dof = *oneDofJoint(joint_model);
+        joint.kind = one_dof.kind;
+        joint.axis = one_dof.axis;
     }
     for (int i = model.njoints - 1; i > 0; --i)
         joints[joints[i].parent].nv_subtree += joints[i].nv_subtree;
@@ -214,7 +231,7 @@ void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseT
             throw Error("RobotModel '" + name_ + "': joint '" + model.names[j] + "' has " +
                         std::to_string(joint.nv()) + " degrees of freedom; expected 1-dof joints "
                         "(revolute, continuous, prismatic)");
-        if (!isRevoluteOrPrismatic(joint.shortname()))
+        if (!oneDofJoint(joint))
             throw Error("RobotModel '" + name_ + "': joint '" + model.names[j] + "' is a " + joint.shortname() +
                         "; expected a revolute, continuous or prismatic joint");
         impl->joint_names.push_back(model.names[j]);
