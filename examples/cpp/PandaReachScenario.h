@@ -65,7 +65,11 @@ public:
     /// Applies tau to the simulated robot for dt.
     void simulate(const Eigen::VectorXd& tau, double dt)
     {
-        const Eigen::VectorXd& ddq = pinocchio::aba(sim_model_, *sim_data_, q, v, tau);
+        // Through Eigen::Ref, the argument types of the aba Pinocchio's library
+        // instantiates: any other type compiles the whole algorithm here (50 s).
+        using ConstRef = Eigen::Ref<const Eigen::VectorXd>;
+        const Eigen::VectorXd& ddq =
+            pinocchio::aba(sim_model_, *sim_data_, ConstRef(q), ConstRef(v), ConstRef(tau), pinocchio::Convention::LOCAL);
         v += dt * ddq;
         q += dt * v;
     }
