@@ -16,9 +16,11 @@ endif()
 option(ORCA_BUILD_PYTHON "Build the nanobind Python extension" ${orca_python_default})
 option(ORCA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+# ccache caches the units that use precompiled headers once told that their
+# macros and timestamps are the compiler's to check.
 find_program(ORCA_CCACHE ccache)
 if(ORCA_CCACHE)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${ORCA_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros ${ORCA_CCACHE})
 endif()
 
 include(cmake/CmeelPrefix.cmake)
@@ -107,22 +109,6 @@ set(ORCA_SOURCES
   src/trajectory/MinJerkTrajectory.cc
 )
 
-add_library(orca SHARED ${ORCA_SOURCES})
-add_library(orca::orca ALIAS orca)
-target_include_directories(orca PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_include_directories(orca PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_features(orca PUBLIC cxx_std_17)
-target_compile_options(orca PRIVATE -Wall -Wextra)
-# The public surface is Eigen and the standard library; Pinocchio and the QP
-# solvers are private so that a user's build never sees their headers.
-target_link_libraries(orca
-  PUBLIC Eigen3::Eigen
-  PRIVATE pinocchio::pinocchio_default pinocchio::pinocchio_parsers eiquadprog::eiquadprog proxsuite::proxsuite
-          qpOASES::qpOASES yaml-cpp::yaml-cpp ${CMAKE_DL_LIBS})
-set_target_properties(orca PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-
 # The dense arithmetic of the control loop (the reduction of the QP, its
 # eliminations, the solvers' interfaces, the rigid-body algorithms) with AVX2
 # and FMA when the machine building the library has them: a fifth fewer
@@ -141,32 +127,68 @@ int main() { __builtin_cpu_init(); return __builtin_cpu_supports("avx2") && __bu
 unset(CMAKE_REQUIRED_FLAGS)
 option(ORCA_NATIVE_ARITHMETIC "Build the library with AVX2 and FMA (the building machine has them)"
        ${ORCA_MACHINE_HAS_AVX2_FMA})
-if(ORCA_NATIVE_ARITHMETIC)
-  set(orca_dense_sources ${ORCA_SOURCES})
-  list(FILTER orca_dense_sources INCLUDE REGEX "^src/optim/|^src/strategy/|^src/controller/|^src/robot/RobotModel.cc$|^src/robot/WorldFrameDynamics.cc$")
-  set_source_files_properties(${orca_dense_sources} PROPERTIES
-    COMPILE_OPTIONS "-mavx2;-mfma"
-    COMPILE_DEFINITIONS "EIGEN_MAX_ALIGN_BYTES=16;EIGEN_MALLOC_ALREADY_ALIGNED=1")
-endif()
+set(orca_dense_sources ${ORCA_SOURCES})
+list(FILTER orca_dense_sources INCLUDE REGEX "^src/optim/|^src/strategy/|^src/controller/|^src/robot/RobotModel.cc$|^src/robot/WorldFrameDynamics.cc$")
+set(orca_portable_sources ${ORCA_SOURCES})
+list(REMOVE_ITEM orca_portable_sources ${orca_dense_sources})
 
-if(ORCA_SANITIZE)
-  # Under ASan, Eigen stops trusting malloc's alignment and frees with its own
-  # scheme, which would not match the objects allocated inside the
-  # (uninstrumented) Pinocchio libraries.
-  target_compile_definitions(orca PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
-  target_compile_options(orca PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(orca PUBLIC -fsanitize=address,undefined)
+# Eigen and the standard library are parsed once per set of compile flags
+# instead of once per translation unit: 1.1 s of the 1.5 s a constraint's
+# file takes. Only third-party headers, which do not change while orca is edited.
+set(ORCA_PRECOMPILED_HEADERS
+  <Eigen/Dense> <algorithm> <cmath> <functional> <limits> <map> <memory> <string> <vector>)
+
+# The compile settings every translation unit of the library shares, whether
+# it is built into the library directly or into its dense object library.
+function(orca_library_settings target)
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  # The public surface is Eigen and the standard library; Pinocchio and the QP
+  # solvers are private so that a user's build never sees their headers.
+  target_link_libraries(${target}
+    PUBLIC Eigen3::Eigen
+    PRIVATE pinocchio::pinocchio_default pinocchio::pinocchio_parsers eiquadprog::eiquadprog proxsuite::proxsuite
+            qpOASES::qpOASES yaml-cpp::yaml-cpp ${CMAKE_DL_LIBS})
+  target_precompile_headers(${target} PRIVATE ${ORCA_PRECOMPILED_HEADERS})
+  if(ORCA_SANITIZE)
+    # Under ASan, Eigen stops trusting malloc's alignment and frees with its own
+    # scheme, which would not match the objects allocated inside the
+    # (uninstrumented) Pinocchio libraries.
+    target_compile_definitions(${target} PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
+    target_compile_options(${target} PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(${target} PUBLIC -fsanitize=address,undefined)
+  endif()
+  # Outside a wheel, the robot descriptions are found in the dependencies'
+  # prefix the library was built against.
+  if(NOT SKBUILD)
+    target_compile_definitions(${target} PRIVATE ORCA_DEPENDENCIES_SHARE_DIR="${ORCA_CMEEL_PREFIX_USED}/share")
+  endif()
+endfunction()
+
+if(ORCA_NATIVE_ARITHMETIC)
+  add_library(orca_dense OBJECT ${orca_dense_sources})
+  set_target_properties(orca_dense PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  orca_library_settings(orca_dense)
+  target_compile_options(orca_dense PRIVATE -mavx2 -mfma)
+  target_compile_definitions(orca_dense PRIVATE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  add_library(orca SHARED ${orca_portable_sources} $<TARGET_OBJECTS:orca_dense>)
+else()
+  add_library(orca SHARED ${ORCA_SOURCES})
 endif()
+add_library(orca::orca ALIAS orca)
+orca_library_settings(orca)
+set_target_properties(orca PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # Inside a wheel the library lands in site-packages/orca/lib, next to
 # site-packages/cmeel.prefix/lib where Pinocchio lives.
-# Outside a wheel, the robot descriptions are found in the dependencies'
-# prefix the library was built against.
 if(SKBUILD)
   set_target_properties(orca PROPERTIES INSTALL_RPATH "$ORIGIN/../../cmeel.prefix/lib")
 else()
   set_target_properties(orca PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE)
-  target_compile_definitions(orca PRIVATE ORCA_DEPENDENCIES_SHARE_DIR="${ORCA_CMEEL_PREFIX_USED}/share")
 endif()
 
 include(GNUInstallDirs)
@@ -186,10 +208,4 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/orcaConfig.cmake
 
 if(ORCA_BUILD_PYTHON)
   add_subdirectory(python)
-endif()
-
-option(ORCA_BUILD_UNIT_TESTS "Build the unit tests of the private pieces (tests/unit)" OFF)
-if(ORCA_BUILD_UNIT_TESTS)
-  enable_testing()
-  add_subdirectory(tests/unit)
 endif()

@@ -17,6 +17,9 @@ nanobind_add_module(_orca NB_STATIC
   src/bind_trajectory.cc)
 target_link_libraries(_orca PRIVATE orca)
 target_compile_options(_orca PRIVATE -Wall -Wextra)
+# Every binding file starts with nanobind, Eigen and orca's public headers:
+# parsed once for the nine of them.
+target_precompile_headers(_orca PRIVATE src/bindings.h)
 # _orca lives in site-packages/orca, liborca in site-packages/orca/lib.
 set_target_properties(_orca PROPERTIES INSTALL_RPATH "$ORIGIN/lib;$ORIGIN/../cmeel.prefix/lib")
 install(TARGETS _orca LIBRARY DESTINATION .)
