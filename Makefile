@@ -9,7 +9,7 @@ PREFIX_PATH = $$($(PYTHON) -m orca --cmake-prefix-path)
 # use the orca (and dependencies) of the current Python environment.
 CONFIGURE = cmake -U "*_DIR" -DCMAKE_PREFIX_PATH="$(PREFIX_PATH)"
 
-.PHONY: system-packages install install-test wheel demo demo-cpp test test-unit test-cpp test-python test-sanitizers fuzz bench check-modules clean
+.PHONY: system-packages install install-test wheel demo demo-cpp test test-cpp test-python test-sanitizers fuzz bench check-modules clean
 
 system-packages:
 	bash scripts/install-system-packages.sh
@@ -35,15 +35,10 @@ demo-cpp: install
 	cmake --build $(BUILD)/examples -j $(JOBS)
 	$(BUILD)/examples/panda_reach --duration 3
 
-test: check-modules install-test test-unit test-cpp test-python
+test: check-modules install-test test-cpp test-python
 
-# The unit tests of the private pieces (tests/unit), built with the library
-# in its own build tree; test-cpp builds the others against the installed package.
-test-unit:
-	$(CONFIGURE) -DORCA_BUILD_UNIT_TESTS=ON -DORCA_BUILD_PYTHON=OFF -S . -B $(BUILD)/unit
-	cmake --build $(BUILD)/unit -j $(JOBS) --target orca_private_tests
-	cd $(BUILD)/unit && ctest --output-on-failure -j $(JOBS)
-
+# The C++ tests (tests/cpp) and the unit tests of the private pieces
+# (tests/unit), all built against the installed package.
 test-cpp:
 	$(CONFIGURE) -S tests -B $(BUILD)/tests
 	cmake --build $(BUILD)/tests -j $(JOBS)

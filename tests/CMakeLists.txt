@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 find_program(ORCA_CCACHE ccache)
 if(ORCA_CCACHE)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${ORCA_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros ${ORCA_CCACHE})
 endif()
 
 find_package(orca REQUIRED)
@@ -51,6 +51,8 @@ target_link_libraries(orca_unit_tests PRIVATE orca::orca GTest::gtest_main)
 target_include_directories(orca_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz)
 target_compile_definitions(orca_unit_tests PRIVATE ORCA_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/../fuzz/regressions")
 target_compile_options(orca_unit_tests PRIVATE -Wall -Wextra)
+# GoogleTest, Eigen and orca's public headers parsed once for the nineteen files.
+target_precompile_headers(orca_unit_tests PRIVATE <gtest/gtest.h> <orca/orca.h>)
 gtest_discover_tests(orca_unit_tests DISCOVERY_TIMEOUT 60)
 
 # The only test file that includes Pinocchio.
@@ -59,6 +61,9 @@ target_link_libraries(orca_pinocchio_tests PRIVATE orca::orca pinocchio::pinocch
   pinocchio::pinocchio_parsers GTest::gtest_main)
 target_compile_definitions(orca_pinocchio_tests PRIVATE ORCA_TEST_ROBOTS_DIR="${ORCA_TEST_ROBOTS_DIR}")
 gtest_discover_tests(orca_pinocchio_tests DISCOVERY_TIMEOUT 60)
+
+# The private pieces' own tests, against the same installed library.
+add_subdirectory(unit)
 
 # The closed-loop example is a test too: the Panda must reach its target.
 add_subdirectory(../examples/cpp examples)

@@ -1,18 +1,15 @@
-# Unit tests of the library's private pieces (src/), built with the library
-# itself (-DORCA_BUILD_UNIT_TESTS=ON, make test-unit): they include src/ and
-# link the build tree's liborca, compiled as its dense sources are.
-find_package(GTest REQUIRED)
-include(GoogleTest)
-
+# Unit tests of the library's private pieces (src/): they include src/ and
+# link the installed liborca, whose symbols they call, compiled as its dense
+# sources are.
 add_executable(orca_private_tests
   test_add_gram.cc
   test_equality_partition.cc
   test_held_levels.cc
   test_qp_assembler.cc)
-target_include_directories(orca_private_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(orca_private_tests PRIVATE orca GTest::gtest_main)
+target_include_directories(orca_private_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../src)
+target_link_libraries(orca_private_tests PRIVATE orca::orca GTest::gtest_main)
 target_compile_options(orca_private_tests PRIVATE -Wall -Wextra)
-if(ORCA_NATIVE_ARITHMETIC)
+if(orca_NATIVE_ARITHMETIC)
   # The private classes hold Eigen objects: the same alignment as the library's.
   target_compile_options(orca_private_tests PRIVATE -mavx2 -mfma)
   target_compile_definitions(orca_private_tests PRIVATE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MALLOC_ALREADY_ALIGNED=1)
