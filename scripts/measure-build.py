@@ -37,20 +37,26 @@ def configure(build_dir):
             "-DORCA_BUILD_PYTHON=ON",
             f"-DCMAKE_PREFIX_PATH={prefix}",
             f"-DPython_EXECUTABLE={sys.executable}",
-            "-DORCA_CCACHE=",  # measure the compiler, not the cache
+            "-DORCA_CCACHE=ORCA_CCACHE-NOTFOUND",  # measure the compiler, not the cache
         ],
         check=True,
         stdout=subprocess.DEVNULL,
     )
 
 
+def is_precompiled_header(entry):
+    return entry["file"].endswith("cmake_pch.hxx.cxx")
+
+
 def measure(entry):
-    """(seconds, peak MiB) of one compile command, its output thrown away."""
+    """(seconds, peak MiB) of one compile command. An object file is thrown
+    away; a precompiled header is kept, for the units that use it."""
     args = shlex.split(entry["command"]) if "command" in entry else list(entry["arguments"])
-    while args and os.path.basename(args[0]) in ("ccache", "sccache"):
-        args = args[1:]
+    # Without the compiler launcher (cmake -E env ... ccache): the compiler alone.
+    compiler = next(i for i, arg in enumerate(args) if re.search(r"(\+\+|cc)(-[0-9]+)?$", arg) and "ccache" not in arg)
+    args = args[compiler:]
     with tempfile.TemporaryDirectory() as scratch:
-        if "-o" in args:
+        if "-o" in args and not is_precompiled_header(entry):
             args[args.index("-o") + 1] = os.path.join(scratch, "unit.o")
         report = os.path.join(scratch, "time")
         result = subprocess.run(
@@ -72,10 +78,15 @@ def main():
     build_dir = Path(options.build_dir)
     configure(build_dir)
     entries = json.loads((build_dir / "compile_commands.json").read_text())
+    # Each target's precompiled header first: its units include it.
+    entries.sort(key=lambda entry: not is_precompiled_header(entry))
     rows = []
     for entry in entries:
         path = os.path.relpath(entry["file"], ROOT)
-        if not re.match(r"^(src|python/src)/", path):
+        if is_precompiled_header(entry):
+            target = Path(entry["file"]).parent.name.removesuffix(".dir")
+            path = f"precompiled header of {target}"
+        elif not re.match(r"^(src|python/src)/", path):
             path = "nanobind: " + os.path.basename(entry["file"])  # its library, built with the bindings
         seconds, mib = measure(entry)
         rows.append((seconds, mib, path))
@@ -85,8 +96,11 @@ def main():
     print("|---|---|---|")
     for seconds, mib, path in rows:
         print(f"| `{path}` | {seconds:.1f} | {mib:.0f} |")
-    library = sum(s for s, _, p in rows if p.startswith("src/"))
-    bindings = sum(s for s, _, p in rows if not p.startswith("src/"))
+    def of_library(path):
+        return path.startswith("src/") or path in ("precompiled header of orca", "precompiled header of orca_dense")
+
+    library = sum(s for s, _, p in rows if of_library(p))
+    bindings = sum(s for s, _, p in rows if not of_library(p))
     print(f"\n{len(rows)} translation units: {library:.0f} s for the library, {bindings:.0f} s for the "
           f"bindings and nanobind, {library + bindings:.0f} s in all one at a time; "
           f"the largest peak {max(m for _, m, _ in rows):.0f} MiB.")
