@@ -57,6 +57,12 @@ QPOASESSolver::QPOASESSolver()
     // qpOASES prints its errors and warnings by default; a controller
     // reports them through its return code instead.
     impl_->options.printLevel = qpOASES::PL_NONE;
+    // Without ramping (the spread qpOASES gives the starting point's bounds
+    // and multipliers), its initial homotopy gets through the degenerate
+    // working sets a contact leaves as it is released (Go1 losing a foot
+    // failed every cycle with RET_INIT_FAILED_HOTSTART); the solver tests
+    // also run faster (1.4 s against 2.2 s for the qpOASES cases).
+    impl_->options.enableRamping = qpOASES::BT_FALSE;
 }
 
 QPOASESSolver::~QPOASESSolver() = default;
