@@ -54,6 +54,7 @@ set(ORCA_SOURCES
   src/constraint/ContactExistenceConditionConstraint.cc
   src/constraint/DynamicsEquationConstraint.cc
   src/constraint/FloatingBaseNotActuatedConstraint.cc
+  src/constraint/FrictionContact.cc
   src/constraint/GenericConstraint.cc
   src/constraint/JointAccelerationLimitConstraint.cc
   src/constraint/JointBoundConstraint.cc
@@ -61,6 +62,7 @@ set(ORCA_SOURCES
   src/constraint/JointTorqueLimitConstraint.cc
   src/constraint/JointVelocityLimitConstraint.cc
   src/constraint/LinearizedCoulombConstraint.cc
+  src/constraint/PointContact.cc
   src/constraint/ViableJointLimitConstraint.cc
   src/controller/Controller.cc
   src/controller/ObjectRegistry.cc

@@ -36,6 +36,7 @@ add_executable(orca_unit_tests
   cpp/test_lifecycle.cc
   cpp/test_priorities.cc
   cpp/test_generalized_priorities.cc
+  cpp/test_point_contact.cc
   cpp/test_problem.cc
   cpp/test_qp_solver.cc
   cpp/test_reduced_problem.cc
@@ -51,7 +52,7 @@ target_link_libraries(orca_unit_tests PRIVATE orca::orca GTest::gtest_main)
 target_include_directories(orca_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz)
 target_compile_definitions(orca_unit_tests PRIVATE ORCA_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/../fuzz/regressions")
 target_compile_options(orca_unit_tests PRIVATE -Wall -Wextra)
-# GoogleTest, Eigen and orca's public headers parsed once for the nineteen files.
+# GoogleTest, Eigen and orca's public headers parsed once for its twenty files.
 target_precompile_headers(orca_unit_tests PRIVATE <gtest/gtest.h> <orca/orca.h>)
 gtest_discover_tests(orca_unit_tests DISCOVERY_TIMEOUT 60)
 

@@ -10,6 +10,7 @@
 #include <orca/constraint/ContactExistenceConditionConstraint.h>
 #include <orca/constraint/DynamicsEquationConstraint.h>
 #include <orca/constraint/FloatingBaseNotActuatedConstraint.h>
+#include <orca/constraint/FrictionContact.h>
 #include <orca/constraint/GenericConstraint.h>
 #include <orca/constraint/JointAccelerationLimitConstraint.h>
 #include <orca/constraint/JointBoundConstraint.h>
@@ -17,6 +18,7 @@
 #include <orca/constraint/JointTorqueLimitConstraint.h>
 #include <orca/constraint/JointVelocityLimitConstraint.h>
 #include <orca/constraint/LinearizedCoulombConstraint.h>
+#include <orca/constraint/PointContact.h>
 #include <orca/constraint/ViableJointLimitConstraint.h>
 #include <orca/controller/Controller.h>
 #include <orca/controller/FallbackPolicy.h>

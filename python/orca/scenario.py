@@ -274,7 +274,7 @@ class Scenario:
         references = [_Reference(self, t) for t in self.trajectories]
         cartesian_tasks = [t for t in controller.getTasks() if isinstance(t, _orca.task.CartesianTask)]
         com_tasks = [t for t in controller.getTasks() if isinstance(t, _orca.task.CoMTask)]
-        contacts = [c for c in controller.getConstraints() if isinstance(c, _orca.constraint.Contact)]
+        contacts = [c for c in controller.getConstraints() if isinstance(c, _orca.constraint.FrictionContact)]
         steps = int(round(self.duration / self.controller_period))
         result = Result.allocate(steps, ndof, [t.getName() for t in cartesian_tasks],
                                  [c.getName() for c in contacts])
@@ -289,7 +289,7 @@ class Scenario:
                 for name in event.activate + event.deactivate:
                     obj = self._object(name)
                     obj.activate() if name in event.activate else obj.deactivate()
-                    if isinstance(obj, _orca.constraint.Contact):
+                    if isinstance(obj, _orca.constraint.FrictionContact):
                         result.contact_switches.append({"time": t, "contact": name,
                                                         "ramp": obj.getRampDuration(),
                                                         "activate": name in event.activate})

@@ -174,23 +174,36 @@ void bindConstraint(nb::module_& m)
         .def("setNormalForceLimits", &constraint::LinearizedCoulombConstraint::setNormalForceLimits, "f_min"_a,
              "f_max"_a);
 
-    nb::class_<constraint::Contact, GenericConstraint>(
+    using constraint::FrictionContact;
+    nb::class_<FrictionContact, GenericConstraint>(
+        m, "FrictionContact",
+        "What every contact is made of: one external wrench w = [f; tau] (world axes, frame origin) in X, the "
+        "frame (or its origin) not accelerating (J dnu + dJ nu = -Kd J nu), a linearised friction pyramid and "
+        "normal force bounds, ramped on activation and deactivation.")
+        .def("setContactFrame", &FrictionContact::setContactFrame, "frame"_a)
+        .def("getContactFrame", &FrictionContact::getContactFrame)
+        .def("setFrictionCoeff", &FrictionContact::setFrictionCoeff, "mu"_a)
+        .def("setNumberOfFaces", &FrictionContact::setNumberOfFaces, "faces"_a)
+        .def("setMargin", &FrictionContact::setMargin, "margin"_a)
+        .def("setConeOrientation", &FrictionContact::setConeOrientation, "rotation"_a)
+        .def("setNormalForceLimits", &FrictionContact::setNormalForceLimits, "f_min"_a, "f_max"_a)
+        .def("setExistenceDamping", &FrictionContact::setExistenceDamping, "kd"_a)
+        .def("getWrench", &FrictionContact::getWrench, "The wrench of the last solution (a copy).");
+
+    nb::class_<constraint::Contact, FrictionContact>(
         m, "Contact",
-        "A surface contact at a frame: one external wrench w = [f; tau] (world axes, frame origin) in X, the "
-        "frame not accelerating (J dnu + dJ nu = -Kd J nu), a linearised friction pyramid, centre-of-pressure "
-        "limits in the sole rectangle and normal force bounds, ramped on activation and deactivation.")
+        "A surface contact at a frame (a sole): the frame does not accelerate, the force stays in the friction "
+        "pyramid and the centre of pressure in the sole rectangle.")
         .def(nb::init<std::string>(), "name"_a)
-        .def("setContactFrame", &constraint::Contact::setContactFrame, "frame"_a)
-        .def("getContactFrame", &constraint::Contact::getContactFrame)
-        .def("setFrictionCoeff", &constraint::Contact::setFrictionCoeff, "mu"_a)
-        .def("setNumberOfFaces", &constraint::Contact::setNumberOfFaces, "faces"_a)
-        .def("setMargin", &constraint::Contact::setMargin, "margin"_a)
-        .def("setConeOrientation", &constraint::Contact::setConeOrientation, "rotation"_a)
         .def("setContactRectangle", &constraint::Contact::setContactRectangle, "x_min"_a, "x_max"_a, "y_min"_a,
-             "y_max"_a)
-        .def("setNormalForceLimits", &constraint::Contact::setNormalForceLimits, "f_min"_a, "f_max"_a)
-        .def("setExistenceDamping", &constraint::Contact::setExistenceDamping, "kd"_a)
-        .def("getWrench", &constraint::Contact::getWrench, "The wrench of the last solution (a copy).");
+             "y_max"_a);
+
+    nb::class_<constraint::PointContact, FrictionContact>(
+        m, "PointContact",
+        "A point contact at a frame (a ball foot): a force and no torque, the point not accelerating (its "
+        "orientation free), the force in the friction pyramid.")
+        .def(nb::init<std::string>(), "name"_a)
+        .def("getForce", &constraint::PointContact::getForce, "The force of the last solution (world axes).");
 
     nb::class_<constraint::FloatingBaseNotActuatedConstraint, GenericConstraint>(
         m, "FloatingBaseNotActuatedConstraint",

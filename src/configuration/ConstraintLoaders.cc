@@ -5,6 +5,7 @@
 #include <orca/constraint/GenericConstraint.h>
 #include <orca/constraint/JointBoundConstraint.h>
 #include <orca/constraint/LinearizedCoulombConstraint.h>
+#include <orca/constraint/PointContact.h>
 #include <orca/constraint/ViableJointLimitConstraint.h>
 #include <orca/robot/RobotModel.h>
 
@@ -82,7 +83,7 @@ void loadLinearizedCoulombConstraint(constraint::LinearizedCoulombConstraint& co
     }
 }
 
-void loadContact(constraint::Contact& contact, const ConfigurationNode& node)
+void loadFrictionContact(constraint::FrictionContact& contact, const ConfigurationNode& node)
 {
     // Each part reads the node as it would alone, the keys every constraint
     // has included; the contact frame is set on both.
@@ -93,6 +94,11 @@ void loadContact(constraint::Contact& contact, const ConfigurationNode& node)
     // The friction part's rows may have changed in number.
     if (node.has("number_of_faces") && contact.hasRobotModel())
         contact.resize();
+}
+
+void loadContact(constraint::Contact& contact, const ConfigurationNode& node)
+{
+    loadFrictionContact(contact, node);
     if (node.has("contact_rectangle")) {
         const Eigen::VectorXd r = node.getVector("contact_rectangle", 4);
         node.guard("contact_rectangle", [&] { contact.setContactRectangle(r[0], r[1], r[2], r[3]); });

@@ -1,6 +1,7 @@
 #include <orca/configuration/ConfigurationNode.h>
 #include <orca/configuration/Factory.h>
 #include <orca/constraint/Contact.h>
+#include <orca/constraint/PointContact.h>
 #include <orca/constraint/JointAccelerationLimitConstraint.h>
 #include <orca/constraint/JointPositionLimitConstraint.h>
 #include <orca/constraint/JointTorqueLimitConstraint.h>
@@ -95,6 +96,7 @@ Factory::Factory()
     registerTask<task::WrenchTask>("WrenchTask", loadWrenchTask);
     registerConstraint<constraint::JointTorqueLimitConstraint>("JointTorqueLimitConstraint", loadJointBoundConstraint);
     registerConstraint<constraint::Contact>("Contact", loadContact);
+    registerConstraint<constraint::PointContact>("PointContact", loadFrictionContact);
     registerConstraint<constraint::JointAccelerationLimitConstraint>("JointAccelerationLimitConstraint",
                                                                      loadJointBoundConstraint);
     registerConstraint<constraint::JointPositionLimitConstraint>("JointPositionLimitConstraint",

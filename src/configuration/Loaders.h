@@ -19,6 +19,7 @@ class WrenchTask;
 namespace orca::constraint {
 class GenericConstraint;
 class Contact;
+class FrictionContact;
 class ContactExistenceConditionConstraint;
 class JointBoundConstraint;
 class LinearizedCoulombConstraint;
@@ -86,8 +87,10 @@ void loadContactExistenceConditionConstraint(constraint::ContactExistenceConditi
 /// cone_orientation [qw, qx, qy, qz], normal_force_limits [f_min, f_max].
 void loadLinearizedCoulombConstraint(constraint::LinearizedCoulombConstraint& constraint,
                                      const ConfigurationNode& node);
-/// The keys of both parts, read into each as they are alone, and
-/// contact_rectangle [x_min, x_max, y_min, y_max].
+/// The keys of both parts of a contact (a PointContact's), read into each as
+/// they are alone.
+void loadFrictionContact(constraint::FrictionContact& contact, const ConfigurationNode& node);
+/// Those, and contact_rectangle [x_min, x_max, y_min, y_max].
 void loadContact(constraint::Contact& contact, const ConfigurationNode& node);
 /// min, max: a number for every joint or one per joint.
 void loadJointBoundConstraint(constraint::JointBoundConstraint& constraint, const ConfigurationNode& node);

@@ -30,6 +30,7 @@ void ContactExistenceConditionConstraint::resolveFrame()
     if (frame_.empty())
         throw Error("'" + getName() + "' has no frame: call setContactFrame(frame) before activating");
     frame_index_ = robot().getFrameIndex(frame_);
+    jacobian_.setZero(6, robot().getGeneralizedVelocitySize());
 }
 
 void ContactExistenceConditionConstraint::onResize()
@@ -47,8 +48,14 @@ void ContactExistenceConditionConstraint::onActivation()
 void ContactExistenceConditionConstraint::computeRows(Eigen::Ref<Eigen::MatrixXd> C, Eigen::Ref<Eigen::VectorXd> lb,
                                                       Eigen::Ref<Eigen::VectorXd> ub)
 {
-    robot().getFrameFreeFloatingJacobian(frame_index_, C);
-    lb.noalias() = -robot().getFrameBiasAcc(frame_index_);
+    const int rows = static_cast<int>(C.rows()); // 6, or the 3 linear rows
+    if (rows == 6) {
+        robot().getFrameFreeFloatingJacobian(frame_index_, C);
+    } else {
+        robot().getFrameFreeFloatingJacobian(frame_index_, jacobian_);
+        C = jacobian_.topRows(rows);
+    }
+    lb.noalias() = -robot().getFrameBiasAcc(frame_index_).head(rows);
     lb.noalias() -= kd_ * (C * robot().getGeneralizedVelocity());
     ub = lb;
 }

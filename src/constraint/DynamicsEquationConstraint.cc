@@ -71,6 +71,10 @@ void DynamicsEquationConstraint::onUpdateConstraintFunction(double, double)
         }
         robot().getFrameFreeFloatingJacobian(frame, wrench_jacobian_);
         C.middleCols(wrench.start, wrench.size) = wrench_jacobian_.transpose();
+        // A force-only wrench leaves its torque's columns to its owner's rows
+        // alone, which give them outright (tau = 0).
+        if (owned && !owners_[i]->transmitsTorque())
+            C.middleCols(wrench.start + 3, 3).setZero();
     }
     constraintFunction().lowerBound() = robot().getGeneralizedBiasForces();
     constraintFunction().upperBound() = constraintFunction().lowerBound();

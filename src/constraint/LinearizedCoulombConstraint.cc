@@ -89,7 +89,10 @@ void LinearizedCoulombConstraint::onActivation()
 void LinearizedCoulombConstraint::computeRows(Eigen::Ref<Eigen::MatrixXd> C, Eigen::Ref<Eigen::VectorXd> lb,
                                               Eigen::Ref<Eigen::VectorXd> ub, double force_scale) const
 {
-    const Eigen::Matrix3d cone = robot().getTransform(frame_index_).topLeftCorner<3, 3>() * cone_orientation_;
+    const Eigen::Matrix3d cone = cone_axes_ == ConeAxes::World
+                                     ? cone_orientation_
+                                     : Eigen::Matrix3d(robot().getTransform(frame_index_).topLeftCorner<3, 3>() *
+                                                       cone_orientation_);
     const Eigen::Vector3d normal = cone.col(2);
     const double mu = (mu_ - margin_) * std::cos(kPi / faces_);
     C.setZero();

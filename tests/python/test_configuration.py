@@ -66,3 +66,46 @@ def test_the_humanoid_objects_from_yaml_take_their_keys():
     assert controller.getConstraint("left_foot").getRampDuration() == 0.2
     # Two wrenches in X: the push's and the foot's.
     assert controller.getSolution().size == 2 * (n + 6) + 12
+
+
+GO1 = """
+robot:
+  urdf_url: package://example-robot-data/robots/go1_description/urdf/go1.urdf
+  base_type: floating
+"""
+
+
+def test_point_contacts_from_yaml_carry_the_weight_with_forces_only():
+    feet = ["FR_foot", "FL_foot", "RR_foot", "RL_foot"]
+    contacts = "".join(
+        f"    - {{name: {foot}, type: PointContact, contact_frame: {foot}, friction_coeff: 0.7, margin: 0.1,\n"
+        f"       number_of_faces: 6, normal_force_limits: [2, 150], existence_damping: 1}}\n"
+        for foot in feet)
+    config = orca.common.ControllerConfiguration.fromString(GO1 + """controller:
+  tasks:
+    - {name: com, type: CoMTask, kp: 10}
+    - {name: posture, type: JointAccelerationTask, weight: 1.0e-3}
+    - {name: forces, type: RegularisationTask, control_variable: ExternalWrenches, weight: 1.0e-4}
+  constraints:
+""" + contacts)
+    robot, controller = config.robot, config.controller
+    n = robot.getNrOfDegreesOfFreedom()
+    standing = np.tile([0.0, 0.8, -1.6], 4)
+    robot.setRobotState(np.eye(4), standing, np.zeros(6), np.zeros(n), np.array([0.0, 0.0, -9.81]))
+    controller.activateTasksAndConstraints()
+    assert controller.update(0.0, 1e-3), controller.getReturnCode()
+    weight = robot.getTotalMass() * 9.81
+    total = np.zeros(3)
+    for foot in feet:
+        contact = controller.getConstraint(foot)
+        assert isinstance(contact, orca.constraint.PointContact)
+        assert isinstance(contact, orca.constraint.FrictionContact)
+        force, wrench = contact.getForce(), contact.getWrench()
+        np.testing.assert_array_equal(force, wrench[:3])
+        assert np.linalg.norm(wrench[3:]) < 1e-9, "a point contact pushed a torque"
+        # Inside the cone of 0.7 - 0.1 about the world's vertical, within the normal bounds.
+        assert 2.0 - 1e-9 <= force[2] <= 150.0 + 1e-9
+        assert np.linalg.norm(force[:2]) <= 0.6 * force[2] + 1e-9
+        total += force
+    # The CoM task asks for no acceleration: the feet carry the weight.
+    np.testing.assert_allclose(total, [0.0, 0.0, weight], atol=1e-2 * weight)

@@ -51,6 +51,7 @@ def test_every_bound_class_constructs():
         orca.constraint.JointVelocityLimitConstraint("velocity"),
         orca.constraint.ContactExistenceConditionConstraint("existence"),
         orca.constraint.LinearizedCoulombConstraint("friction"),
+        orca.constraint.PointContact("point"),
     ]
     for o in objects:
         assert o is not None

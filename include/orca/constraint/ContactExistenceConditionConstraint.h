@@ -24,10 +24,13 @@ public:
     void setExistenceDamping(double kd);
     double getExistenceDamping() const { return kd_; }
 
-    /// The 6 rows at the robot's current state, written into a caller's block
-    /// (C: 6 x nv); how Contact builds its own rows. No allocation.
+    /// The rows at the robot's current state, written into a caller's block:
+    /// C 6 x nv for the whole frame, or 3 x nv for its origin's linear
+    /// acceleration only (a point contact's). How the contacts build their
+    /// own rows. No allocation once the frame is resolved.
     void computeRows(Eigen::Ref<Eigen::MatrixXd> C, Eigen::Ref<Eigen::VectorXd> lb, Eigen::Ref<Eigen::VectorXd> ub);
-    /// Resolves the frame on the robot (throws orca::Error if unknown or unset).
+    /// Resolves the frame on the robot (throws orca::Error if unknown or
+    /// unset), and sizes what computeRows needs.
     void resolveFrame();
 
 protected:
@@ -39,6 +42,7 @@ private:
     std::string frame_;
     int frame_index_ = -1;
     double kd_ = 0.0;
+    Eigen::MatrixXd jacobian_; ///< the frame's 6 x nv Jacobian, for the 3 linear rows
 };
 
 } // namespace orca::constraint

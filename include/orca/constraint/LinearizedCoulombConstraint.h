@@ -12,13 +12,18 @@ namespace orca::constraint {
 /// (world axes, N), the linearised Coulomb cone:
 ///   t_k . f <= mu' n . f    for the n faces k = 0..n-1,  mu' = (mu - margin) cos(pi / n)
 ///   f_min <= n . f <= f_max
-/// with n the cone's normal and t_k its tangent directions, the frame's axes
-/// turned by the cone orientation (normal = z). The pyramid is inscribed in
+/// with n the cone's normal and t_k its tangent directions: the axes of the
+/// contact frame turned by the cone orientation (normal = z), or of the world
+/// for ConeAxes::World (a point contact, whose frame turns freely on the
+/// ground). The pyramid is inscribed in
 /// the cone of coefficient mu - margin, so any force it admits is admitted by
 /// the true cone. On its own it acts on ControlVariable::ExternalWrench (the
 /// wrench given by setExternalWrenchIndex); Contact uses its rows.
 class LinearizedCoulombConstraint : public GenericConstraint {
 public:
+    /// What the cone orientation is relative to.
+    enum class ConeAxes { ContactFrame, World };
+
     explicit LinearizedCoulombConstraint(std::string name);
 
     void setContactFrame(const std::string& frame);
@@ -29,9 +34,11 @@ public:
     int getNumberOfFaces() const { return faces_; }
     void setMargin(double margin);
     double getMargin() const { return margin_; }
-    /// The cone's rotation relative to the contact frame.
+    /// The cone's rotation relative to the contact frame (or the world, see ConeAxes).
     void setConeOrientation(const Eigen::Matrix3d& rotation);
     const Eigen::Matrix3d& getConeOrientation() const { return cone_orientation_; }
+    void setConeAxes(ConeAxes axes) { cone_axes_ = axes; }
+    ConeAxes getConeAxes() const { return cone_axes_; }
     void setNormalForceLimits(double f_min, double f_max);
     double getMinNormalForce() const { return f_min_; }
     double getMaxNormalForce() const { return f_max_; }
@@ -57,6 +64,7 @@ private:
     double mu_ = 0.5, margin_ = 0.0;
     int faces_ = 4;
     Eigen::Matrix3d cone_orientation_ = Eigen::Matrix3d::Identity();
+    ConeAxes cone_axes_ = ConeAxes::ContactFrame;
     double f_min_ = 0.0, f_max_;
 };
 

@@ -72,6 +72,9 @@ public:
     virtual int getExternalWrenchFrameIndex() const { return -1; }
     /// The owned wrench [force; torque] (world axes) of the last solution.
     virtual void setExternalWrenchSolution(const Eigen::Ref<const Eigen::VectorXd>&) {}
+    /// False for an owner that transmits a force only (a point contact): the
+    /// torque of its wrench does not enter the dynamics (the owner holds it at 0).
+    virtual bool transmitsTorque() const { return true; }
 
     bool activate();
     bool deactivate();

@@ -1,0 +1,34 @@
+#include <orca/constraint/PointContact.h>
+
+namespace orca::constraint {
+
+namespace {
+constexpr int kExistenceRows = 3;
+constexpr int kTorqueRows = 3;
+} // namespace
+
+PointContact::PointContact(std::string name)
+    : FrictionContact(std::move(name), kExistenceRows, kTorqueRows)
+{
+    frictionConstraint().setConeAxes(LinearizedCoulombConstraint::ConeAxes::World);
+}
+
+optim::DeterminedColumns PointContact::determinedColumns() const
+{
+    // The wrench is the second part of [dnu ; w]: its torque is w's last 3 columns.
+    if (getSegments().size() != 2)
+        return {}; // not in a controller yet
+    const optim::Segment& wrench = getSegments()[1];
+    return {kindRow(), {wrench.start + 3, kTorqueRows}};
+}
+
+void PointContact::onResizeKindRows()
+{
+    // tau = 0: constant rows, on the wrench's torque columns.
+    const int wrench_column = getVariableSize() - 6;
+    constraintFunction().C().block<kTorqueRows, kTorqueRows>(kindRow(), wrench_column + 3).setIdentity();
+    constraintFunction().lowerBound().segment<kTorqueRows>(kindRow()).setZero();
+    constraintFunction().upperBound().segment<kTorqueRows>(kindRow()).setZero();
+}
+
+} // namespace orca::constraint
