@@ -30,6 +30,7 @@ add_executable(orca_unit_tests
   cpp/test_configuration.cc
   cpp/test_contacts.cc
   cpp/test_control_variable_mapping.cc
+  cpp/test_description_limits.cc
   cpp/test_errors.cc
   cpp/test_invalid_input.cc
   cpp/test_joint_limits.cc
@@ -52,7 +53,7 @@ target_link_libraries(orca_unit_tests PRIVATE orca::orca GTest::gtest_main)
 target_include_directories(orca_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz)
 target_compile_definitions(orca_unit_tests PRIVATE ORCA_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/../fuzz/regressions")
 target_compile_options(orca_unit_tests PRIVATE -Wall -Wextra)
-# GoogleTest, Eigen and orca's public headers parsed once for its twenty files.
+# GoogleTest, Eigen and orca's public headers parsed once for its twenty-one files.
 target_precompile_headers(orca_unit_tests PRIVATE <gtest/gtest.h> <orca/orca.h>)
 gtest_discover_tests(orca_unit_tests DISCOVERY_TIMEOUT 60)
 

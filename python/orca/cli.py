@@ -57,6 +57,8 @@ def _sim(args):
     from .scenario import Scenario
 
     scenario = Scenario.from_file(args.scenario)
+    for warning in scenario.load_warnings():
+        print(f"warning: {warning}")
     recorder = None
     if args.video:
         from .video import VideoRecorder
@@ -82,7 +84,9 @@ def _sim(args):
 def _check(args):
     from .scenario import Scenario
 
-    problems = Scenario.check_file(args.config)
+    problems, warnings = Scenario.inspect_file(args.config)
+    for warning in warnings:
+        print(f"warning: {warning}")
     if not problems:
         print(f"{args.config}: valid")
         return 0

@@ -99,7 +99,18 @@ class Scenario:
     @classmethod
     def check_file(cls, path):
         """Every problem of a scenario or controller file ([] when valid)."""
-        return cls._load(common.ConfigurationDocument.fromFile(str(path)))[1]
+        return cls.inspect_file(path)[0]
+
+    @classmethod
+    def inspect_file(cls, path):
+        """(problems, warnings) of a scenario or controller file: what makes it
+        invalid, and what its robot description's load read differently from
+        its letter (RobotModel.getLoadWarnings)."""
+        scenario, problems = cls._load(common.ConfigurationDocument.fromFile(str(path)))
+        return problems, scenario.load_warnings()
+
+    def load_warnings(self):
+        return list(self.robot.getLoadWarnings()) if self.robot is not None and self.robot.isInitialized() else []
 
     @classmethod
     def _load(cls, document):

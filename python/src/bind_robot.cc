@@ -87,6 +87,9 @@ void bindRobot(nb::module_& m)
         .def("getJointPosMax", &RobotModel::getJointPosMax)
         .def("getJointVelMax", &RobotModel::getJointVelMax)
         .def("getJointTorqueMax", &RobotModel::getJointTorqueMax)
+        .def("getLoadWarnings", &RobotModel::getLoadWarnings,
+             "What the load read differently from the description's letter (effort=\"0\", velocity=\"0\" or "
+             "lower = upper read as no limit), one sentence each.")
         .def("getMassMatrix", &RobotModel::getMassMatrix, "M(q), nv x nv (a copy).")
         .def("getGeneralizedBiasForces", &RobotModel::getGeneralizedBiasForces, "C(q, nu) nu + G(q) (a copy).")
         .def("getGeneralizedGravityTorques", &RobotModel::getGeneralizedGravityTorques, "G(q) (a copy).")

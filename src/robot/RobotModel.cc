@@ -82,6 +82,7 @@ struct RobotModel::Impl {
     pinocchio::SE3 root_H_base = pinocchio::SE3::Identity();
     std::vector<std::string> joint_names;
     std::vector<std::string> frame_names;
+    std::vector<std::string> load_warnings;
     /// Per degree of freedom: where it sits in Pinocchio's q, and whether it
     /// is an unbounded revolute joint (stored as cos, sin).
     std::vector<int> q_index;
@@ -109,6 +110,32 @@ struct RobotModel::Impl {
         bool current = false;
     };
     mutable Centroidal centroidal_cache;
+
+    /// A zero torque or velocity limit, or equal position limits, is how many
+    /// descriptions leave a limit unset; taken literally it would command no
+    /// torque at all. Each is read as absent and said once.
+    void readUnsetLimitsAsAbsent()
+    {
+        const auto warn = [&](int i, const std::string& what, const std::string& reading) {
+            load_warnings.push_back("joint '" + joint_names[i] + "': " + what + " in the description, read as " +
+                                    reading + " (a limit given in the configuration replaces it)");
+        };
+        for (int i = 0; i < ndof; ++i) {
+            if (std::isfinite(pos_min[i]) && pos_min[i] == pos_max[i]) {
+                warn(i, "lower = upper = " + std::to_string(pos_min[i]), "no position limit");
+                pos_min[i] = -kInf;
+                pos_max[i] = kInf;
+            }
+            if (vel_max[i] == 0.0) {
+                warn(i, "velocity=\"0\"", "no velocity limit");
+                vel_max[i] = kInf;
+            }
+            if (torque_max[i] == 0.0) {
+                warn(i, "effort=\"0\"", "no torque limit");
+                torque_max[i] = kInf;
+            }
+        }
+    }
 
     /// Every per-state quantity the cycle reads, at the state (q, v) and the
     /// gravity just set: the one place they are computed.
@@ -254,6 +281,7 @@ void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseT
     impl->pos_max = infiniteWhereUnset(impl->pos_max);
     impl->vel_max = infiniteWhereUnset(model.velocityLimit.tail(ndof));
     impl->torque_max = infiniteWhereUnset(model.effortLimit.tail(ndof));
+    impl->readUnsetLimitsAsAbsent();
 
     impl->q = pinocchio::neutral(model);
     impl->v.setZero(model.nv);
@@ -414,6 +442,10 @@ const Eigen::VectorXd& RobotModel::getJointPosMin() const { return loaded("getJo
 const Eigen::VectorXd& RobotModel::getJointPosMax() const { return loaded("getJointPosMax").pos_max; }
 const Eigen::VectorXd& RobotModel::getJointVelMax() const { return loaded("getJointVelMax").vel_max; }
 const Eigen::VectorXd& RobotModel::getJointTorqueMax() const { return loaded("getJointTorqueMax").torque_max; }
+const std::vector<std::string>& RobotModel::getLoadWarnings() const
+{
+    return loaded("getLoadWarnings").load_warnings;
+}
 
 const Eigen::MatrixXd& RobotModel::getMassMatrix() const { return computed().dynamics.massMatrix(); }
 const Eigen::VectorXd& RobotModel::getGeneralizedBiasForces() const { return computed().dynamics.biasForces(); }

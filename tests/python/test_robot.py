@@ -69,3 +69,51 @@ def test_robot_getters_are_copies_not_views():
     q_before = robot.getJointPos()
     robot.setRobotState(Q0 + 0.1, np.zeros(NDOF))
     np.testing.assert_array_equal(q_before, Q0)
+
+
+DOUBLE_PENDULUM = "package://example-robot-data/robots/double_pendulum_description/urdf/double_pendulum.urdf"
+
+
+def test_limits_a_description_leaves_unset_are_read_as_absent_and_said(tmp_path, capsys):
+    """double_pendulum.urdf writes effort="0", velocity="0" and lower = upper on both
+    joints: read literally, it would be commanded no torque and fall. Read as absent,
+    and said (C++, Python, orca check), the pendulum holds a posture in MuJoCo."""
+    from orca.mujoco_bridge import MujocoSimulation
+
+    robot = orca.robot.RobotModel()
+    robot.loadModelFromFile(DOUBLE_PENDULUM)
+    warnings = robot.getLoadWarnings()
+    assert len(warnings) == 6
+    assert any("joint1" in w and 'effort="0"' in w and "no torque limit" in w for w in warnings)
+    assert np.all(np.isinf(robot.getJointTorqueMax()))
+
+    config = tmp_path / "pendulum.yaml"
+    config.write_text(f"""robot: {{urdf_url: "{DOUBLE_PENDULUM}"}}
+controller:
+  tasks:
+    - {{name: posture, type: JointAccelerationTask, kp: 100, kd: 20, desired_position: [0.5, -0.8]}}
+  constraints:
+    - {{name: torque_limits, type: JointTorqueLimitConstraint}}
+""")
+    from orca import cli
+
+    assert cli.main(["check", str(config)]) == 0
+    printed = capsys.readouterr().out
+    assert printed.count("warning: joint '") == 6 and "valid" in printed
+
+    configuration = orca.common.ControllerConfiguration.fromFile(str(config))
+    robot, controller = configuration.robot, configuration.controller
+    home = np.array([0.5, -0.8])
+    sim = MujocoSimulation(DOUBLE_PENDULUM, robot.getJointNames(), floor=False)
+    sim.set_state(home)
+    controller.activateTasksAndConstraints()
+    dt = 0.001
+    for k in range(2000):
+        sim.send_state_to(robot)
+        assert controller.update(k * dt, dt), controller.getReturnCode()
+        sim.step(controller.getJointTorqueCommand(), dt)
+    q, _ = sim.joint_state()
+    assert np.abs(q - home).max() < 1e-3, q
+    # The command holds the pendulum against gravity: not the zero torque the
+    # description's letter would have allowed.
+    assert np.abs(controller.getJointTorqueCommand()).max() > 0.05

@@ -82,10 +82,16 @@ public:
     /// nu = [nu_fb ; qdot] as defined above.
     const Eigen::VectorXd& getGeneralizedVelocity() const;
     /// Limits from the URDF, one per degree of freedom (+-inf where absent).
+    /// Many descriptions write effort="0", velocity="0" or lower = upper for
+    /// a limit they do not give: those are read as absent, and said in
+    /// getLoadWarnings().
     const Eigen::VectorXd& getJointPosMin() const;
     const Eigen::VectorXd& getJointPosMax() const;
     const Eigen::VectorXd& getJointVelMax() const;
     const Eigen::VectorXd& getJointTorqueMax() const;
+    /// What the load read differently from the description's letter, one
+    /// sentence per joint and limit (empty for most descriptions).
+    const std::vector<std::string>& getLoadWarnings() const;
 
     /// Dynamics at the current state (sizes nv x nv and nv).
     const Eigen::MatrixXd& getMassMatrix() const;
