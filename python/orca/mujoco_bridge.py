@@ -15,6 +15,7 @@ import mujoco
 import numpy as np
 
 from . import _orca
+from .mujoco_spec import make_compilable
 
 _PACKAGE_URI = re.compile(r"package://([^/\"'\s]+)")
 
@@ -47,7 +48,9 @@ class MujocoSimulation:
     motor). floating_base: adds a free joint to the root link. timestep: MuJoCo's
     integration step (s); ``step`` advances by whole steps per control period.
     joint_limits=False removes MuJoCo's end stops, so that a test sees what
-    the controller alone does at the limits.
+    the controller alone does at the limits. ``adjustments`` says what of the
+    description MuJoCo could not take as it is and how it is simulated
+    instead (see mujoco_spec), one sentence each.
     """
 
     # Robot geoms touch the floor but not each other (the controller knows no
@@ -63,6 +66,7 @@ class MujocoSimulation:
     def __init__(self, urdf_url, joint_names, floating_base=False, timestep=0.001, floor=True,
                  joint_limits=True):
         spec = mujoco.MjSpec.from_string(load_urdf_text(urdf_url))
+        self.adjustments = make_compilable(spec)
         spec.option.timestep = timestep
         for joint in spec.joints:
             # Pinocchio's model has no joint damping, friction or armature:
