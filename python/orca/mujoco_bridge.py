@@ -67,6 +67,9 @@ class MujocoSimulation:
                  joint_limits=True):
         spec = mujoco.MjSpec.from_string(load_urdf_text(urdf_url))
         self.adjustments = make_compilable(spec)
+        # Every link keeps its body (MuJoCo fuses a URDF's welded links into
+        # their parents by default): a push or a reading names the link.
+        spec.compiler.fusestatic = False
         spec.option.timestep = timestep
         for joint in spec.joints:
             # Pinocchio's model has no joint damping, friction or armature:
