@@ -188,7 +188,9 @@ void bindConstraint(nb::module_& m)
         .def("setConeOrientation", &FrictionContact::setConeOrientation, "rotation"_a)
         .def("setNormalForceLimits", &FrictionContact::setNormalForceLimits, "f_min"_a, "f_max"_a)
         .def("setExistenceDamping", &FrictionContact::setExistenceDamping, "kd"_a)
-        .def("getWrench", &FrictionContact::getWrench, "The wrench of the last solution (a copy).");
+        .def("getWrench", &FrictionContact::getWrench, "The wrench of the last solution (a copy).")
+        .def("getContactPosition", &FrictionContact::getContactPosition,
+             "The contact point in the world (the frame's origin for a Contact).");
 
     nb::class_<constraint::Contact, FrictionContact>(
         m, "Contact",
@@ -203,7 +205,11 @@ void bindConstraint(nb::module_& m)
         "A point contact at a frame (a ball foot): a force and no torque, the point not accelerating (its "
         "orientation free), the force in the friction pyramid.")
         .def(nb::init<std::string>(), "name"_a)
-        .def("getForce", &constraint::PointContact::getForce, "The force of the last solution (world axes).");
+        .def("getForce", &constraint::PointContact::getForce, "The force of the last solution (world axes).")
+        .def("setFootRadius", &constraint::PointContact::setFootRadius, "radius"_a,
+             "The foot is a ball of this radius about the frame's origin: the contact holds its lowest point "
+             "(along the cone's normal at activation), where the force acts.")
+        .def("getFootRadius", &constraint::PointContact::getFootRadius);
 
     nb::class_<constraint::FloatingBaseNotActuatedConstraint, GenericConstraint>(
         m, "FloatingBaseNotActuatedConstraint",

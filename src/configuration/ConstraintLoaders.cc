@@ -105,6 +105,12 @@ void loadContact(constraint::Contact& contact, const ConfigurationNode& node)
     }
 }
 
+void loadPointContact(constraint::PointContact& contact, const ConfigurationNode& node)
+{
+    loadFrictionContact(contact, node);
+    setIfPresent(node, "foot_radius", contact.getFootRadius(), [&](double radius) { contact.setFootRadius(radius); });
+}
+
 void loadJointBoundConstraint(constraint::JointBoundConstraint& constraint, const ConfigurationNode& node)
 {
     loadLimits(constraint, node);

@@ -96,7 +96,7 @@ Factory::Factory()
     registerTask<task::WrenchTask>("WrenchTask", loadWrenchTask);
     registerConstraint<constraint::JointTorqueLimitConstraint>("JointTorqueLimitConstraint", loadJointBoundConstraint);
     registerConstraint<constraint::Contact>("Contact", loadContact);
-    registerConstraint<constraint::PointContact>("PointContact", loadFrictionContact);
+    registerConstraint<constraint::PointContact>("PointContact", loadPointContact);
     registerConstraint<constraint::JointAccelerationLimitConstraint>("JointAccelerationLimitConstraint",
                                                                      loadJointBoundConstraint);
     registerConstraint<constraint::JointPositionLimitConstraint>("JointPositionLimitConstraint",

@@ -20,6 +20,7 @@ namespace orca::constraint {
 class GenericConstraint;
 class Contact;
 class FrictionContact;
+class PointContact;
 class ContactExistenceConditionConstraint;
 class JointBoundConstraint;
 class LinearizedCoulombConstraint;
@@ -92,6 +93,8 @@ void loadLinearizedCoulombConstraint(constraint::LinearizedCoulombConstraint& co
 void loadFrictionContact(constraint::FrictionContact& contact, const ConfigurationNode& node);
 /// Those, and contact_rectangle [x_min, x_max, y_min, y_max].
 void loadContact(constraint::Contact& contact, const ConfigurationNode& node);
+/// Those of both parts, and foot_radius.
+void loadPointContact(constraint::PointContact& contact, const ConfigurationNode& node);
 /// min, max: a number for every joint or one per joint.
 void loadJointBoundConstraint(constraint::JointBoundConstraint& constraint, const ConfigurationNode& node);
 /// min, max and max_acceleration: a number for every joint or one per joint.

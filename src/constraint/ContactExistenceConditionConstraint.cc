@@ -46,16 +46,16 @@ void ContactExistenceConditionConstraint::onActivation()
 }
 
 void ContactExistenceConditionConstraint::computeRows(Eigen::Ref<Eigen::MatrixXd> C, Eigen::Ref<Eigen::VectorXd> lb,
-                                                      Eigen::Ref<Eigen::VectorXd> ub)
+                                                      Eigen::Ref<Eigen::VectorXd> ub, const Eigen::Vector3d& point)
 {
     const int rows = static_cast<int>(C.rows()); // 6, or the 3 linear rows
     if (rows == 6) {
-        robot().getFrameFreeFloatingJacobian(frame_index_, C);
+        robot().getPointFreeFloatingJacobian(frame_index_, point, C);
     } else {
-        robot().getFrameFreeFloatingJacobian(frame_index_, jacobian_);
+        robot().getPointFreeFloatingJacobian(frame_index_, point, jacobian_);
         C = jacobian_.topRows(rows);
     }
-    lb.noalias() = -robot().getFrameBiasAcc(frame_index_).head(rows);
+    lb.noalias() = -robot().getPointBiasAcc(frame_index_, point).head(rows);
     lb.noalias() -= kd_ * (C * robot().getGeneralizedVelocity());
     ub = lb;
 }

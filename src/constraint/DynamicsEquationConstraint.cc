@@ -69,7 +69,8 @@ void DynamicsEquationConstraint::onUpdateConstraintFunction(double, double)
             C.middleCols(wrench.start, wrench.size).setZero(); // an inactive contact exerts nothing
             continue;
         }
-        robot().getFrameFreeFloatingJacobian(frame, wrench_jacobian_);
+        robot().getPointFreeFloatingJacobian(frame, owned ? owners_[i]->getExternalWrenchPoint() : Eigen::Vector3d::Zero(),
+                                             wrench_jacobian_);
         C.middleCols(wrench.start, wrench.size) = wrench_jacobian_.transpose();
         // A force-only wrench leaves its torque's columns to its owner's rows
         // alone, which give them outright (tau = 0).

@@ -50,6 +50,11 @@ void FrictionContact::onActivation()
     wrench_.setZero();
 }
 
+Eigen::Vector3d FrictionContact::getContactPosition() const
+{
+    return robot().getPointPosition(frameIndex(), contact_point_);
+}
+
 void FrictionContact::onUpdateConstraintFunction(double, double)
 {
     auto& C = constraintFunction().C();
@@ -57,7 +62,8 @@ void FrictionContact::onUpdateConstraintFunction(double, double)
     auto& ub = constraintFunction().upperBound();
     const int nv = robot().getGeneralizedVelocitySize();
     const int friction_rows = friction_.getNumberOfRows();
-    existence_.computeRows(C.topLeftCorner(existence_rows_, nv), lb.head(existence_rows_), ub.head(existence_rows_));
+    existence_.computeRows(C.topLeftCorner(existence_rows_, nv), lb.head(existence_rows_), ub.head(existence_rows_),
+                           contact_point_);
     friction_.computeRows(C.block(existence_rows_, nv, friction_rows, 6), lb.segment(existence_rows_, friction_rows),
                           ub.segment(existence_rows_, friction_rows), getRampFactor());
     updateKindRows();

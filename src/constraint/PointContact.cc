@@ -1,4 +1,8 @@
+#include <orca/common/Error.h>
 #include <orca/constraint/PointContact.h>
+#include <orca/robot/RobotModel.h>
+
+#include <cmath>
 
 namespace orca::constraint {
 
@@ -11,6 +15,22 @@ PointContact::PointContact(std::string name)
     : FrictionContact(std::move(name), kExistenceRows, kTorqueRows)
 {
     frictionConstraint().setConeAxes(LinearizedCoulombConstraint::ConeAxes::World);
+}
+
+void PointContact::setFootRadius(double radius)
+{
+    if (!(radius >= 0.0) || !std::isfinite(radius))
+        throw Error("PointContact '" + getName() + "': foot radius " + std::to_string(radius) + ", expected >= 0 m");
+    foot_radius_ = radius;
+}
+
+void PointContact::onActivation()
+{
+    FrictionContact::onActivation();
+    // The ball's lowest point along the ground's normal, as a point of the foot.
+    const Eigen::Matrix3d R = robot().getTransform(frameIndex()).topLeftCorner<3, 3>();
+    const Eigen::Vector3d normal = frictionConstraint().getConeOrientation().col(2);
+    setContactPoint(R.transpose() * (-foot_radius_ * normal));
 }
 
 optim::DeterminedColumns PointContact::determinedColumns() const

@@ -524,6 +524,28 @@ math::Vector6d RobotModel::getFrameVelocity(int frame_index) const
     return impl.dynamics.frameVelocity(impl.model.frames[frame_index].parentJoint, impl.framePosition(frame_index));
 }
 
+Eigen::Vector3d RobotModel::getPointPosition(int frame_index, const Eigen::Vector3d& point) const
+{
+    const auto& impl = computed();
+    const auto& frame = impl.model.frames[frame_index];
+    return impl.framePosition(frame_index) +
+           impl.dynamics.jointRotation(frame.parentJoint) * (frame.placement.rotation() * point);
+}
+
+void RobotModel::getPointFreeFloatingJacobian(int frame_index, const Eigen::Vector3d& point,
+                                              Eigen::Ref<Eigen::MatrixXd> J) const
+{
+    const auto& impl = computed();
+    impl.dynamics.frameJacobian(impl.model.frames[frame_index].parentJoint, getPointPosition(frame_index, point), J);
+}
+
+math::Vector6d RobotModel::getPointBiasAcc(int frame_index, const Eigen::Vector3d& point) const
+{
+    const auto& impl = computed();
+    return impl.dynamics.frameBiasAcceleration(impl.model.frames[frame_index].parentJoint,
+                                               getPointPosition(frame_index, point));
+}
+
 Eigen::Matrix4d RobotModel::getTransform(const std::string& frame) const { return getTransform(getFrameIndex(frame)); }
 
 Eigen::MatrixXd RobotModel::getFrameFreeFloatingJacobian(const std::string& frame) const

@@ -47,7 +47,8 @@ struct Go1Controller {
 /// Go1 on its four feet: CoM, trunk orientation, posture, the forces
 /// regularised, torque limits; the cones' normal against gravity.
 Go1Controller go1Controller(const std::shared_ptr<robot::RobotModel>& robot, optim::QPSolverImplType solver,
-                            bool reduce, optim::ResolutionStrategy strategy = optim::ResolutionStrategy::OneLevelWeighted)
+                            bool reduce, optim::ResolutionStrategy strategy = optim::ResolutionStrategy::OneLevelWeighted,
+                            double foot_radius = 0.0)
 {
     Go1Controller go1;
     go1.controller = std::make_unique<optim::Controller>("go1", robot, strategy, solver);
@@ -62,6 +63,7 @@ Go1Controller go1Controller(const std::shared_ptr<robot::RobotModel>& robot, opt
         contact->setNumberOfFaces(6);
         contact->setConeOrientation(ground);
         contact->setNormalForceLimits(kFMin, kFMax);
+        contact->setFootRadius(foot_radius);
         go1.feet.push_back(contact);
     }
     auto com = go1.controller->addTask<task::CoMTask>("com");
@@ -83,13 +85,15 @@ Go1Controller go1Controller(const std::shared_ptr<robot::RobotModel>& robot, opt
     return go1;
 }
 
-/// The foot's linear acceleration at the solution's dnu.
-Eigen::Vector3d pointAcceleration(const robot::RobotModel& robot, const std::string& frame, const Eigen::VectorXd& dnu)
+/// The linear acceleration of the point a foot holds, at the solution's dnu.
+Eigen::Vector3d pointAcceleration(const robot::RobotModel& robot, const constraint::PointContact& foot,
+                                  const Eigen::VectorXd& dnu)
 {
-    const int index = robot.getFrameIndex(frame);
+    const int index = robot.getFrameIndex(foot.getContactFrame());
+    const Eigen::Vector3d point = foot.getExternalWrenchPoint();
     Eigen::MatrixXd J(6, robot.getGeneralizedVelocitySize());
-    robot.getFrameFreeFloatingJacobian(index, J);
-    return (J * dnu + robot.getFrameBiasAcc(index)).head<3>();
+    robot.getPointFreeFloatingJacobian(index, point, J);
+    return (J * dnu + robot.getPointBiasAcc(index, point)).head<3>();
 }
 
 class PointContacts : public ::testing::TestWithParam<optim::QPSolverImplType> {};
@@ -170,6 +174,33 @@ TEST(PointContact, RowsAreTheClosedForm)
     EXPECT_EQ(determined.columns.size, 3);
 }
 
+// A ball foot: the point held is the ball's lowest point along the ground's
+// normal at activation, a point of the foot from then on, and the rows and
+// the dynamics take the Jacobian there.
+TEST(PointContact, ABallFootHoldsItsLowestPoint)
+{
+    auto robot = test::loadRobot(kGo1Urdf, robot::BaseType::Floating);
+    std::mt19937 rng(23);
+    standingState(*robot, rng, 1.0);
+    auto go1 = go1Controller(robot, optim::QPSolverImplType::eiquadprog, true,
+                             optim::ResolutionStrategy::OneLevelWeighted, 0.02);
+    ASSERT_TRUE(go1.controller->update(0.0, 0.001)) << go1.controller->getErrorMessage();
+    const int nv = robot->getGeneralizedVelocitySize();
+    const Eigen::Vector3d normal = -robot->getGravity().normalized();
+    for (const auto& foot : go1.feet) {
+        const Eigen::Vector3d centre = robot->getTransform(foot->getContactFrame()).topRightCorner<3, 1>();
+        EXPECT_LT((foot->getContactPosition() - (centre - 0.02 * normal)).norm(), 1e-12);
+        // The existence rows: the Jacobian at that point, J_lin - [p - c]x J_ang.
+        const Eigen::MatrixXd J = robot->getFrameFreeFloatingJacobian(foot->getContactFrame());
+        Eigen::Matrix3d lever;
+        const Eigen::Vector3d r = foot->getContactPosition() - centre;
+        lever << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+        const Eigen::MatrixXd J_point = J.topRows<3>() - lever * J.bottomRows<3>();
+        EXPECT_LT((foot->getConstraintMatrix().topLeftCorner(3, nv) - J_point).norm(), 1e-12);
+    }
+    EXPECT_THROW(go1.feet[0]->setFootRadius(-0.01), Error);
+}
+
 // Standing on four points, on every backend, reduced and full: the feet do
 // not accelerate, push no torque, stay in their cones and bounds, and the
 // forces and gravity give the centroidal momentum's rate (Newton and Euler
@@ -184,7 +215,9 @@ TEST_P(PointContacts, SolutionsHoldTheFeetAndObeyNewtonAndEuler)
     for (int trial = 0; trial < 10; ++trial) {
         standingState(*robot, rng, 0.5);
         for (const bool reduce : {true, false}) {
-            auto go1 = go1Controller(robot, GetParam(), reduce);
+            // Half the trials on ball feet of 2 cm, held at their lowest point.
+            auto go1 = go1Controller(robot, GetParam(), reduce, optim::ResolutionStrategy::OneLevelWeighted,
+                                     trial % 2 == 0 ? 0.0 : 0.02);
             ASSERT_TRUE(go1.controller->update(0.0, 0.001))
                 << optim::toString(go1.controller->getReturnCode()) << " trial " << trial;
             const Eigen::VectorXd dnu = go1.controller->getSolution().head(nv);
@@ -195,12 +228,12 @@ TEST_P(PointContacts, SolutionsHoldTheFeetAndObeyNewtonAndEuler)
             for (const auto& foot : go1.feet) {
                 const Eigen::Vector3d f = foot->getForce();
                 EXPECT_LT(foot->getWrench().tail<3>().norm(), 1e-9) << "a point contact pushed a torque";
-                EXPECT_LT(pointAcceleration(*robot, foot->getContactFrame(), dnu).norm(), tol * 100.0);
+                EXPECT_LT(pointAcceleration(*robot, *foot, dnu).norm(), tol * 100.0);
                 const double fn = f.dot(normal);
                 EXPECT_GE(fn, kFMin - tol * weight);
                 EXPECT_LE(fn, kFMax + tol * weight);
                 EXPECT_LE((f - fn * normal).norm(), (kMu - kMargin) * fn + tol * weight) << foot->getName();
-                const Eigen::Vector3d p = robot->getTransform(foot->getContactFrame()).topRightCorner<3, 1>();
+                const Eigen::Vector3d p = foot->getContactPosition(); // where the force acts
                 wrench_about_com.head<3>() += f;
                 wrench_about_com.tail<3>() += (p - c).cross(f);
             }
@@ -257,7 +290,7 @@ TEST_P(PointContacts, HoldInEveryResolutionStrategy)
         Eigen::Vector3d total = robot->getTotalMass() * robot->getGravity();
         for (const auto& foot : go1.feet) {
             EXPECT_LT(foot->getWrench().tail<3>().norm(), 1e-9);
-            EXPECT_LT(pointAcceleration(*robot, foot->getContactFrame(), dnu).norm(), tol * 100.0);
+            EXPECT_LT(pointAcceleration(*robot, *foot, dnu).norm(), tol * 100.0);
             total += foot->getForce();
         }
         const Eigen::Vector3d com_acc = robot->getCenterOfMassJacobian() * dnu + robot->getCenterOfMassBiasAcc();

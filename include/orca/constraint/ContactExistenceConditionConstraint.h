@@ -28,7 +28,9 @@ public:
     /// C 6 x nv for the whole frame, or 3 x nv for its origin's linear
     /// acceleration only (a point contact's). How the contacts build their
     /// own rows. No allocation once the frame is resolved.
-    void computeRows(Eigen::Ref<Eigen::MatrixXd> C, Eigen::Ref<Eigen::VectorXd> lb, Eigen::Ref<Eigen::VectorXd> ub);
+    /// `point`: the point held, fixed to the frame, in its axes from its origin.
+    void computeRows(Eigen::Ref<Eigen::MatrixXd> C, Eigen::Ref<Eigen::VectorXd> lb, Eigen::Ref<Eigen::VectorXd> ub,
+                     const Eigen::Vector3d& point = Eigen::Vector3d::Zero());
     /// Resolves the frame on the robot (throws orca::Error if unknown or
     /// unset), and sizes what computeRows needs.
     void resolveFrame();

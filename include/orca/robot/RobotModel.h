@@ -112,6 +112,12 @@ public:
     void getFrameFreeFloatingJacobian(int frame_index, Eigen::Ref<Eigen::MatrixXd> J) const;
     math::Vector6d getFrameBiasAcc(int frame_index) const;
     math::Vector6d getFrameVelocity(int frame_index) const;
+    /// The same at a point fixed to the frame, given in the frame's axes from
+    /// its origin (a contact point away from the frame's origin).
+    void getPointFreeFloatingJacobian(int frame_index, const Eigen::Vector3d& point,
+                                      Eigen::Ref<Eigen::MatrixXd> J) const;
+    math::Vector6d getPointBiasAcc(int frame_index, const Eigen::Vector3d& point) const;
+    Eigen::Vector3d getPointPosition(int frame_index, const Eigen::Vector3d& point) const;
 
     /// Centre of mass, in world axes (m, m/s, m/s^2): position, velocity,
     /// Jacobian (3 x nv, velocity = J nu) and bias acceleration (dJ nu).

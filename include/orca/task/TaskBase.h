@@ -75,6 +75,9 @@ public:
     /// False for an owner that transmits a force only (a point contact): the
     /// torque of its wrench does not enter the dynamics (the owner holds it at 0).
     virtual bool transmitsTorque() const { return true; }
+    /// Where the wrench acts: a point fixed to its frame, in the frame's axes
+    /// from its origin (the origin by default).
+    virtual Eigen::Vector3d getExternalWrenchPoint() const { return Eigen::Vector3d::Zero(); }
 
     bool activate();
     bool deactivate();
