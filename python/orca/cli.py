@@ -20,6 +20,10 @@ def _summary(metrics, torque_limit_names):
             f"task {name}: position error RMS {1e3 * t['position_error_rms']:.3f} mm, final "
             f"{1e3 * t['position_error_final']:.3f} mm; orientation error RMS {t['orientation_error_rms']:.4f} rad, "
             f"final {t['orientation_error_final']:.4f} rad")
+        if "position_error_max_outside_pushes" in t:
+            lines.append(f"  outside the pushes (and {metrics['push_recovery_s']:.1f} s after them): at most "
+                         f"{1e3 * t['position_error_max_outside_pushes']:.3f} mm, "
+                         f"{t['orientation_error_max_outside_pushes']:.4f} rad")
     for wp in metrics["waypoints"]:
         if "orientation_error" in wp:
             lines.append(f"  waypoint {wp['task']}[{wp['index']}] at {wp['time']:.3f} s: "
@@ -46,7 +50,8 @@ def _summary(metrics, torque_limit_names):
         lines.append(f"contact {switch['contact']} {'made' if switch['activate'] else 'released'} at "
                      f"{switch['time']:.2f} s: largest torque change in one cycle {switch['max_torque_step']:.2f} N.m")
     for push in metrics.get("pushes", []):
-        lines.append(f"push at {push['time']:.2f} s on {push['body']}: {push['force']} N for {push['duration']} s")
+        lines.append(f"push at {push['time']:.2f} s on {push['body']}: {push['force']} N for {push['duration']} s "
+                     f"({push['impulse']:.2f} N.s, {push['velocity_change']:.2f} m/s for the whole robot)")
     ct = metrics["controller_time_us"]
     lines.append(f"controller time per cycle: median {ct['median']:.1f} us, p99 {ct['p99']:.1f} us, "
                  f"max {ct['max']:.1f} us")

@@ -71,6 +71,12 @@ class MujocoSimulation:
         # their parents by default): a push or a reading names the link.
         spec.compiler.fusestatic = False
         spec.option.timestep = timestep
+        # Elliptic friction cones with a frictional impedance ten times the
+        # normal one: MuJoCo's soft contacts then hold a foot the way the
+        # controller's rigid model does (a Go1 pushed at 0.3 m/s let its ball
+        # feet creep 3.7 mm with the default pyramid, 0.55 mm with these).
+        spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
+        spec.option.impratio = 10.0
         for joint in spec.joints:
             # Pinocchio's model has no joint damping, friction or armature:
             # keep the simulated robot the same so tracking tests the controller.

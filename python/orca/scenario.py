@@ -311,9 +311,12 @@ class Scenario:
                 if event.push_body:
                     sim.apply_external_force(event.push_body, event.push_force)
                     push_until = t + event.push_duration
+                    impulse = float(np.linalg.norm(event.push_force)) * event.push_duration
                     result.pushes.append({"time": t, "body": event.push_body,
                                           "force": [float(f) for f in event.push_force],
-                                          "duration": event.push_duration})
+                                          "duration": event.push_duration, "impulse": impulse,
+                                          # what it would change the whole robot's velocity by
+                                          "velocity_change": impulse / robot.getTotalMass()})
             if push_until >= 0 and t >= push_until:
                 sim.clear_external_forces()
                 push_until = -1.0
@@ -337,7 +340,7 @@ class Scenario:
             if com_tasks:
                 result.com_error[k] = np.linalg.norm(com_tasks[0].getPositionError())
             for i, contact in enumerate(contacts):
-                result.contact_position[k, i] = robot.getTransform(contact.getContactFrame())[:3, 3]
+                result.contact_position[k, i] = contact.getContactPosition()
                 result.contact_established[k, i] = contact.getState() == common.TaskState.Activated
             result.com_height[k] = robot.getCenterOfMassPosition()[2]
             for reference in references:
@@ -538,6 +541,7 @@ class Result:
         above = np.maximum(self.joint_position - self.position_max, 0.0)
         times_us = 1e6 * self.controller_time
         tracking = {}
+        outside = self.outside_pushes()
         for i, name in enumerate(self.task_names):
             tracking[name] = {
                 "position_error_rms": float(np.sqrt(np.mean(self.position_error[:, i] ** 2))),
@@ -545,6 +549,10 @@ class Result:
                 "orientation_error_rms": float(np.sqrt(np.mean(self.orientation_error[:, i] ** 2))),
                 "orientation_error_final": float(self.orientation_error[-1, i]),
             }
+            if self.pushes and outside.any():
+                tracking[name]["position_error_max_outside_pushes"] = float(np.max(self.position_error[outside, i]))
+                tracking[name]["orientation_error_max_outside_pushes"] = float(
+                    np.max(self.orientation_error[outside, i]))
         metrics = {
             "cycles": int(len(self.time)),
             "duration": float(self.time[-1] + (self.time[1] - self.time[0] if len(self.time) > 1 else 0.0)),
@@ -562,15 +570,14 @@ class Result:
             },
         }
         if np.any(self.com_error):
-            outside = self.outside_pushes()
             metrics["com_error_max_outside_pushes"] = float(np.max(self.com_error[outside])) if outside.any() else 0.0
             metrics["com_error_max"] = float(np.max(self.com_error))
-            metrics["push_recovery_s"] = self.PUSH_RECOVERY
             metrics["min_com_height"] = float(np.min(self.com_height))
         if self.contact_names:
             metrics["contact_drift_max"] = self.contact_drift()
         if self.pushes:
             metrics["pushes"] = self.pushes
+            metrics["push_recovery_s"] = self.PUSH_RECOVERY
         if self.contact_switches:
             steps = self.torque_steps()
             for switch in self.contact_switches:
