@@ -342,7 +342,8 @@ class Scenario:
             for i, contact in enumerate(contacts):
                 result.contact_position[k, i] = contact.getContactPosition()
                 result.contact_established[k, i] = contact.getState() == common.TaskState.Activated
-            result.com_height[k] = robot.getCenterOfMassPosition()[2]
+            result.com_position[k] = robot.getCenterOfMassPosition()
+            result.com_height[k] = result.com_position[k, 2]
             for reference in references:
                 reference.check_waypoint(t, result)
             if record_frames is not None and t >= next_frame:
@@ -484,6 +485,7 @@ class Result:
     com_height: np.ndarray
     pushes: list
     contact_switches: list
+    com_position: np.ndarray | None = None  # (cycles, 3)
     torque_limit: np.ndarray | None = None
     position_min: np.ndarray | None = None
     position_max: np.ndarray | None = None
@@ -500,7 +502,7 @@ class Result:
         return cls(np.zeros(steps), np.zeros(steps, dtype=bool), np.zeros((steps, ndof)), np.zeros((steps, ndof)),
                    np.zeros(steps), task_names, np.zeros((steps, n)), np.zeros((steps, n)), [],
                    list(contact_names), np.zeros((steps, c, 3)), np.zeros((steps, c), dtype=bool),
-                   np.zeros(steps), np.zeros(steps), [], [])
+                   np.zeros(steps), np.zeros(steps), [], [], com_position=np.zeros((steps, 3)))
 
     def outside_pushes(self):
         """Cycles that are neither in a push nor in the recovery after one."""
@@ -548,6 +550,8 @@ class Result:
                 "position_error_final": float(self.position_error[-1, i]),
                 "orientation_error_rms": float(np.sqrt(np.mean(self.orientation_error[:, i] ** 2))),
                 "orientation_error_final": float(self.orientation_error[-1, i]),
+                "position_error_max": float(np.max(self.position_error[:, i])),
+                "orientation_error_max": float(np.max(self.orientation_error[:, i])),
             }
             if self.pushes and outside.any():
                 tracking[name]["position_error_max_outside_pushes"] = float(np.max(self.position_error[outside, i]))
@@ -563,6 +567,7 @@ class Result:
             "peak_torque_over_limit_per_joint": [float(r) for r in torque_ratio],
             "max_joint_position_limit_violation": float(max(np.max(below), np.max(above))),
             "max_torque_step": float(np.max(self.torque_steps())),
+            "push_recovery_s": self.PUSH_RECOVERY,
             "controller_time_us": {
                 "median": float(np.median(times_us)),
                 "p99": float(np.percentile(times_us, 99)),
@@ -577,7 +582,6 @@ class Result:
             metrics["contact_drift_max"] = self.contact_drift()
         if self.pushes:
             metrics["pushes"] = self.pushes
-            metrics["push_recovery_s"] = self.PUSH_RECOVERY
         if self.contact_switches:
             steps = self.torque_steps()
             for switch in self.contact_switches:
