@@ -57,3 +57,56 @@ def test_go1_stand_keeps_its_feet_and_survives_the_pushes(stand):
     assert np.max(result.position_error[during, 0]) > 1.5 * metrics["tracking"]["trunk"][
         "position_error_max_outside_pushes"]
     assert metrics["tracking"]["trunk"]["position_error_final"] < 1e-3
+
+
+@pytest.fixture(scope="module")
+def three_legs():
+    scenario = Scenario.from_file(EXAMPLES / "go1_three_legs.yaml")
+    return scenario, scenario.run()
+
+
+def _inside_triangle(point, corners, margin):
+    """True if point is inside the triangle, at least margin from each edge."""
+    for i in range(3):
+        a, b, c = corners[i], corners[(i + 1) % 3], corners[(i + 2) % 3]
+        edge = b - a
+        normal = np.array([-edge[1], edge[0]]) / np.linalg.norm(edge)
+        if np.dot(c - a, normal) < 0:
+            normal = -normal
+        if np.dot(point - a, normal) < margin:
+            return False
+    return True
+
+
+def test_go1_three_legs_lifts_each_foot_over_a_support_triangle(three_legs):
+    scenario, result = three_legs
+    metrics = result.metrics()
+    assert metrics["solve_failures"] == 0
+    # Each foot released, lifted by 5 cm, put back and its contact made again, in turn.
+    switches = metrics["contact_switches"]
+    assert [(s["contact"], s["activate"]) for s in switches] == [
+        (f"{foot}_foot", made) for foot in ("FL", "FR", "RL", "RR") for made in (False, True)]
+    assert all(s["max_torque_step"] < 5.0 for s in switches)
+    swings = [w for w in metrics["waypoints"] if w["task"].endswith("_swing")]
+    assert len(swings) == 8 and all(w["position_error"] < 3e-3 for w in swings), swings
+    lifts = [w for w in scenario.trajectories if w.task.endswith("_swing")]
+    assert all(t.waypoints[0].target[2, 3] >= 0.05 for t in lifts)
+    # Before each lift the CoM's reference is inside the triangle of the three other
+    # feet, 5 cm from its edges, and the CoM reaches it.
+    com = scenario.trajectories[0]
+    start = result.com_position[int(np.searchsorted(result.time, com.start))]
+    names = result.contact_names
+    for index, foot in enumerate(("FL", "FR", "RL", "RR")):
+        lifted_at = next(s["time"] for s in switches if s["contact"] == f"{foot}_foot" and not s["activate"])
+        k = int(np.searchsorted(result.time, lifted_at))
+        corners = [result.contact_position[k, i, :2] for i, name in enumerate(names) if name != f"{foot}_foot"]
+        target = start[:2] + com.waypoints[index].target[:2]
+        assert _inside_triangle(target, corners, 0.05), (foot, target, corners)
+    assert all(w["position_error"] < 5e-3 for w in metrics["waypoints"] if w["task"] == "com")
+    # The feet on the ground do not slip; the trunk stays level at its height.
+    for foot, drift in metrics["contact_drift_max"].items():
+        assert drift < 2e-3, (foot, drift)
+    assert metrics["tracking"]["trunk"]["position_error_max"] < 0.01
+    assert metrics["tracking"]["trunk"]["orientation_error_max"] < 0.02
+    assert np.all(np.abs(result.torque) <= result.torque_limit + 1e-9)
+    assert metrics["max_joint_position_limit_violation"] < 1e-4
