@@ -52,7 +52,7 @@ void FrictionContact::onActivation()
 
 Eigen::Vector3d FrictionContact::getContactPosition() const
 {
-    return robot().getPointPosition(frameIndex(), contact_point_);
+    return robot().getPointPosition(frameIndex(), getExternalWrenchPoint());
 }
 
 void FrictionContact::onUpdateConstraintFunction(double, double)
@@ -63,7 +63,7 @@ void FrictionContact::onUpdateConstraintFunction(double, double)
     const int nv = robot().getGeneralizedVelocitySize();
     const int friction_rows = friction_.getNumberOfRows();
     existence_.computeRows(C.topLeftCorner(existence_rows_, nv), lb.head(existence_rows_), ub.head(existence_rows_),
-                           contact_point_);
+                           getExternalWrenchPoint());
     friction_.computeRows(C.block(existence_rows_, nv, friction_rows, 6), lb.segment(existence_rows_, friction_rows),
                           ub.segment(existence_rows_, friction_rows), getRampFactor());
     updateKindRows();

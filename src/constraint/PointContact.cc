@@ -24,13 +24,27 @@ void PointContact::setFootRadius(double radius)
     foot_radius_ = radius;
 }
 
-void PointContact::onActivation()
+Eigen::Vector3d PointContact::getExternalWrenchPoint() const
 {
-    FrictionContact::onActivation();
-    // The ball's lowest point along the ground's normal, as a point of the foot.
+    if (foot_radius_ == 0.0 || frameIndex() < 0)
+        return Eigen::Vector3d::Zero();
     const Eigen::Matrix3d R = robot().getTransform(frameIndex()).topLeftCorner<3, 3>();
-    const Eigen::Vector3d normal = frictionConstraint().getConeOrientation().col(2);
-    setContactPoint(R.transpose() * (-foot_radius_ * normal));
+    const Eigen::Vector3d normal = friction().getConeOrientation().col(2);
+    return R.transpose() * (-foot_radius_ * normal);
+}
+
+void PointContact::updateKindRows()
+{
+    if (foot_radius_ == 0.0)
+        return;
+    // The existence rows hold the classical acceleration of the ball's point
+    // at p; rolling asks a_c = alpha x (c - p) instead, which differs by that
+    // point's centripetal acceleration w x (w x (p - c)).
+    const Eigen::Vector3d omega = robot().getFrameVelocity(frameIndex()).tail<3>();
+    const Eigen::Vector3d lever = -foot_radius_ * friction().getConeOrientation().col(2);
+    const Eigen::Vector3d centripetal = omega.cross(omega.cross(lever));
+    constraintFunction().lowerBound().head<3>() += centripetal;
+    constraintFunction().upperBound().head<3>() += centripetal;
 }
 
 optim::DeterminedColumns PointContact::determinedColumns() const

@@ -85,15 +85,19 @@ Go1Controller go1Controller(const std::shared_ptr<robot::RobotModel>& robot, opt
     return go1;
 }
 
-/// The linear acceleration of the point a foot holds, at the solution's dnu.
+/// How far a foot is from holding, at the solution's dnu: the acceleration of
+/// its frame's origin for a point foot; for a ball foot of centre c touching
+/// at p, a_c - alpha x (c - p), which rolling without slipping makes zero.
 Eigen::Vector3d pointAcceleration(const robot::RobotModel& robot, const constraint::PointContact& foot,
                                   const Eigen::VectorXd& dnu)
 {
     const int index = robot.getFrameIndex(foot.getContactFrame());
-    const Eigen::Vector3d point = foot.getExternalWrenchPoint();
     Eigen::MatrixXd J(6, robot.getGeneralizedVelocitySize());
-    robot.getPointFreeFloatingJacobian(index, point, J);
-    return (J * dnu + robot.getPointBiasAcc(index, point)).head<3>();
+    robot.getFrameFreeFloatingJacobian(index, J);
+    const math::Vector6d acceleration = J * dnu + robot.getFrameBiasAcc(index);
+    const Eigen::Vector3d centre_to_point =
+        foot.getContactPosition() - robot.getTransform(index).topRightCorner<3, 1>();
+    return acceleration.head<3>() + acceleration.tail<3>().cross(centre_to_point);
 }
 
 class PointContacts : public ::testing::TestWithParam<optim::QPSolverImplType> {};
@@ -174,9 +178,9 @@ TEST(PointContact, RowsAreTheClosedForm)
     EXPECT_EQ(determined.columns.size, 3);
 }
 
-// A ball foot: the point held is the ball's lowest point along the ground's
-// normal at activation, a point of the foot from then on, and the rows and
-// the dynamics take the Jacobian there.
+// A ball foot: the contact is at the ball's lowest point along the ground's
+// normal, and its rows take the Jacobian there; they ask the ball to roll
+// without slipping.
 TEST(PointContact, ABallFootHoldsItsLowestPoint)
 {
     auto robot = test::loadRobot(kGo1Urdf, robot::BaseType::Floating);

@@ -50,7 +50,6 @@ public:
     Eigen::Vector3d getContactPosition() const;
 
     bool ownsExternalWrench() const override { return true; }
-    Eigen::Vector3d getExternalWrenchPoint() const override { return contact_point_; }
     int getExternalWrenchFrameIndex() const override { return existence_.getContactFrameIndex(); }
     void setExternalWrenchSolution(const Eigen::Ref<const Eigen::VectorXd>& wrench) override { wrench_ = wrench; }
 
@@ -63,13 +62,11 @@ protected:
     int kindRow() const { return existence_rows_ + friction_.getNumberOfRows(); }
     /// The contact frame's index on the robot.
     int frameIndex() const { return existence_.getContactFrameIndex(); }
+    const LinearizedCoulombConstraint& friction() const { return friction_; }
 
     void onResize() override;
     void onActivation() override;
     void onUpdateConstraintFunction(double current_time, double dt) override;
-    /// Where the contact holds the robot and its force acts: a point fixed to
-    /// the frame, in its axes from its origin (the origin unless set).
-    void setContactPoint(const Eigen::Vector3d& point) { contact_point_ = point; }
     /// After resize (C zeroed): the constant part of the kind's rows.
     virtual void onResizeKindRows() {}
     /// Each cycle: the varying part of the kind's rows.
@@ -80,7 +77,6 @@ private:
     LinearizedCoulombConstraint friction_;
     int existence_rows_, kind_rows_;
     math::Vector6d wrench_ = math::Vector6d::Zero();
-    Eigen::Vector3d contact_point_ = Eigen::Vector3d::Zero();
 };
 
 } // namespace orca::constraint
