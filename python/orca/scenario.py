@@ -341,6 +341,13 @@ class Scenario:
                 result.com_error[k] = np.linalg.norm(com_tasks[0].getPositionError())
             for i, contact in enumerate(contacts):
                 result.contact_position[k, i] = contact.getContactPosition()
+                # How far the contact point slid: the velocity of the robot's point
+                # there, integrated (a rolling ball's contact point moves, its slip not).
+                twist = robot.getFrameVelocity(contact.getContactFrame())
+                centre = robot.getTransform(contact.getContactFrame())[:3, 3]
+                velocity = twist[:3] + np.cross(twist[3:], result.contact_position[k, i] - centre)
+                previous = result.contact_slip[k - 1, i] if k > 0 else np.zeros(3)
+                result.contact_slip[k, i] = previous + velocity * self.controller_period
                 result.contact_established[k, i] = contact.getState() == common.TaskState.Activated
             result.com_position[k] = robot.getCenterOfMassPosition()
             result.com_height[k] = result.com_position[k, 2]
@@ -479,13 +486,14 @@ class Result:
     orientation_error: np.ndarray
     waypoints: list
     contact_names: list
-    contact_position: np.ndarray  # (cycles, contacts, 3): each contact frame's origin
+    contact_position: np.ndarray  # (cycles, contacts, 3): each contact point (a frame's origin, a ball's bottom)
     contact_established: np.ndarray  # (cycles, contacts): the contact fully active (ramp done)
     com_error: np.ndarray  # the first CoMTask's |c_des - c| (0 without one)
     com_height: np.ndarray
     pushes: list
     contact_switches: list
     com_position: np.ndarray | None = None  # (cycles, 3)
+    contact_slip: np.ndarray | None = None  # (cycles, contacts, 3): the contact points' velocity, integrated
     torque_limit: np.ndarray | None = None
     position_min: np.ndarray | None = None
     position_max: np.ndarray | None = None
@@ -502,7 +510,8 @@ class Result:
         return cls(np.zeros(steps), np.zeros(steps, dtype=bool), np.zeros((steps, ndof)), np.zeros((steps, ndof)),
                    np.zeros(steps), task_names, np.zeros((steps, n)), np.zeros((steps, n)), [],
                    list(contact_names), np.zeros((steps, c, 3)), np.zeros((steps, c), dtype=bool),
-                   np.zeros(steps), np.zeros(steps), [], [], com_position=np.zeros((steps, 3)))
+                   np.zeros(steps), np.zeros(steps), [], [], com_position=np.zeros((steps, 3)),
+                   contact_slip=np.zeros((steps, c, 3)))
 
     def outside_pushes(self):
         """Cycles that are neither in a push nor in the recovery after one."""
@@ -513,8 +522,9 @@ class Result:
         return mask
 
     def contact_drift(self):
-        """Per contact: the largest distance its frame moved from where each
-        spell of full activation began (m)."""
+        """Per contact: the largest distance its point slid since each spell of
+        full activation began (m): the displacement of a held frame, the slip
+        of a rolling ball."""
         drift = {}
         for i, name in enumerate(self.contact_names):
             largest, anchor = 0.0, None
@@ -523,8 +533,8 @@ class Result:
                     anchor = None
                     continue
                 if anchor is None:
-                    anchor = self.contact_position[k, i].copy()
-                largest = max(largest, float(np.linalg.norm(self.contact_position[k, i] - anchor)))
+                    anchor = self.contact_slip[k, i].copy()
+                largest = max(largest, float(np.linalg.norm(self.contact_slip[k, i] - anchor)))
             drift[name] = largest
         return drift
 

@@ -1,5 +1,6 @@
-"""A Go1 on four ball feet in MuJoCo: the trunk through roll, pitch, yaw and
-height, then pushed from the side and from the front (examples/go1_stand.yaml)."""
+"""A Go1 on its ball feet in MuJoCo: the trunk through roll, pitch, yaw and
+height, then pushed (go1_stand); each foot lifted over the triangle of the
+others (go1_three_legs); a static crawl of twelve steps (go1_crawl)."""
 
 from pathlib import Path
 
@@ -11,10 +12,15 @@ from orca.scenario import Scenario
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
+def _run(name):
+    """The scenario examples/NAME.yaml and what its run recorded."""
+    scenario = Scenario.from_file(EXAMPLES / f"{name}.yaml")
+    return scenario, scenario.run()
+
+
 @pytest.fixture(scope="module")
 def stand():
-    scenario = Scenario.from_file(EXAMPLES / "go1_stand.yaml")
-    return scenario, scenario.run()
+    return _run("go1_stand")
 
 
 def test_go1_stand_moves_its_trunk_through_every_reference_within_bounds(stand):
@@ -61,8 +67,7 @@ def test_go1_stand_keeps_its_feet_and_survives_the_pushes(stand):
 
 @pytest.fixture(scope="module")
 def three_legs():
-    scenario = Scenario.from_file(EXAMPLES / "go1_three_legs.yaml")
-    return scenario, scenario.run()
+    return _run("go1_three_legs")
 
 
 def _inside_triangle(point, corners, margin):
@@ -108,5 +113,48 @@ def test_go1_three_legs_lifts_each_foot_over_a_support_triangle(three_legs):
         assert drift < 2e-3, (foot, drift)
     assert metrics["tracking"]["trunk"]["position_error_max"] < 0.01
     assert metrics["tracking"]["trunk"]["orientation_error_max"] < 0.02
+    assert np.all(np.abs(result.torque) <= result.torque_limit + 1e-9)
+    assert metrics["max_joint_position_limit_violation"] < 1e-4
+
+
+@pytest.fixture(scope="module")
+def crawl():
+    return _run("go1_crawl")
+
+
+def test_go1_crawl_walks_27_cm_in_twelve_steps_without_slipping(crawl):
+    scenario, result = crawl
+    metrics = result.metrics()
+    assert metrics["solve_failures"] == 0
+    # Twelve steps, three of each foot, each a release then a contact made again.
+    switches = metrics["contact_switches"]
+    releases = [s["contact"] for s in switches if not s["activate"]]
+    assert len(releases) == 12 and all(releases.count(f"{foot}_foot") == 3 for foot in ("FL", "FR", "RL", "RR"))
+    assert len(switches) == 24 and all(s["max_torque_step"] < 5.0 for s in switches)
+    # Each swing an arc 5 cm high, landing 9 cm ahead within 3 mm of its reference.
+    for swing in (t for t in scenario.trajectories if t.task.endswith("_swing")):
+        apexes, landings = swing.waypoints[0::2], swing.waypoints[1::2]
+        assert all(w.target[2, 3] >= 0.05 for w in apexes)
+        assert [round(w.target[0, 3], 3) for w in landings] == [0.09, 0.18, 0.27]
+    # (At touch-down: after it the ball rolls with the leg, carrying its centre.)
+    for switch in (s for s in switches if s["activate"]):
+        k = int(np.searchsorted(result.time, switch["time"]))
+        task = result.task_names.index(switch["contact"].replace("_foot", "_swing"))
+        assert result.position_error[k, task] < 3e-3, switch
+    # Before each lift, the CoM's reference inside the triangle of the three other feet.
+    com = scenario.trajectories[0]
+    start = result.com_position[int(np.searchsorted(result.time, com.start))]
+    for step, switch in enumerate(s for s in switches if not s["activate"]):
+        k = int(np.searchsorted(result.time, switch["time"]))
+        corners = [result.contact_position[k, i, :2] for i, name in enumerate(result.contact_names)
+                   if name != switch["contact"]]
+        assert _inside_triangle(start[:2] + com.waypoints[step].target[:2], corners, 0.04), step
+    # The trunk went at least 25 cm forward, level, at its height, and never fell.
+    assert scenario.robot.getTransform("trunk")[0, 3] >= 0.25
+    assert metrics["tracking"]["trunk"]["position_error_max"] < 0.01
+    assert metrics["tracking"]["trunk"]["orientation_error_max"] < 0.02
+    assert metrics["min_com_height"] > result.com_position[0, 2] - 0.05
+    for foot, drift in metrics["contact_drift_max"].items():
+        assert drift < 2e-3, (foot, drift)
     assert np.all(np.abs(result.torque) <= result.torque_limit + 1e-9)
     assert metrics["max_joint_position_limit_violation"] < 1e-4
