@@ -177,7 +177,7 @@ void bindConstraint(nb::module_& m)
     using constraint::FrictionContact;
     nb::class_<FrictionContact, GenericConstraint>(
         m, "FrictionContact",
-        "What every contact is made of: one external wrench w = [f; tau] (world axes, frame origin) in X, the "
+        "What every contact is made of: one external wrench w = [f; tau] (world axes, at the contact point) in X, the "
         "frame (or its origin) not accelerating (J dnu + dJ nu = -Kd J nu), a linearised friction pyramid and "
         "normal force bounds, ramped on activation and deactivation.")
         .def("setContactFrame", &FrictionContact::setContactFrame, "frame"_a)
@@ -207,8 +207,8 @@ void bindConstraint(nb::module_& m)
         .def(nb::init<std::string>(), "name"_a)
         .def("getForce", &constraint::PointContact::getForce, "The force of the last solution (world axes).")
         .def("setFootRadius", &constraint::PointContact::setFootRadius, "radius"_a,
-             "The foot is a ball of this radius about the frame's origin: the contact holds its lowest point "
-             "(along the cone's normal at activation), where the force acts.")
+             "The foot is a ball of this radius about the frame's origin: the contact is at its lowest point "
+             "along the cone's normal, where the force acts, and the ball rolls without slipping.")
         .def("getFootRadius", &constraint::PointContact::getFootRadius);
 
     nb::class_<constraint::FloatingBaseNotActuatedConstraint, GenericConstraint>(

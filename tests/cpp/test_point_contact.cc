@@ -206,7 +206,7 @@ TEST(PointContact, ABallFootHoldsItsLowestPoint)
 }
 
 // Standing on four points, on every backend, reduced and full: the feet do
-// not accelerate, push no torque, stay in their cones and bounds, and the
+// not accelerate (ball feet roll without slipping), push no torque, stay in their cones and bounds, and the
 // forces and gravity give the centroidal momentum's rate (Newton and Euler
 // about the CoM), whatever the trunk's pose and twist.
 TEST_P(PointContacts, SolutionsHoldTheFeetAndObeyNewtonAndEuler)
@@ -219,7 +219,7 @@ TEST_P(PointContacts, SolutionsHoldTheFeetAndObeyNewtonAndEuler)
     for (int trial = 0; trial < 10; ++trial) {
         standingState(*robot, rng, 0.5);
         for (const bool reduce : {true, false}) {
-            // Half the trials on ball feet of 2 cm, held at their lowest point.
+            // Half the trials on ball feet of 2 cm, in contact at their lowest point.
             auto go1 = go1Controller(robot, GetParam(), reduce, optim::ResolutionStrategy::OneLevelWeighted,
                                      trial % 2 == 0 ? 0.0 : 0.02);
             ASSERT_TRUE(go1.controller->update(0.0, 0.001))

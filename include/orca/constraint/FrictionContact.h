@@ -12,7 +12,7 @@
 namespace orca::constraint {
 
 /// What every contact is made of: one external wrench w = [f; tau] (world
-/// axes, at the frame origin) added to X, and rows on [dnu ; w] in this order:
+/// axes, at the contact point) added to X, and rows on [dnu ; w] in this order:
 ///  - existence (ContactExistenceConditionConstraint): the frame, or only its
 ///    origin, does not accelerate,  J dnu + dJ nu = -Kd J nu;
 ///  - friction and normal force (LinearizedCoulombConstraint): a pyramid of n
@@ -43,7 +43,8 @@ public:
     ContactExistenceConditionConstraint& existenceConstraint() { return existence_; }
     LinearizedCoulombConstraint& frictionConstraint() { return friction_; }
 
-    /// The wrench of the last solution ([force; torque], world axes, frame origin).
+    /// The wrench of the last solution ([force; torque], world axes, at the
+    /// contact point: the frame's origin for a Contact).
     const math::Vector6d& getWrench() const { return wrench_; }
 
     /// The contact point in the world (the frame's origin for a Contact).
