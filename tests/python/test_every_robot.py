@@ -4,6 +4,8 @@ loads compiles in MuJoCo, with what MuJoCo could not take said; and every
 fixed-base robot holds a posture under gravity for 2 s with its own torque
 limits (robot_zoo.py)."""
 
+import functools
+
 import pytest
 
 import orca
@@ -14,6 +16,7 @@ import robot_zoo
 DESCRIPTIONS = robot_zoo.descriptions()
 
 
+@functools.cache  # asked at collection and again by a test
 def loads(relative):
     try:
         robot_zoo.load(relative)
