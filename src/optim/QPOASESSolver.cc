@@ -34,6 +34,10 @@ ReturnCode toReturnCode(qpOASES::returnValue value)
 struct QPOASESSolver::Impl {
     std::unique_ptr<qpOASES::SQProblem> qp;
     qpOASES::Options options;
+    /// qpOASES's "reliable" settings (full linear-independence tests,
+    /// Cholesky refactorisation, refinement steps), for one more init when
+    /// the default ones fail numerically.
+    qpOASES::Options reliable_options;
     // hotstart needs a problem that init or the last hotstart solved.
     bool initialised = false;
     int n = -1, m = -1;
@@ -63,6 +67,10 @@ QPOASESSolver::QPOASESSolver()
     // failed every cycle with RET_INIT_FAILED_HOTSTART); the solver tests
     // also run faster (1.4 s against 2.2 s for the qpOASES cases).
     impl_->options.enableRamping = qpOASES::BT_FALSE;
+    impl_->reliable_options = impl_->options;
+    impl_->reliable_options.setToReliable();
+    impl_->reliable_options.printLevel = qpOASES::PL_NONE;
+    impl_->reliable_options.enableRamping = qpOASES::BT_FALSE;
 }
 
 QPOASESSolver::~QPOASESSolver() = default;
@@ -123,12 +131,21 @@ ReturnCode QPOASESSolver::solveWithinBudget(const Problem& problem)
         // A failed hotstart leaves a working set that may not be worth
         // continuing from (infeasible homotopy, degenerate factorisation):
         // start again from scratch once, if the budgets leave room.
-        const bool room = budget > 0 && (time_budget_ == 0.0 || elapsed() < time_budget_);
-        if (status != SUCCESSFUL_RETURN && room)
-            run([&](int_t& nWSR, real_t* seconds) {
-                return d.qp->init(d.H_matrix.get(), g, d.A_matrix.get(), d.lb.data(), d.ub.data(), d.lbA.data(),
-                                  d.ubA.data(), nWSR, seconds);
-            });
+        const auto init = [&](int_t& nWSR, real_t* seconds) {
+            return d.qp->init(d.H_matrix.get(), g, d.A_matrix.get(), d.lb.data(), d.ub.data(), d.lbA.data(),
+                              d.ubA.data(), nWSR, seconds);
+        };
+        const auto room = [&] { return budget > 0 && (time_budget_ == 0.0 || elapsed() < time_budget_); };
+        if (status != SUCCESSFUL_RETURN && room())
+            run(init);
+        // An init that fails numerically (RET_INIT_FAILED_CHOLESKY on a
+        // Panda's well-conditioned reduced QP, eigenvalues 1e-4 to 3.4) is
+        // tried once more with the reliable settings, if the budgets allow.
+        if (toReturnCode(status) == ReturnCode::NumericalFailure && room()) {
+            d.reliable_options.terminationTolerance = tolerance_;
+            d.qp->setOptions(d.reliable_options);
+            run(init);
+        }
         d.initialised = status == SUCCESSFUL_RETURN;
         if (status != SUCCESSFUL_RETURN) {
             const bool late = time_budget_ > 0.0 && elapsed() >= time_budget_;

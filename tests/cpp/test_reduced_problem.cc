@@ -150,10 +150,14 @@ TEST_P(ReducedProblem, GivesTheSolutionOfTheFullProblemOnThePandaWithActiveLimit
     const int n = robot->getNrOfDegreesOfFreedom();
     std::mt19937 rng(52);
     const double tolerance = GetParam() == optim::QPSolverImplType::eiquadprog ? 1e-8 : 1e-5;
+    int feasible = 0, active = 0; // trials solved, and of them with a torque at its limit
     for (int trial = 0; trial < 20; ++trial) {
         test::setRandomState(*robot, rng);
         const Eigen::Matrix4d target = test::randomPose(rng);
         Eigen::VectorXd solutions[2];
+        bool solved[2];
+        std::string codes[2];
+        bool torque_limit_active = false;
         for (int reduce = 0; reduce < 2; ++reduce) {
             optim::Controller controller("panda", robot, optim::ResolutionStrategy::OneLevelWeighted, GetParam());
             controller.setProblemReduction(reduce == 1);
@@ -168,12 +172,25 @@ TEST_P(ReducedProblem, GivesTheSolutionOfTheFullProblemOnThePandaWithActiveLimit
             controller.addConstraint<constraint::JointAccelerationLimitConstraint>("acceleration_limits")
                 ->setLimits(Eigen::VectorXd::Constant(n, -10.0), Eigen::VectorXd::Constant(n, 10.0));
             controller.activateTasksAndConstraints();
-            ASSERT_TRUE(controller.update(0.0, 0.001)) << optim::toString(controller.getReturnCode());
+            solved[reduce] = controller.update(0.0, 0.001);
+            codes[reduce] = optim::toString(controller.getReturnCode());
             solutions[reduce] = controller.getSolution();
+            torque_limit_active = controller.getJointTorqueCommand().cwiseAbs().maxCoeff() > 15.0 - 1e-6;
         }
+        // Some random states need more torque against gravity than the limits
+        // allow: both problems must then say so.
+        ASSERT_EQ(solved[0], solved[1]) << "trial " << trial << ": " << codes[0] << ", reduced " << codes[1];
+        if (!solved[0])
+            continue;
+        ++feasible;
+        active += torque_limit_active ? 1 : 0;
         EXPECT_LT((solutions[1] - solutions[0]).norm(), tolerance * (1.0 + solutions[0].norm())) << "trial " << trial;
     }
+    EXPECT_GE(feasible, 15);
+    EXPECT_GE(active, 5);
 }
+
+
 
 TEST_P(ReducedProblem, ContradictoryEqualitiesAreReportedAndAFullyDeterminedXIsChecked)
 {
