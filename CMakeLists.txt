@@ -85,7 +85,9 @@ set(ORCA_SOURCES
   src/optim/QPSolver.cc
   src/optim/QPSolverImplType.cc
   src/optim/ReturnCode.cc
+  src/robot/MimicReduction.cc
   src/robot/PackagePaths.cc
+  src/robot/PinocchioDynamics.cc
   src/robot/RobotModel.cc
   src/robot/UrdfTree.cc
   src/robot/WorldFrameDynamics.cc
@@ -130,7 +132,7 @@ unset(CMAKE_REQUIRED_FLAGS)
 option(ORCA_NATIVE_ARITHMETIC "Build the library with AVX2 and FMA (the building machine has them)"
        ${ORCA_MACHINE_HAS_AVX2_FMA})
 set(orca_dense_sources ${ORCA_SOURCES})
-list(FILTER orca_dense_sources INCLUDE REGEX "^src/optim/|^src/strategy/|^src/controller/|^src/robot/RobotModel.cc$|^src/robot/WorldFrameDynamics.cc$")
+list(FILTER orca_dense_sources INCLUDE REGEX "^src/optim/|^src/strategy/|^src/controller/|^src/robot/MimicReduction.cc$|^src/robot/PinocchioDynamics.cc$|^src/robot/RobotModel.cc$|^src/robot/WorldFrameDynamics.cc$")
 set(orca_portable_sources ${ORCA_SOURCES})
 list(REMOVE_ITEM orca_portable_sources ${orca_dense_sources})
 

@@ -80,11 +80,11 @@ protected:
 /// torques simulated by the same forward dynamics.
 class TsidPandaReach : public TsidScenario {
 public:
-    TsidPandaReach()
-        : simulation_(optim::QPSolverImplType::eiquadprog)
+    /// `urdf`: a Panda whose fingers are two joints (TSID ignores <mimic>).
+    explicit TsidPandaReach(const std::string& urdf)
+        : simulation_(optim::QPSolverImplType::eiquadprog, urdf)
     {
-        const std::string urdf = robot::resolvePackageUri(examples::PandaReachScenario::kUrdf);
-        robot_ = std::make_unique<tsid::robots::RobotWrapper>(urdf, packageDirs(), false);
+        robot_ = std::make_unique<tsid::robots::RobotWrapper>(robot::resolvePackageUri(urdf), packageDirs(), false);
         makeFormulation();
         const auto& model = robot_->model();
         const int n = model.nv;

@@ -6,7 +6,8 @@
 // their medians and ratios come from the same minutes of a noisy machine.
 //
 //   bench_controller [--cycles N] [--warmup N]
-//                    [--scenario panda_reach|talos_balance|talos_balance_levels|talos_balance_generalized]
+//                    [--scenario panda_reach|panda_reach_mimic|talos_balance|talos_balance_levels|
+//                                talos_balance_generalized]
 //                    [--backend proxqp|eiquadprog|qpOASES|tsid]
 #include "HeapAllocationCounter.h"
 #include "PandaReachScenario.h"
@@ -20,6 +21,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <memory>
 #include <string>
@@ -135,7 +138,7 @@ void printOrcaRow(const char* name, const optim::Controller& controller, const T
 /// forward dynamics integrates the torques.
 struct PandaReach {
     examples::PandaReachScenario scenario;
-    explicit PandaReach(optim::QPSolverImplType solver) : scenario(solver) {}
+    PandaReach(optim::QPSolverImplType solver, const std::string& urdf) : scenario(solver, urdf) {}
     void setReference(double t)
     {
         Eigen::Matrix4d target = scenario.start_pose;
@@ -209,6 +212,19 @@ void timeScenario(const char* name, const std::vector<std::unique_ptr<Scenario>>
                             timings[i].median / timings.back().median);
 }
 
+/// The Panda as TSID reads it (its URDF parser ignores <mimic>): a copy of
+/// the description without the tag, whose second finger is a joint of its own.
+std::string pandaWithIndependentFingers()
+{
+    std::ifstream in(robot::resolvePackageUri(examples::PandaReachScenario::kUrdf));
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto mimic = text.find("<mimic");
+    text.erase(mimic, text.find("/>", mimic) + 2 - mimic);
+    const auto path = std::filesystem::temp_directory_path() / "orca_bench_panda_independent_fingers.urdf";
+    std::ofstream(path) << text;
+    return path.string();
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -241,17 +257,32 @@ int main(int argc, char** argv)
     const auto wantedTsid = [&](const char* scenario) {
         return (only_scenario.empty() || only_scenario == scenario) && (only_backend.empty() || only_backend == "tsid");
     };
+    // TSID and orca on the same 9-dof Panda; then orca on the Panda as
+    // described, the fingers coupled (8 dofs, the coupling folded into the
+    // passes' results), in turns with the 9-dof one.
+    const std::string independent_fingers = pandaWithIndependentFingers();
     {
         std::vector<std::unique_ptr<PandaReach>> pandas;
         for (auto solver : solvers)
             if (wanted("panda_reach", solver))
-                pandas.push_back(std::make_unique<PandaReach>(solver));
+                pandas.push_back(std::make_unique<PandaReach>(solver, independent_fingers));
         std::unique_ptr<Rival> tsid;
 #ifdef ORCA_BENCH_TSID
         if (wantedTsid("panda_reach"))
-            tsid = tsidRival(std::make_shared<bench::TsidPandaReach>());
+            tsid = tsidRival(std::make_shared<bench::TsidPandaReach>(independent_fingers));
 #endif
         timeScenario("panda_reach", pandas, tsid.get(), cycles, warmup, ratios);
+    }
+    std::vector<std::pair<std::string, double>> mimic_ratios;
+    for (auto solver : solvers) {
+        if (!wanted("panda_reach_mimic", solver))
+            continue;
+        PandaReach coupled(solver, examples::PandaReachScenario::kUrdf), independent(solver, independent_fingers);
+        std::vector<Contestant> contestants{orcaContestant(coupled, *coupled.scenario.controller),
+                                            orcaContestant(independent, *independent.scenario.controller)};
+        const auto timings = timeInTurns(contestants, cycles, warmup);
+        printOrcaRow("panda_reach_mimic", *coupled.scenario.controller, timings[0]);
+        mimic_ratios.emplace_back(optim::toString(solver), timings[0].median / timings[1].median);
     }
     {
         std::vector<std::unique_ptr<TalosBalance>> taloses;
@@ -286,6 +317,12 @@ int main(int argc, char** argv)
             levels_ratios.emplace_back(std::string(optim::toString(strategy)) + ", " + optim::toString(solver),
                                        timings[0].median / timings[1].median);
         }
+    }
+    if (!mimic_ratios.empty()) {
+        std::printf("\nmedian time, the Panda's fingers coupled (8 dofs) over independent (9 dofs), timed in "
+                    "turns:\n");
+        for (const auto& [what, ratio] : mimic_ratios)
+            std::printf("  %s: %.2f\n", what.c_str(), ratio);
     }
     if (!levels_ratios.empty()) {
         std::printf("\nmedian time, three priority levels over one level (talos_balance, timed in turns):\n");

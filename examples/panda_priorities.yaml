@@ -6,7 +6,7 @@ robot:
   name: panda
   urdf_url: package://example-robot-data/robots/panda_description/urdf/panda.urdf
   base_type: fixed
-  home_posture: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02]
+  home_posture: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02]
 
 controller:
   name: panda_priorities
@@ -27,7 +27,7 @@ controller:
       kp: 25
       kd: 10
       # the elbow and the wrist elsewhere: it conflicts with the hand
-      desired_position: [0.6, -0.2, 0.4, -1.6, 0.4, 1.2, 0.785, 0.02, 0.02]
+      desired_position: [0.6, -0.2, 0.4, -1.6, 0.4, 1.2, 0.785, 0.02]
   # By default the levels give the pairwise priorities (1 for hand over
   # posture, 0 the other way); a pair can also be set here:
   task_priorities:

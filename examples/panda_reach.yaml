@@ -5,7 +5,7 @@ robot:
   name: panda
   urdf_url: package://example-robot-data/robots/panda_description/urdf/panda.urdf
   base_type: fixed
-  home_posture: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02]
+  home_posture: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02]
 
 controller:
   name: panda_controller
@@ -23,7 +23,7 @@ controller:
       weight: 1.0e-4
       kp: 25
       kd: 10
-      desired_position: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02]
+      desired_position: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02]
   constraints:
     - name: torque_limits
       type: JointTorqueLimitConstraint

@@ -4,12 +4,15 @@
 // controller (Cartesian reach, posture, torque, position, velocity and
 // acceleration limits) on
 // a Panda from example-robot-data, and a simulation of the same robot that
-// integrates Pinocchio's forward dynamics (semi-implicit Euler).
+// integrates Pinocchio's forward dynamics (semi-implicit Euler), its finger
+// joints coupled as the description's <mimic> says.
 #include <orca/orca.h>
 
-#include <pinocchio/algorithm/aba.hpp>
+#include <pinocchio/algorithm/crba.hpp>
+#include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody/data.hpp>
 #include <pinocchio/multibody/model.hpp>
+#include <Eigen/Cholesky>
 #include <pinocchio/parsers/urdf.hpp>
 
 #include <memory>
@@ -23,15 +26,18 @@ public:
     static constexpr const char* kUrdf = "package://example-robot-data/robots/panda_description/urdf/panda.urdf";
     static constexpr const char* kHand = "panda_hand";
 
-    explicit PandaReachScenario(optim::QPSolverImplType solver = optim::QPSolverImplType::eiquadprog)
+    /// `urdf`: the Panda's description (the benchmark also gives one whose
+    /// two fingers are independent joints, as TSID reads the Panda).
+    explicit PandaReachScenario(optim::QPSolverImplType solver = optim::QPSolverImplType::eiquadprog,
+                                const std::string& urdf = kUrdf)
         : robot(std::make_shared<robot::RobotModel>("panda"))
     {
-        robot->loadModelFromFile(kUrdf);
+        robot->loadModelFromFile(urdf);
         const int ndof = robot->getNrOfDegreesOfFreedom();
-        pinocchio::urdf::buildModel(robot::resolvePackageUri(kUrdf), sim_model_);
+        pinocchio::urdf::buildModel(robot::resolvePackageUri(urdf), sim_model_, false, /*mimic=*/true);
         sim_data_.emplace(sim_model_); // built in place: a copied fresh Data reads uninitialised members
-        q.resize(ndof);
-        q << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02;
+        q.setConstant(ndof, 0.02); // the fingers (one joint or two) 2 cm open
+        q.head<7>() << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785;
         v.setZero(ndof);
         robot->setRobotState(q, v);
         start_pose = robot->getTransform(kHand);
@@ -65,11 +71,14 @@ public:
     /// Applies tau to the simulated robot for dt.
     void simulate(const Eigen::VectorXd& tau, double dt)
     {
-        // Through Eigen::Ref, the argument types of the aba Pinocchio's library
-        // instantiates: any other type compiles the whole algorithm here (50 s).
+        // M ddq = tau - (C + G), with M from the CRBA (Pinocchio's ABA does not
+        // take mimic joints). Through Eigen::Ref, the argument types Pinocchio's
+        // library instantiates: any other type compiles each algorithm here.
         using ConstRef = Eigen::Ref<const Eigen::VectorXd>;
-        const Eigen::VectorXd& ddq =
-            pinocchio::aba(sim_model_, *sim_data_, ConstRef(q), ConstRef(v), ConstRef(tau), pinocchio::Convention::LOCAL);
+        pinocchio::crba(sim_model_, *sim_data_, ConstRef(q), pinocchio::Convention::WORLD);
+        sim_data_->M.triangularView<Eigen::StrictlyLower>() = sim_data_->M.transpose();
+        const Eigen::VectorXd& bias = pinocchio::nonLinearEffects(sim_model_, *sim_data_, ConstRef(q), ConstRef(v));
+        const Eigen::VectorXd ddq = sim_data_->M.ldlt().solve(tau - bias);
         v += dt * ddq;
         q += dt * v;
     }

@@ -11,14 +11,14 @@ from orca.constraint import JointAccelerationLimitConstraint, JointTorqueLimitCo
 from orca.optim import Controller, QPSolverImplType, ResolutionStrategy
 from orca.task import CartesianTask, JointAccelerationTask
 
-HOME = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02])
+HOME = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02])
 
 
 def build_panda_controller():
     """(robot, controller) with a hand task, a posture task, torque and acceleration limits."""
     robot = orca.robot.RobotModel("panda")
     robot.loadModelFromFile("package://example-robot-data/robots/panda_description/urdf/panda.urdf")
-    robot.setRobotState(HOME, np.zeros(9))
+    robot.setRobotState(HOME, np.zeros(8))
     controller = Controller("panda_controller", robot, ResolutionStrategy.OneLevelWeighted, QPSolverImplType.eiquadprog)
 
     servo = CartesianAccelerationPID("hand_servo")
@@ -34,12 +34,13 @@ def build_panda_controller():
     posture.pid().setProportionalGain(25.0)
     posture.pid().setDerivativeGain(10.0)
     controller.addTask(posture)
-    posture.setDesired(HOME, np.zeros(9), np.zeros(9))
+    posture.setDesired(HOME, np.zeros(8), np.zeros(8))
 
     controller.addConstraint(JointTorqueLimitConstraint("torque_limits"))
     acceleration_limits = JointAccelerationLimitConstraint("acceleration_limits")
     controller.addConstraint(acceleration_limits)
-    acceleration_limits.setLimits(np.full(9, -15.0), np.full(9, 15.0))
+    ndof = robot.getNrOfDegreesOfFreedom()
+    acceleration_limits.setLimits(np.full(ndof, -15.0), np.full(ndof, 15.0))
     return robot, controller
 
 

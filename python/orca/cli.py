@@ -64,6 +64,7 @@ def _sim(args):
     scenario = Scenario.from_file(args.scenario)
     for warning in scenario.load_warnings():
         print(f"warning: {warning}")
+    print("\n".join(_joints(scenario.robot)))
     recorder = None
     if args.video:
         from .video import VideoRecorder
@@ -86,12 +87,24 @@ def _sim(args):
     return 0 if metrics["solve_failures"] == 0 else 1
 
 
+def _joints(robot):
+    """The driven joints in the order of every per-joint list of the file, and
+    the joints that follow them (URDF <mimic>)."""
+    names = robot.getJointNames()
+    lines = [f"joints ({len(names)}, the order of every per-joint list): {', '.join(names)}"]
+    for mimic in robot.getMimicJoints():
+        lines.append(f"{mimic.name} follows {mimic.leader}: q = {mimic.multiplier:g} q_leader + {mimic.offset:g}")
+    return lines
+
+
 def _check(args):
     from .scenario import Scenario
 
-    problems, warnings = Scenario.inspect_file(args.config)
+    problems, warnings, robot = Scenario.inspect_file(args.config)
     for warning in warnings:
         print(f"warning: {warning}")
+    if robot is not None and robot.isInitialized():
+        print("\n".join(_joints(robot)))
     if not problems:
         print(f"{args.config}: valid")
         return 0

@@ -86,12 +86,13 @@ class MujocoSimulation:
             if not joint_limits:  # no end stops: only the controller keeps the joints in range
                 joint.limited = mujoco.mjtLimited.mjLIMITED_FALSE
         for equality in spec.equalities:
-            # A URDF <mimic> joint becomes a joint equality in MuJoCo, while
-            # Pinocchio's model (the controller's) keeps the joint free: one
-            # model for both, or the coupling skews every acceleration of the
-            # chain (the Panda's fingers made its wrist brake 25 % short).
+            # A URDF <mimic> joint is a joint equality in MuJoCo, as it is a
+            # follower of its leader in the controller's model: kept, as stiff
+            # as the contacts, and with the impedance near 1 so that the
+            # follower's acceleration is the leader's times the ratio.
             if equality.type == mujoco.mjtEq.mjEQ_JOINT:
-                equality.active = False
+                equality.solref = self._CONTACT_SOLREF
+                equality.solimp[:2] = [0.9999, 0.9999]
         for geom in spec.geoms:
             geom.contype, geom.conaffinity = self._ROBOT_CONTYPE, self._ROBOT_CONAFFINITY
             geom.solref = self._CONTACT_SOLREF
@@ -108,6 +109,12 @@ class MujocoSimulation:
                 solref=self._CONTACT_SOLREF,
             )
             spec.worldbody.add_light(pos=[0, 0, 4], dir=[0, 0, -1], diffuse=[0.7, 0.7, 0.7])
+        simulated = {joint.name for joint in spec.joints}
+        missing = [name for name in joint_names if name not in simulated]
+        if missing:
+            raise ValueError(f"the MuJoCo bridge simulates one-dof joints of the same names as the controller's, "
+                             f"and MuJoCo's model of '{urdf_url}' has no joint {', '.join(missing)} "
+                             f"(a planar or floating joint below the root is not bridged)")
         for name in joint_names:
             spec.add_actuator(name=name + "_motor", target=name, trntype=mujoco.mjtTrn.mjTRN_JOINT)
         self.model = spec.compile()
@@ -117,6 +124,15 @@ class MujocoSimulation:
         self._qpos = np.array([self.model.joint(n).qposadr[0] for n in joint_names], dtype=int)
         self._qvel = np.array([self.model.joint(n).dofadr[0] for n in joint_names], dtype=int)
         self._root_body = self.model.body(1).id if self.model.nbody > 1 else 0
+        # The followers of joint equalities (mimic joints): (follower's qpos
+        # and dof address, leader's, polynomial coefficients).
+        self._followers = []
+        for eq in range(self.model.neq):
+            if self.model.eq_type[eq] == mujoco.mjtEq.mjEQ_JOINT and self.model.eq_active0[eq]:
+                follower, leader = self.model.eq_obj1id[eq], self.model.eq_obj2id[eq]
+                self._followers.append((self.model.jnt_qposadr[follower], self.model.jnt_dofadr[follower],
+                                        self.model.jnt_qposadr[leader], self.model.jnt_dofadr[leader],
+                                        self.model.eq_data[eq, :5].copy()))
 
     @property
     def time(self):
@@ -133,6 +149,11 @@ class MujocoSimulation:
             self.data.qpos[0:3] = pose[:3, 3]
             self.data.qpos[3:7] = quaternion
             self.data.qvel[0:6] = 0.0
+        for follower_q, follower_v, leader_q, leader_v, c in self._followers:
+            # q_f = c0 + c1 q + c2 q^2 + ..., and its rate.
+            x, dx = self.data.qpos[leader_q], self.data.qvel[leader_v]
+            self.data.qpos[follower_q] = c[0] + x * (c[1] + x * (c[2] + x * (c[3] + x * c[4])))
+            self.data.qvel[follower_v] = dx * (c[1] + x * (2 * c[2] + x * (3 * c[3] + x * 4 * c[4])))
         mujoco.mj_forward(self.model, self.data)
 
     def joint_state(self):

@@ -103,11 +103,11 @@ class Scenario:
 
     @classmethod
     def inspect_file(cls, path):
-        """(problems, warnings) of a scenario or controller file: what makes it
-        invalid, and what its robot description's load read differently from
-        its letter (RobotModel.getLoadWarnings)."""
+        """(problems, warnings, robot) of a scenario or controller file: what makes
+        it invalid, what its robot description's load read differently from its
+        letter (RobotModel.getLoadWarnings), and the robot (None if none loaded)."""
         scenario, problems = cls._load(common.ConfigurationDocument.fromFile(str(path)))
-        return problems, scenario.load_warnings()
+        return problems, scenario.load_warnings(), scenario.robot
 
     def load_warnings(self):
         return list(self.robot.getLoadWarnings()) if self.robot is not None and self.robot.isInitialized() else []

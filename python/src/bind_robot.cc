@@ -42,6 +42,16 @@ void bindRobot(nb::module_& m)
     // the model's storage is rewritten by every setRobotState and reallocated
     // by a new loadModelFromFile, and a history of views would silently all
     // show the latest state. The copies are small (nv x nv at most).
+    nb::class_<RobotModel::MimicJoint>(m, "MimicJoint", "A joint that follows another: q = multiplier q_leader + offset.")
+        .def_ro("name", &RobotModel::MimicJoint::name)
+        .def_ro("leader", &RobotModel::MimicJoint::leader)
+        .def_ro("multiplier", &RobotModel::MimicJoint::multiplier)
+        .def_ro("offset", &RobotModel::MimicJoint::offset)
+        .def("__repr__", [](const RobotModel::MimicJoint& j) {
+            return "MimicJoint(" + j.name + " = " + std::to_string(j.multiplier) + " * " + j.leader + " + " +
+                   std::to_string(j.offset) + ")";
+        });
+
     nb::class_<RobotModel>(
         m, "RobotModel",
         "A robot's kinematic and dynamic model (Pinocchio inside) and its current state.\n"
@@ -79,8 +89,24 @@ void bindRobot(nb::module_& m)
         .def("getNrOfDegreesOfFreedom", &RobotModel::getNrOfDegreesOfFreedom)
         .def("getGeneralizedVelocitySize", &RobotModel::getGeneralizedVelocitySize,
              "ndof + 6 on a floating base, ndof on a fixed one.")
-        .def("getJointNames", &RobotModel::getJointNames)
+        .def("getJointNames", &RobotModel::getJointNames,
+             "The driven joints, one name per degree of freedom (a planar joint's are <joint>_x, _y, _theta; a "
+             "floating joint's <joint>_x, _y, _z, _rx, _ry, _rz).")
+        .def("getMimicJoints", &RobotModel::getMimicJoints,
+             "The joints that follow another (URDF <mimic>: q = multiplier q_leader + offset), not dofs.")
+        .def("usesPinocchioAlgorithms", &RobotModel::usesPinocchioAlgorithms,
+             "Whether Pinocchio's algorithms compute this model (it has a planar joint) rather than orca's passes.")
         .def("getJointPos", &RobotModel::getJointPos)
+        .def(
+            "getJointPosDifference",
+            [](const RobotModel& r, const Eigen::VectorXd& from, const Eigen::VectorXd& to) {
+                Eigen::VectorXd out(r.getNrOfDegreesOfFreedom());
+                r.getJointPosDifference(from, to, out);
+                return out;
+            },
+            "from_pos"_a, "to_pos"_a,
+            "The displacement from one set of joint positions to another, in the velocity's coordinates: to - "
+            "from for one-dof joints, the relative motion's twist for a planar or floating joint.")
         .def("getJointVel", &RobotModel::getJointVel)
         .def("getGeneralizedVelocity", &RobotModel::getGeneralizedVelocity, "nu = [nu_fb ; qdot].")
         .def("getJointPosMin", &RobotModel::getJointPosMin)

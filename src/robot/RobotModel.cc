@@ -1,23 +1,28 @@
-// The only translation unit that includes Pinocchio's headers.
+// With PinocchioDynamics.cc, the translation units that include Pinocchio's headers.
 #include <orca/robot/PackagePaths.h>
 
 #include <orca/common/Error.h>
 #include <orca/robot/RobotModel.h>
 
+#include "robot/MimicReduction.h"
+#include "robot/PinocchioDynamics.h"
 #include "robot/UrdfTree.h"
 #include "robot/WorldFrameDynamics.h"
 
 #include <pinocchio/algorithm/joint-configuration.hpp>
 #include <pinocchio/multibody/model.hpp>
+#include <pinocchio/spatial/explog.hpp>
 #include <pinocchio/parsers/urdf.hpp>
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 namespace orca::robot {
@@ -83,10 +88,33 @@ struct RobotModel::Impl {
     std::vector<std::string> joint_names;
     std::vector<std::string> frame_names;
     std::vector<std::string> load_warnings;
-    /// Per degree of freedom: where it sits in Pinocchio's q, and whether it
-    /// is an unbounded revolute joint (stored as cos, sin).
-    std::vector<int> q_index;
-    std::vector<bool> unbounded;
+    /// Per driven joint, how its positions (one per dof) sit in Pinocchio's q.
+    struct JointCoordinates {
+        enum class Kind { OneDof, Unbounded, Planar, Free };
+        Kind kind = Kind::OneDof;
+        int idx_q = 0;
+        int first_dof = 0; ///< in joint_pos
+        /// Its placement for a multi-dof joint's positions p, for differences.
+        pinocchio::SE3 placement(const Eigen::VectorXd& p) const;
+    };
+    std::vector<JointCoordinates> coordinates;
+    /// Per follower (a <mimic> joint), where its position sits in q, made
+    /// from its leader's dof.
+    struct Follower {
+        int idx_q = 0;
+        bool unbounded = false;
+        int leader_dof = 0; ///< in joint_pos
+        double multiplier = 1.0, offset = 0.0;
+    };
+    std::vector<Follower> followers;
+    std::vector<MimicJoint> mimic_joints;
+    /// Per column of Pinocchio's velocity (every joint free, nv_ext of
+    /// them): the dof it follows (a follower's, its leader's) and by how
+    /// much; per dof, its column.
+    std::vector<int> column_of;
+    std::vector<double> factor;
+    std::vector<int> extended_column;
+    int nv = 0; ///< nfb + ndof
     int ndof = 0;
     int nfb = 0;
 
@@ -98,18 +126,123 @@ struct RobotModel::Impl {
 
     double total_mass = 0.0;
     /// The placements, Jacobians, M, bias forces and centre of mass of the
-    /// current state (computeState), on the tree unpacked from the model.
-    WorldFrameDynamics dynamics;
+    /// current state (computeState): orca's passes on the tree unpacked from
+    /// the model, or Pinocchio's algorithms on the model.
+    std::unique_ptr<RigidBodyDynamics> dynamics;
+    bool pinocchio_algorithms = false;
     /// The centroidal momentum (Ag, h, its rate) and the CoM's Jacobian,
     /// velocity and bias acceleration: a cache, made on the first read of a
     /// state (a controller without a CoM or momentum task never pays for it).
     struct Centroidal {
-        WorldFrameDynamics::Centroidal momentum;
+        RigidBodyDynamics::Centroidal momentum;
         Eigen::MatrixXd com_jacobian;
         Eigen::Vector3d com_velocity, com_bias_acceleration;
         bool current = false;
     };
     mutable Centroidal centroidal_cache;
+
+    /// The followers of the degrees of freedom, by their URDF <mimic> tags: a
+    /// moving joint whose tag names another one-dof moving joint (through a
+    /// chain of followers if need be) follows it, joint index -> (leader,
+    /// multiplier, offset). A tag on a fixed joint moves nothing; one whose
+    /// leader is not a moving joint is said and left out.
+    std::map<int, std::tuple<int, double, double>> readFollowers(const std::vector<UrdfMimic>& tags, int first_joint)
+    {
+        std::map<int, std::tuple<int, double, double>> tagged;
+        const auto moving = [&](const std::string& name) {
+            const int id = model.existJointName(name) ? static_cast<int>(model.getJointId(name)) : -1;
+            return id >= first_joint && model.joints[id].nv() == 1 ? id : -1;
+        };
+        for (const auto& tag : tags) {
+            const int follower = moving(tag.joint);
+            if (follower < 0)
+                continue;
+            const int leader = moving(tag.leader);
+            if (leader < 0 || leader == follower) {
+                load_warnings.push_back("joint '" + tag.joint + "': <mimic joint=\"" + tag.leader +
+                                        "\"/> names no other moving one-dof joint; read as a joint of its own");
+                continue;
+            }
+            tagged[follower] = {leader, tag.multiplier, tag.offset};
+        }
+        // A follower of a follower follows the first leader:
+        // q = m (m' q_leader + o') + o. A loop of tags is said and left out.
+        std::map<int, std::tuple<int, double, double>> followers;
+        for (const auto& [follower, link] : tagged) {
+            auto [leader, multiplier, offset] = link;
+            std::size_t steps = 0;
+            for (; tagged.count(leader) > 0 && steps <= tagged.size(); ++steps) {
+                const auto& [next, m, o] = tagged.at(leader);
+                offset += multiplier * o;
+                multiplier *= m;
+                leader = next;
+            }
+            if (steps > tagged.size()) {
+                load_warnings.push_back("joint '" + model.names[follower] +
+                                        "': its <mimic> tags come back to it; read as a joint of its own");
+                continue;
+            }
+            followers[follower] = {leader, multiplier, offset};
+        }
+        return followers;
+    }
+
+    /// The driven joints below the base (from joint `first_joint` on), their
+    /// names (one per dof) and coordinates, and their followers; the dof each
+    /// of Pinocchio's velocity columns follows; whether Pinocchio's
+    /// algorithms must compute the model.
+    void readJoints(int first_joint, const std::vector<UrdfMimic>& tags, const std::string& robot_name)
+    {
+        using Kind = JointCoordinates::Kind;
+        const auto followed = readFollowers(tags, first_joint);
+        const auto dof_names = [&](const std::string& joint, std::initializer_list<const char*> suffixes) {
+            for (const char* suffix : suffixes)
+                joint_names.push_back(joint + "_" + suffix);
+        };
+        column_of.assign(model.nv, 0);
+        factor.assign(model.nv, 1.0);
+        for (int j = 1; j < model.njoints; ++j) {
+            const auto& joint = model.joints[j];
+            if (followed.count(j) > 0)
+                continue;
+            for (int k = 0; k < joint.nv(); ++k) {
+                column_of[joint.idx_v() + k] = nv;
+                extended_column.push_back(joint.idx_v() + k);
+                ++nv;
+            }
+            if (j < first_joint)
+                continue; // the floating base's free flyer
+            const std::string& name = model.names[j];
+            const std::string kind = joint.shortname();
+            JointCoordinates coordinates_of_joint;
+            coordinates_of_joint.idx_q = joint.idx_q();
+            coordinates_of_joint.first_dof = column_of[joint.idx_v()] - nfb;
+            if (kind == "JointModelPlanar") {
+                coordinates_of_joint.kind = Kind::Planar;
+                dof_names(name, {"x", "y", "theta"});
+                pinocchio_algorithms = true;
+            } else if (kind == "JointModelFreeFlyer") {
+                coordinates_of_joint.kind = Kind::Free;
+                dof_names(name, {"x", "y", "z", "rx", "ry", "rz"});
+            } else if (oneDofJoint(joint)) {
+                coordinates_of_joint.kind = joint.nq() == 2 ? Kind::Unbounded : Kind::OneDof;
+                joint_names.push_back(name);
+            } else {
+                throw Error("RobotModel '" + robot_name + "': joint '" + name + "' is a " + kind +
+                            ", which orca does not know how to place; expected the joints of a URDF");
+            }
+            coordinates.push_back(coordinates_of_joint);
+        }
+        for (const auto& [j, link] : followed) {
+            const auto& [leader, multiplier, offset] = link;
+            const auto& joint = model.joints[j];
+            const int leader_column = column_of[model.joints[leader].idx_v()];
+            column_of[joint.idx_v()] = leader_column;
+            factor[joint.idx_v()] = multiplier;
+            followers.push_back({joint.idx_q(), joint.nq() == 2, leader_column - nfb, multiplier, offset});
+            mimic_joints.push_back({model.names[j], model.names[leader], multiplier, offset});
+        }
+    }
 
     /// A zero torque or velocity limit, or equal position limits, is how many
     /// descriptions leave a limit unset; taken literally it would command no
@@ -141,7 +274,7 @@ struct RobotModel::Impl {
     /// gravity just set: the one place they are computed.
     void computeState()
     {
-        dynamics.compute(q, v, model.gravity.linear());
+        dynamics->compute(q, v, model.gravity.linear());
         centroidal_cache.current = false;
     }
 
@@ -150,7 +283,7 @@ struct RobotModel::Impl {
         auto& c = centroidal_cache;
         if (c.current)
             return c;
-        dynamics.computeCentroidal(v, model.gravity.linear(), c.momentum);
+        dynamics->computeCentroidal(v, model.gravity.linear(), c.momentum);
         // The linear rows of Ag are each dof's share of m dc.
         c.com_jacobian = c.momentum.Ag.topRows<3>() / total_mass;
         c.com_velocity = c.momentum.momentum.head<3>() / total_mass;
@@ -163,15 +296,59 @@ struct RobotModel::Impl {
     Eigen::Vector3d framePosition(int frame_index) const
     {
         const auto& frame = model.frames[frame_index];
-        return dynamics.jointRotation(frame.parentJoint) * frame.placement.translation() +
-               dynamics.jointTranslation(frame.parentJoint);
+        return dynamics->jointRotation(frame.parentJoint) * frame.placement.translation() +
+               dynamics->jointTranslation(frame.parentJoint);
+    }
+
+    /// Pinocchio's configuration from the joint positions, one per dof.
+    void setConfiguration(const Eigen::VectorXd& joint_pos)
+    {
+        using Kind = JointCoordinates::Kind;
+        for (const auto& joint : coordinates) {
+            const int i = joint.idx_q, d = joint.first_dof;
+            switch (joint.kind) {
+            case Kind::OneDof:
+                q[i] = joint_pos[d];
+                break;
+            case Kind::Unbounded:
+                q[i] = std::cos(joint_pos[d]);
+                q[i + 1] = std::sin(joint_pos[d]);
+                break;
+            case Kind::Planar:
+                q.segment<2>(i) = joint_pos.segment<2>(d);
+                q[i + 2] = std::cos(joint_pos[d + 2]);
+                q[i + 3] = std::sin(joint_pos[d + 2]);
+                break;
+            case Kind::Free:
+                q.segment<3>(i) = joint_pos.segment<3>(d);
+                q.segment<4>(i + 3) = Eigen::Quaterniond(pinocchio::exp3(joint_pos.segment<3>(d + 3))).coeffs();
+                break;
+            }
+        }
+        for (const auto& follower : followers) {
+            const double position = follower.multiplier * joint_pos[follower.leader_dof] + follower.offset;
+            if (follower.unbounded) {
+                q[follower.idx_q] = std::cos(position);
+                q[follower.idx_q + 1] = std::sin(position);
+            } else {
+                q[follower.idx_q] = position;
+            }
+        }
     }
 };
 
+pinocchio::SE3 RobotModel::Impl::JointCoordinates::placement(const Eigen::VectorXd& p) const
+{
+    if (kind == Kind::Planar)
+        return {Eigen::AngleAxisd(p[first_dof + 2], Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+                Eigen::Vector3d(p[first_dof], p[first_dof + 1], 0.0)};
+    return {pinocchio::exp3(p.segment<3>(first_dof + 3)), p.segment<3>(first_dof)};
+}
+
 namespace {
 /// The model's joints as WorldFrameDynamics reads them: the kind and axis
-/// of each, its place in the tree, and the body it moves (load has checked
-/// that each is a free flyer or a joint oneDofJoint knows).
+/// of each, its place in the tree, and the body it moves (for a model whose
+/// joints are all free flyers or joints oneDofJoint knows).
 std::vector<TreeJoint> treeJoints(const pinocchio::Model& model)
 {
     std::vector<TreeJoint> joints(model.njoints);
@@ -252,46 +429,52 @@ void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseT
         name_ = model.name;
 
     const int first_joint = base == BaseType::Floating ? 2 : 1;
-    for (int j = first_joint; j < model.njoints; ++j) {
-        const auto& joint = model.joints[j];
-        if (joint.nv() != 1)
-            throw Error("RobotModel '" + name_ + "': joint '" + model.names[j] + "' has " +
-                        std::to_string(joint.nv()) + " degrees of freedom; expected 1-dof joints "
-                        "(revolute, continuous, prismatic)");
-        if (!oneDofJoint(joint))
-            throw Error("RobotModel '" + name_ + "': joint '" + model.names[j] + "' is a " + joint.shortname() +
-                        "; expected a revolute, continuous or prismatic joint");
-        impl->joint_names.push_back(model.names[j]);
-        impl->q_index.push_back(joint.idx_q());
-        impl->unbounded.push_back(joint.nq() == 2);
-    }
-    impl->ndof = static_cast<int>(impl->joint_names.size());
+    // Every joint free in Pinocchio's model, the <mimic> couplings orca's own
+    // (MimicReduction): Pinocchio's mimic joints need each leader parsed
+    // before its followers, which Romeo's and Talos's full descriptions break.
+    impl->readJoints(first_joint, readMimicTags(urdf_xml), name_);
+    impl->ndof = impl->nv - impl->nfb;
     for (const auto& frame : model.frames)
         impl->frame_names.push_back(frame.name);
 
     const int ndof = impl->ndof;
-    impl->pos_min.resize(ndof);
-    impl->pos_max.resize(ndof);
-    for (int i = 0; i < ndof; ++i) {
-        const bool limited = !impl->unbounded[i];
-        impl->pos_min[i] = limited ? model.lowerPositionLimit[impl->q_index[i]] : -kInf;
-        impl->pos_max[i] = limited ? model.upperPositionLimit[impl->q_index[i]] : kInf;
+    impl->pos_min = Eigen::VectorXd::Constant(ndof, -kInf);
+    impl->pos_max = Eigen::VectorXd::Constant(ndof, kInf);
+    for (const auto& joint : impl->coordinates) {
+        if (joint.kind == Impl::JointCoordinates::Kind::OneDof) {
+            impl->pos_min[joint.first_dof] = model.lowerPositionLimit[joint.idx_q];
+            impl->pos_max[joint.first_dof] = model.upperPositionLimit[joint.idx_q];
+        }
     }
     impl->pos_min = infiniteWhereUnset(impl->pos_min);
     impl->pos_max = infiniteWhereUnset(impl->pos_max);
-    impl->vel_max = infiniteWhereUnset(model.velocityLimit.tail(ndof));
-    impl->torque_max = infiniteWhereUnset(model.effortLimit.tail(ndof));
+    impl->vel_max.resize(ndof);
+    impl->torque_max.resize(ndof);
+    for (int d = 0; d < ndof; ++d) {
+        impl->vel_max[d] = model.velocityLimit[impl->extended_column[impl->nfb + d]];
+        impl->torque_max[d] = model.effortLimit[impl->extended_column[impl->nfb + d]];
+    }
+    impl->vel_max = infiniteWhereUnset(impl->vel_max);
+    impl->torque_max = infiniteWhereUnset(impl->torque_max);
     impl->readUnsetLimitsAsAbsent();
 
     impl->q = pinocchio::neutral(model);
-    impl->v.setZero(model.nv);
-    impl->dynamics = WorldFrameDynamics(treeJoints(model), model.armature);
+    impl->v.setZero(impl->nv);
+    if (impl->pinocchio_algorithms)
+        impl->dynamics = std::make_unique<PinocchioDynamics>(model);
+    else
+        impl->dynamics = std::make_unique<WorldFrameDynamics>(treeJoints(model), model.armature);
+    if (!impl->followers.empty())
+        impl->dynamics = std::make_unique<MimicReduction>(std::move(impl->dynamics), impl->column_of, impl->factor,
+                                                          impl->nv);
     for (pinocchio::JointIndex i = 1; i < static_cast<pinocchio::JointIndex>(model.njoints); ++i)
         impl->total_mass += model.inertias[i].mass();
+    // Pinocchio's neutral configuration: zero for every coordinate but a
+    // one-dof joint's, which is zero too unless the description says otherwise.
     impl->joint_pos.setZero(ndof);
-    for (int i = 0; i < ndof; ++i)
-        if (!impl->unbounded[i])
-            impl->joint_pos[i] = impl->q[impl->q_index[i]];
+    for (const auto& joint : impl->coordinates)
+        if (joint.kind == Impl::JointCoordinates::Kind::OneDof)
+            impl->joint_pos[joint.first_dof] = impl->q[joint.idx_q];
     impl->joint_vel.setZero(ndof);
     impl->computeState();
     // The root link's frame: the first body frame (attached to the free
@@ -401,15 +584,7 @@ void RobotModel::setRobotState(const Eigen::Matrix4d& world_H_base, const Eigen:
     impl.valid = true;
     impl.state_error.clear();
 
-    for (int i = 0; i < impl.ndof; ++i) {
-        const int iq = impl.q_index[i];
-        if (impl.unbounded[i]) {
-            impl.q[iq] = std::cos(joint_pos[i]);
-            impl.q[iq + 1] = std::sin(joint_pos[i]);
-        } else {
-            impl.q[iq] = joint_pos[i];
-        }
-    }
+    impl.setConfiguration(joint_pos);
     impl.v.tail(impl.ndof) = joint_vel;
     if (impl.base == BaseType::Floating) {
         const pinocchio::SE3 world_H_base_frame(R, world_H_base.topRightCorner<3, 1>());
@@ -433,9 +608,41 @@ void RobotModel::setRobotState(const Eigen::Matrix4d& world_H_base, const Eigen:
 bool RobotModel::isStateValid() const { return loaded("isStateValid").valid; }
 const std::string& RobotModel::getStateError() const { return loaded("getStateError").state_error; }
 int RobotModel::getNrOfDegreesOfFreedom() const { return loaded("getNrOfDegreesOfFreedom").ndof; }
-int RobotModel::getGeneralizedVelocitySize() const { return loaded("getGeneralizedVelocitySize").model.nv; }
+int RobotModel::getGeneralizedVelocitySize() const { return loaded("getGeneralizedVelocitySize").nv; }
 const std::vector<std::string>& RobotModel::getJointNames() const { return loaded("getJointNames").joint_names; }
+const std::vector<RobotModel::MimicJoint>& RobotModel::getMimicJoints() const
+{
+    return loaded("getMimicJoints").mimic_joints;
+}
+bool RobotModel::usesPinocchioAlgorithms() const { return loaded("usesPinocchioAlgorithms").pinocchio_algorithms; }
 const Eigen::VectorXd& RobotModel::getJointPos() const { return loaded("getJointPos").joint_pos; }
+
+void RobotModel::getJointPosDifference(const Eigen::VectorXd& from, const Eigen::VectorXd& to,
+                                       Eigen::Ref<Eigen::VectorXd> out) const
+{
+    const auto& impl = loaded("getJointPosDifference");
+    if (from.size() != impl.ndof || to.size() != impl.ndof || out.size() != impl.ndof)
+        throw Error("RobotModel '" + name_ + "': getJointPosDifference takes vectors of " +
+                    std::to_string(impl.ndof) + " joint positions, got " + std::to_string(from.size()) + ", " +
+                    std::to_string(to.size()) + " and an output of " + std::to_string(out.size()));
+    out = to - from;
+    // A planar joint (SE(2)) and a free one (SE(3)): the twist of the motion
+    // from one placement to the other, in the moving frame (SE(2)'s
+    // exponential coordinates are SE(3)'s of a motion in the plane).
+    using Kind = Impl::JointCoordinates::Kind;
+    for (const auto& joint : impl.coordinates) {
+        if (joint.kind != Kind::Planar && joint.kind != Kind::Free)
+            continue;
+        const pinocchio::Motion twist = pinocchio::log6(joint.placement(from).actInv(joint.placement(to)));
+        if (joint.kind == Kind::Planar) {
+            out.segment<2>(joint.first_dof) = twist.linear().head<2>();
+            out[joint.first_dof + 2] = twist.angular().z();
+        } else {
+            out.segment<3>(joint.first_dof) = twist.linear();
+            out.segment<3>(joint.first_dof + 3) = twist.angular();
+        }
+    }
+}
 const Eigen::VectorXd& RobotModel::getJointVel() const { return loaded("getJointVel").joint_vel; }
 const Eigen::VectorXd& RobotModel::getGeneralizedVelocity() const { return loaded("getGeneralizedVelocity").v; }
 const Eigen::VectorXd& RobotModel::getJointPosMin() const { return loaded("getJointPosMin").pos_min; }
@@ -447,11 +654,11 @@ const std::vector<std::string>& RobotModel::getLoadWarnings() const
     return loaded("getLoadWarnings").load_warnings;
 }
 
-const Eigen::MatrixXd& RobotModel::getMassMatrix() const { return computed().dynamics.massMatrix(); }
-const Eigen::VectorXd& RobotModel::getGeneralizedBiasForces() const { return computed().dynamics.biasForces(); }
-const Eigen::VectorXd& RobotModel::getGeneralizedGravityTorques() const { return computed().dynamics.gravityTorques(); }
+const Eigen::MatrixXd& RobotModel::getMassMatrix() const { return computed().dynamics->massMatrix(); }
+const Eigen::VectorXd& RobotModel::getGeneralizedBiasForces() const { return computed().dynamics->biasForces(); }
+const Eigen::VectorXd& RobotModel::getGeneralizedGravityTorques() const { return computed().dynamics->gravityTorques(); }
 double RobotModel::getTotalMass() const { return loaded("getTotalMass").total_mass; }
-Eigen::Vector3d RobotModel::getCenterOfMassPosition() const { return computed().dynamics.centerOfMass(); }
+Eigen::Vector3d RobotModel::getCenterOfMassPosition() const { return computed().dynamics->centerOfMass(); }
 Eigen::Vector3d RobotModel::getCenterOfMassVelocity() const { return computed().centroidal().com_velocity; }
 const Eigen::MatrixXd& RobotModel::getCenterOfMassJacobian() const { return computed().centroidal().com_jacobian; }
 Eigen::Vector3d RobotModel::getCenterOfMassBiasAcc() const
@@ -481,7 +688,16 @@ const std::vector<std::string>& RobotModel::getFrameNames() const { return loade
 int RobotModel::getFrameIndex(const std::string& frame) const
 {
     const auto& impl = loaded("getFrameIndex");
-    if (!impl.model.existFrame(frame)) {
+    // A link and a joint may share a name (Pinocchio then makes two frames
+    // of it): the link's is the one meant.
+    int index = -1;
+    for (std::size_t f = 0; f < impl.model.frames.size(); ++f) {
+        if (impl.model.frames[f].name != frame)
+            continue;
+        if (index < 0 || impl.model.frames[f].type == pinocchio::BODY)
+            index = static_cast<int>(f);
+    }
+    if (index < 0) {
         std::string links;
         for (const auto& f : impl.model.frames)
             if (f.type == pinocchio::BODY)
@@ -489,7 +705,7 @@ int RobotModel::getFrameIndex(const std::string& frame) const
         throw Error("RobotModel '" + name_ + "': unknown frame '" + frame + "'; expected a frame of the model, "
                     "e.g. a link: " + links);
     }
-    return static_cast<int>(impl.model.getFrameId(frame));
+    return index;
 }
 
 Eigen::Matrix4d RobotModel::getTransform(int frame_index) const
@@ -500,7 +716,7 @@ Eigen::Matrix4d RobotModel::getTransform(int frame_index) const
     const auto& frame = impl.model.frames[frame_index];
     Eigen::Matrix4d transform = Eigen::Matrix4d::Identity();
     transform.topLeftCorner<3, 3>().noalias() =
-        impl.dynamics.jointRotation(frame.parentJoint) * frame.placement.rotation();
+        impl.dynamics->jointRotation(frame.parentJoint) * frame.placement.rotation();
     transform.topRightCorner<3, 1>() = impl.framePosition(frame_index);
     return transform;
 }
@@ -508,20 +724,20 @@ Eigen::Matrix4d RobotModel::getTransform(int frame_index) const
 void RobotModel::getFrameFreeFloatingJacobian(int frame_index, Eigen::Ref<Eigen::MatrixXd> J) const
 {
     const auto& impl = computed();
-    impl.dynamics.frameJacobian(impl.model.frames[frame_index].parentJoint, impl.framePosition(frame_index), J);
+    impl.dynamics->frameJacobian(impl.model.frames[frame_index].parentJoint, impl.framePosition(frame_index), J);
 }
 
 math::Vector6d RobotModel::getFrameBiasAcc(int frame_index) const
 {
     const auto& impl = computed();
-    return impl.dynamics.frameBiasAcceleration(impl.model.frames[frame_index].parentJoint,
+    return impl.dynamics->frameBiasAcceleration(impl.model.frames[frame_index].parentJoint,
                                                impl.framePosition(frame_index));
 }
 
 math::Vector6d RobotModel::getFrameVelocity(int frame_index) const
 {
     const auto& impl = computed();
-    return impl.dynamics.frameVelocity(impl.model.frames[frame_index].parentJoint, impl.framePosition(frame_index));
+    return impl.dynamics->frameVelocity(impl.model.frames[frame_index].parentJoint, impl.framePosition(frame_index));
 }
 
 Eigen::Vector3d RobotModel::getPointPosition(int frame_index, const Eigen::Vector3d& point) const
@@ -529,20 +745,20 @@ Eigen::Vector3d RobotModel::getPointPosition(int frame_index, const Eigen::Vecto
     const auto& impl = computed();
     const auto& frame = impl.model.frames[frame_index];
     return impl.framePosition(frame_index) +
-           impl.dynamics.jointRotation(frame.parentJoint) * (frame.placement.rotation() * point);
+           impl.dynamics->jointRotation(frame.parentJoint) * (frame.placement.rotation() * point);
 }
 
 void RobotModel::getPointFreeFloatingJacobian(int frame_index, const Eigen::Vector3d& point,
                                               Eigen::Ref<Eigen::MatrixXd> J) const
 {
     const auto& impl = computed();
-    impl.dynamics.frameJacobian(impl.model.frames[frame_index].parentJoint, getPointPosition(frame_index, point), J);
+    impl.dynamics->frameJacobian(impl.model.frames[frame_index].parentJoint, getPointPosition(frame_index, point), J);
 }
 
 math::Vector6d RobotModel::getPointBiasAcc(int frame_index, const Eigen::Vector3d& point) const
 {
     const auto& impl = computed();
-    return impl.dynamics.frameBiasAcceleration(impl.model.frames[frame_index].parentJoint,
+    return impl.dynamics->frameBiasAcceleration(impl.model.frames[frame_index].parentJoint,
                                                getPointPosition(frame_index, point));
 }
 

@@ -49,4 +49,21 @@ void checkUrdfTree(const std::string& urdf_xml)
     }
 }
 
+std::vector<UrdfMimic> readMimicTags(const std::string& urdf_xml)
+{
+    namespace pt = boost::property_tree;
+    pt::ptree document;
+    std::istringstream text(urdf_xml);
+    pt::read_xml(text, document);
+    std::vector<UrdfMimic> tags;
+    for (const auto& [tag, element] : document.get_child("robot")) {
+        const auto mimic = tag == "joint" ? element.get_child_optional("mimic") : boost::none;
+        if (!mimic)
+            continue;
+        tags.push_back({element.get("<xmlattr>.name", ""), mimic->get("<xmlattr>.joint", ""),
+                        mimic->get("<xmlattr>.multiplier", 1.0), mimic->get("<xmlattr>.offset", 0.0)});
+    }
+    return tags;
+}
+
 } // namespace orca::robot

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace orca::robot {
 
@@ -10,5 +11,15 @@ namespace orca::robot {
 /// Throws std::runtime_error saying what is wrong. (The parser would report
 /// a loop too, but leaks the links it had built.)
 void checkUrdfTree(const std::string& urdf_xml);
+
+/// A joint's <mimic joint="leader" multiplier="m" offset="o"/>: its position
+/// is m q_leader + o (m 1 and o 0 when not written).
+struct UrdfMimic {
+    std::string joint, leader;
+    double multiplier = 1.0;
+    double offset = 0.0;
+};
+/// The <mimic> tags of a well-formed description (checkUrdfTree first).
+std::vector<UrdfMimic> readMimicTags(const std::string& urdf_xml);
 
 } // namespace orca::robot

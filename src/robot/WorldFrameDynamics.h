@@ -1,5 +1,7 @@
 #pragma once
 
+#include "robot/RigidBodyDynamics.h"
+
 #include <Eigen/Core>
 
 #include <vector>
@@ -45,40 +47,27 @@ struct TreeJoint {
 /// M is made below its diagonal and mirrored; the centroidal momentum
 /// matrix Ag is moved from the origin to the centre of mass c
 /// (n_c = n_O + f x c) on demand. Joint 0 is the world.
-class WorldFrameDynamics {
+class WorldFrameDynamics final : public RigidBodyDynamics {
 public:
     WorldFrameDynamics() = default;
     /// joints[0] stands for the world (its other fields unused); armature
     /// (one per dof) is added to M's diagonal.
     WorldFrameDynamics(std::vector<TreeJoint> joints, const Eigen::VectorXd& armature);
 
-    void compute(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::Vector3d& gravity);
+    void compute(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::Vector3d& gravity) override;
+    void computeCentroidal(const Eigen::VectorXd& v, const Eigen::Vector3d& gravity, Centroidal& out) const override;
 
-    /// The centroidal momentum matrix Ag, with the centroidal momentum
-    /// h = Ag nu [linear; angular about the CoM] and its rate at dnu = 0.
-    struct Centroidal {
-        Eigen::MatrixXd Ag; ///< 6 x nv
-        Eigen::Matrix<double, 6, 1> momentum = Eigen::Matrix<double, 6, 1>::Zero();
-        Eigen::Matrix<double, 6, 1> bias_rate = Eigen::Matrix<double, 6, 1>::Zero();
-    };
-    /// Those of the state compute() was given, into `out` (no allocation
-    /// once sized; most controllers never need them).
-    void computeCentroidal(const Eigen::VectorXd& v, const Eigen::Vector3d& gravity, Centroidal& out) const;
+    const Eigen::Matrix3d& jointRotation(int joint) const override { return state_[joint].R; }
+    const Eigen::Vector3d& jointTranslation(int joint) const override { return state_[joint].p; }
 
-    const Eigen::Matrix3d& jointRotation(int joint) const { return state_[joint].R; }
-    const Eigen::Vector3d& jointTranslation(int joint) const { return state_[joint].p; }
+    void frameJacobian(int joint, const Eigen::Vector3d& point, Eigen::Ref<Eigen::MatrixXd> J) const override;
+    Eigen::Matrix<double, 6, 1> frameVelocity(int joint, const Eigen::Vector3d& point) const override;
+    Eigen::Matrix<double, 6, 1> frameBiasAcceleration(int joint, const Eigen::Vector3d& point) const override;
 
-    /// At `point` (world), in world axes, [linear; angular], of the frame
-    /// rigidly attached to `joint`: its Jacobian (J has nv columns), its
-    /// velocity, and its classical acceleration at dnu = 0 (dJ nu).
-    void frameJacobian(int joint, const Eigen::Vector3d& point, Eigen::Ref<Eigen::MatrixXd> J) const;
-    Eigen::Matrix<double, 6, 1> frameVelocity(int joint, const Eigen::Vector3d& point) const;
-    Eigen::Matrix<double, 6, 1> frameBiasAcceleration(int joint, const Eigen::Vector3d& point) const;
-
-    const Eigen::MatrixXd& massMatrix() const { return M_; }
-    const Eigen::VectorXd& biasForces() const { return bias_; }                ///< C + G
-    const Eigen::VectorXd& gravityTorques() const { return gravity_torques_; } ///< G
-    const Eigen::Vector3d& centerOfMass() const { return com_; }
+    const Eigen::MatrixXd& massMatrix() const override { return M_; }
+    const Eigen::VectorXd& biasForces() const override { return bias_; }
+    const Eigen::VectorXd& gravityTorques() const override { return gravity_torques_; }
+    const Eigen::Vector3d& centerOfMass() const override { return com_; }
 
 private:
     /// Per joint: the joint frame's placement, the spatial velocity and

@@ -53,7 +53,7 @@ void JointAccelerationTask::onActivation()
 
 void JointAccelerationTask::onUpdateAffineFunction(double, double dt)
 {
-    position_error_ = q_des_ - robot().getJointPos();
+    robot().getJointPosDifference(robot().getJointPos(), q_des_, position_error_);
     velocity_error_ = qd_des_ - robot().getJointVel();
     desired_acc_ = qdd_des_ + pid_->computeCommand(position_error_, velocity_error_, dt);
     euclidianNorm().f() = -desired_acc_;

@@ -39,24 +39,26 @@ Reference loadReference(const robot::RobotModel& robot)
     const std::string prefix = "package://example-robot-data/robots/";
     const std::string file = std::string(ORCA_TEST_ROBOTS_DIR) + "/" + path.substr(prefix.size());
     if (robot.isFloatingBase())
-        pinocchio::urdf::buildModel(file, pinocchio::JointModelFreeFlyer(), ref.model);
+        pinocchio::urdf::buildModel(file, pinocchio::JointModelFreeFlyer(), ref.model, false, /*mimic=*/true);
     else
-        pinocchio::urdf::buildModel(file, ref.model);
+        pinocchio::urdf::buildModel(file, ref.model, false, /*mimic=*/true);
     ref.data = std::make_unique<pinocchio::Data>(ref.model);
     return ref;
 }
 
 /// Pinocchio's (q, v) for the state orca was given: a continuous joint's
-/// angle as (cos, sin), and the free flyer takes the root pose and the root
-/// twist expressed in the root frame.
+/// angle as (cos, sin), a mimic joint none (it follows its leader), and the
+/// free flyer takes the root pose and the root twist expressed in the root frame.
 void toPinocchio(const robot::RobotModel& robot, const Eigen::Matrix4d& world_H_base, const Eigen::VectorXd& base_vel,
                  const pinocchio::Model& model, Eigen::VectorXd& q, Eigen::VectorXd& v)
 {
     q = pinocchio::neutral(model);
     v.setZero(model.nv);
     const int first = robot.isFloatingBase() ? 2 : 1;
-    for (int i = 0; i < robot.getNrOfDegreesOfFreedom(); ++i) {
-        const auto& joint = model.joints[first + i];
+    for (int j = first, i = 0; j < model.njoints; ++j) {
+        const auto& joint = model.joints[j];
+        if (joint.nv() == 0)
+            continue; // a mimic joint
         if (joint.nq() == 2) {
             q[joint.idx_q()] = std::cos(robot.getJointPos()[i]);
             q[joint.idx_q() + 1] = std::sin(robot.getJointPos()[i]);
@@ -64,6 +66,7 @@ void toPinocchio(const robot::RobotModel& robot, const Eigen::Matrix4d& world_H_
             q[joint.idx_q()] = robot.getJointPos()[i];
         }
         v[joint.idx_v()] = robot.getJointVel()[i];
+        ++i;
     }
     if (robot.isFloatingBase()) {
         const Eigen::Matrix3d R = world_H_base.topLeftCorner<3, 3>();

@@ -177,3 +177,55 @@ TEST(AllocationsByPriority, NonePerCycleAfterTheFirstWithGeneralizedPriorities)
     EXPECT_EQ(successes, 200);
     EXPECT_EQ(allocations, 0) << "heap allocations in 200 cycles with generalized priorities";
 }
+
+// The other paths of the robot model: a planar joint (Pinocchio's
+// algorithms) and a mimic joint (the coupling folded into the results).
+TEST(AllocationsByJointKind, NonePerCycleWithAPlanarAndAMimicJoint)
+{
+    const auto link = [](const std::string& name) {
+        return "<link name='" + name + "'><inertial><origin xyz='0.05 0.02 0.1'/><mass value='1.5'/>"
+               "<inertia ixx='0.02' iyy='0.03' izz='0.04' ixy='0' ixz='0' iyz='0'/></inertial></link>";
+    };
+    const auto joint = [](const std::string& name, const std::string& type, const std::string& parent,
+                          const std::string& child, const std::string& extra) {
+        return "<joint name='" + name + "' type='" + type + "'><parent link='" + parent + "'/><child link='" + child +
+               "'/><origin xyz='0 0 0.2'/><axis xyz='0 1 0'/><limit effort='100' velocity='5' lower='-2' upper='2'/>" +
+               extra + "</joint>";
+    };
+    auto robot = std::make_shared<robot::RobotModel>("planar_arm");
+    robot->loadModelFromString("<robot name='planar_arm'><link name='world'/>" + link("base") + link("upper") +
+                               link("lower") + link("finger") + joint("base", "planar", "world", "base", "") +
+                               joint("shoulder", "revolute", "base", "upper", "") +
+                               joint("elbow", "revolute", "upper", "lower", "") +
+                               joint("finger", "revolute", "lower", "finger", "<mimic joint='elbow' multiplier='0.5'/>") +
+                               "</robot>");
+    ASSERT_TRUE(robot->usesPinocchioAlgorithms());
+    ASSERT_EQ(robot->getNrOfDegreesOfFreedom(), 5);
+    ASSERT_EQ(robot->getMimicJoints().size(), 1u);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    robot->setRobotState(Eigen::VectorXd::Constant(n, 0.1), Eigen::VectorXd::Zero(n));
+    optim::Controller controller("c", robot, optim::ResolutionStrategy::OneLevelWeighted,
+                                 optim::QPSolverImplType::eiquadprog);
+    auto servo = std::make_shared<common::CartesianAccelerationPID>("servo");
+    servo->setControlFrame("finger");
+    servo->pid()->setProportionalGain(50.0);
+    servo->pid()->setDerivativeGain(10.0);
+    controller.addTask<task::CartesianTask>("tip")->setServoController(servo);
+    controller.addTask<task::JointAccelerationTask>("posture")->setWeight(1e-3);
+    controller.addTask<task::CoMTask>("com")->setWeight(1e-3);
+    controller.addConstraint<constraint::JointTorqueLimitConstraint>("torque");
+    controller.activateTasksAndConstraints();
+    ASSERT_TRUE(controller.update(0.0, 0.001));
+    long allocations = 0;
+    int successes = 0;
+    for (int k = 1; k <= 200; ++k) {
+        const Eigen::VectorXd q = Eigen::VectorXd::Constant(n, 0.1 + 0.05 * std::sin(0.01 * k));
+        const Eigen::VectorXd qd = Eigen::VectorXd::Constant(n, 0.5 * std::cos(0.01 * k));
+        const long before = test::heap_allocations.load();
+        robot->setRobotState(q, qd);
+        successes += controller.update(k * 0.001, 0.001) ? 1 : 0;
+        allocations += test::heap_allocations.load() - before;
+    }
+    EXPECT_EQ(successes, 200);
+    EXPECT_EQ(allocations, 0) << "heap allocations in 200 cycles on a planar arm with a mimic joint";
+}

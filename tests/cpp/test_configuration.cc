@@ -17,7 +17,7 @@ robot:
   urdf_url: package://example-robot-data/robots/panda_description/urdf/panda.urdf
   base_type: fixed
   gravity: [0, 0, -9.81]
-  home_posture: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02]
+  home_posture: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02]
 controller:
   name: controller
   resolution_strategy: OneLevelWeighted
@@ -37,7 +37,7 @@ controller:
       weight: 1.0e-4
       kp: 25
       kd: 10
-      desired_position: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02]
+      desired_position: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02]
     - name: small_torques
       type: RegularisationTask
       control_variable: JointTorque
@@ -155,7 +155,7 @@ TEST(ControllerConfiguration, EveryKindOfMistakeNamesItsPath)
 TEST(ControllerConfiguration, ReportsEveryProblemAtOnce)
 {
     std::string yaml = replaced(kPandaYaml, "kd: 20", "kdd: 20");
-    yaml = replaced(yaml, "desired_position: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02]",
+    yaml = replaced(yaml, "desired_position: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02]",
                     "desired_position: [0.0, 1.0]");
     yaml = replaced(yaml, "type: JointTorqueLimitConstraint", "type: TorqueLimit");
     expectProblems(yaml, {"3 problems", "controller.tasks[0].servo.kdd", "controller.tasks[1].desired_position",

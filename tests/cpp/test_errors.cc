@@ -78,12 +78,12 @@ TEST(Errors, WrongVectorSizes)
     // (A state of the wrong size is refused without throwing: test_invalid_input.cc.)
     optim::Controller controller("c", robot);
     auto limits = controller.addConstraint<constraint::JointTorqueLimitConstraint>("torque");
-    expectError([&] { limits->setLimits(Eigen::VectorXd::Zero(3), Eigen::VectorXd::Ones(3)); }, {"torque", "size 3", "expected 9"});
+    expectError([&] { limits->setLimits(Eigen::VectorXd::Zero(3), Eigen::VectorXd::Ones(3)); }, {"torque", "size 3", "expected 8"});
     expectError([&] { limits->setLimits(Eigen::VectorXd::Ones(n), Eigen::VectorXd::Zero(n)); }, {"min <= max"});
     auto posture = controller.addTask<task::JointAccelerationTask>("posture");
     expectError([&] { posture->setDesired(Eigen::VectorXd::Zero(4), Eigen::VectorXd::Zero(4), Eigen::VectorXd::Zero(4)); },
-                {"posture", "size 4", "expected 9"});
-    expectError([&] { posture->pid()->setProportionalGain(Eigen::VectorXd::Ones(3)); }, {"proportional gain", "expected 9"});
+                {"posture", "size 4", "expected 8"});
+    expectError([&] { posture->pid()->setProportionalGain(Eigen::VectorXd::Ones(3)); }, {"proportional gain", "expected 8"});
 }
 
 TEST(Errors, UnknownOrDuplicateNames)
@@ -130,7 +130,7 @@ TEST(Errors, ARobotModelIsLoadedOnce)
 {
     auto robot = test::loadRobot(test::kPandaUrdf);
     expectError([&] { robot->loadModelFromFile(test::kTalosUrdf); }, {"already holds", "panda.urdf", "new RobotModel"});
-    EXPECT_EQ(robot->getNrOfDegreesOfFreedom(), 9);
+    EXPECT_EQ(robot->getNrOfDegreesOfFreedom(), 8);
 }
 
 TEST(Errors, AServoFrameIsCheckedWhenItIsSet)

@@ -105,10 +105,10 @@ TEST_P(InvalidInput, AFixedBaseStateWithANaNAnInfinityOrAWrongSizeIsRefused)
     }
     expectRefused(controller, *robot, time += kDt,
                   [&] { robot->setRobotState(Eigen::VectorXd::Zero(n - 1), v); },
-                  "the joint position vector has size 8, expected 9");
+                  "the joint position vector has size 7, expected 8");
     expectRefused(controller, *robot, time += kDt,
                   [&] { robot->setRobotState(q, Eigen::VectorXd::Zero(n + 2)); },
-                  "the joint velocity vector has size 11, expected 9");
+                  "the joint velocity vector has size 10, expected 8");
     EXPECT_NE(robot->getStateError().find("RobotModel"), std::string::npos) << robot->getStateError();
 
     robot->setRobotState(q, v);

@@ -10,8 +10,8 @@ from orca.task import CartesianTask, JointAccelerationTask
 PANDA = "package://example-robot-data/robots/panda_description/urdf/panda.urdf"
 HAND = "panda_hand"
 # The start posture of examples/cpp/PandaReachScenario.h.
-Q0 = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02])
-NDOF = 9
+Q0 = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02])
+NDOF = 8  # the Panda: 7 arm joints and its fingers, which move together
 KP, KD = 25.0, 10.0
 
 

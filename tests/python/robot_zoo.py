@@ -138,13 +138,24 @@ def main():
         try:
             hold = hold_posture(relative)
         except RuntimeError as error:  # a description Pinocchio refuses
-            print(f"| `{relative}` | - | refused: {str(error).splitlines()[0]} | | | |")
+            reason = str(error).splitlines()[0].split(" is ", 1)[-1]  # without the file's path
+            print(f"| `{relative}` | - | refused: {reason} | | | |")
             continue
         posture = hold.posture + (f" ({len(hold.refused)} refused before)" if hold.refused else "")
         print(f"| `{relative}` | {hold.dof} | {posture} | {1e3 * hold.max_error:.3f} | "
               f"{hold.peak_torque_share:.2f} | {len(hold.adjustments)} |", flush=True)
         for line in hold.refused:
             print(f"  refused {line}", file=sys.stderr)
+    print()
+    print("| description | dof | MuJoCo adjustments |")
+    print("|---|---|---|")
+    for relative in descriptions():
+        if is_fixed_base(relative):
+            continue
+        robot = orca.robot.RobotModel()
+        robot.loadModelFromFile(str(ROBOTS / relative), orca.robot.BaseType.Floating)
+        sim = MujocoSimulation(str(ROBOTS / relative), robot.getJointNames(), floating_base=True)
+        print(f"| `{relative}` | {robot.getNrOfDegreesOfFreedom()} | {len(sim.adjustments)} |", flush=True)
 
 
 if __name__ == "__main__":

@@ -30,7 +30,7 @@ def test_errors_surface_with_their_message():
     # Wrong sizes.
     posture = JointAccelerationTask("posture")
     controller.addTask(posture)
-    with pytest.raises(RuntimeError, match="expected 9"):
+    with pytest.raises(RuntimeError, match="expected 8"):
         posture.setDesired(np.zeros(3), np.zeros(3), np.zeros(3))
     with pytest.raises(RuntimeError, match="already added"):
         controller.addTask(posture)

@@ -13,7 +13,7 @@ from orca.task import GenericTask
 PANDA_YAML = """
 robot:
   urdf_url: package://example-robot-data/robots/panda_description/urdf/panda.urdf
-  home_posture: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02]
+  home_posture: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02]
 controller:
   tasks:
 {tasks}

@@ -56,35 +56,54 @@ def test_floating_base_state_matches_mujoco_kinematics():
             np.testing.assert_allclose(at_com, velocity[3:], atol=1e-12)
 
 
+def coupling(robot, sim):
+    """G (MuJoCo's nv x the controller's nv): MuJoCo's velocities from the
+    controller's, a mimic joint's being its multiplier times its leader's."""
+    G = np.zeros((sim.model.nv, robot.getNrOfDegreesOfFreedom()))
+    for i, name in enumerate(robot.getJointNames()):
+        G[sim.model.joint(name).dofadr[0], i] = 1.0
+    for mimic in robot.getMimicJoints():
+        G[sim.model.joint(mimic.name).dofadr[0], robot.getJointNames().index(mimic.leader)] = mimic.multiplier
+    return G
+
+
 def test_fixed_base_dynamics_match_mujoco():
+    """MuJoCo keeps the Panda's second finger as a joint of its own, tied to
+    the first by an equality: its M and forces, reduced by the coupling, are
+    the controller's."""
     robot, sim = load(PANDA, orca.robot.BaseType.Fixed)
     rng = np.random.default_rng(1)
     n = robot.getNrOfDegreesOfFreedom()
     sim.set_state(rng.uniform(robot.getJointPosMin(), robot.getJointPosMax()), rng.uniform(-1, 1, n))
     sim.send_state_to(robot)
+    G = coupling(robot, sim)
+    assert sim.model.nv == n + 1
+    finger1, finger2 = (sim.model.joint(f"panda_finger_joint{k}").qposadr[0] for k in (1, 2))
+    assert sim.data.qpos[finger2] == sim.data.qpos[finger1]  # the bridge placed the follower
     M = np.zeros((sim.model.nv, sim.model.nv))
     mujoco.mj_fullM(sim.model, sim.data, M)
-    np.testing.assert_allclose(robot.getMassMatrix(), M, atol=1e-10)
-    np.testing.assert_allclose(robot.getGeneralizedBiasForces(), sim.data.qfrc_bias, atol=1e-9)
+    np.testing.assert_allclose(robot.getMassMatrix(), G.T @ M @ G, atol=1e-10)
+    np.testing.assert_allclose(robot.getGeneralizedBiasForces(), G.T @ sim.data.qfrc_bias, atol=1e-9)
 
 
-def test_torques_are_applied_as_commanded():
-    """tau = M a + h accelerates the Panda by a (MuJoCo's unconstrained
-    acceleration: its URDF import ties the two fingers by an equality)."""
+def test_torques_are_applied_as_commanded_and_the_mimic_joint_follows():
+    """tau = M a + h accelerates the Panda by a; MuJoCo's equality drives the
+    follower finger with the leader's acceleration (ratio 1)."""
     robot, sim = load(PANDA, orca.robot.BaseType.Fixed)
     n = robot.getNrOfDegreesOfFreedom()
-    sim.set_state(np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02]))
+    sim.set_state(np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02]))
     sim.send_state_to(robot)
     a = np.linspace(-1.0, 1.0, n)
     sim.data.ctrl[:] = robot.getMassMatrix() @ a + robot.getGeneralizedBiasForces()
     mujoco.mj_forward(sim.model, sim.data)
-    np.testing.assert_allclose(sim.data.qacc_smooth, a, atol=1e-8)
+    # (MuJoCo's equality is a stiff constraint, not a rigid one: 6e-5 rad/s^2 apart.)
+    np.testing.assert_allclose(sim.data.qacc, coupling(robot, sim) @ a, atol=2e-4)
 
 
 @pytest.mark.parametrize("suffix", [".gif", ".mp4"])
 def test_video_files_are_written(tmp_path, suffix):
     robot, sim = load(PANDA, orca.robot.BaseType.Fixed)
-    sim.set_state(np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02]))
+    sim.set_state(np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02]))
     recorder = VideoRecorder(tmp_path / f"clip{suffix}", width=160, height=120)
     for k in range(10):
         sim.step(robot.getGeneralizedGravityTorques() * 0.0, 0.01)

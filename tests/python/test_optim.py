@@ -136,7 +136,7 @@ def test_fallback_policy_and_rate_limit_from_python():
     assert controller.getCommandSource() == orca.optim.CommandSource.SafeCommand
     with pytest.raises(RuntimeError, match="expected a finite value >= 0"):
         controller.setFallbackPolicy(orca.optim.FallbackPolicy(hold_cycles=1, joint_damping=-1.0))
-    with pytest.raises(RuntimeError, match="expected 9 values"):
+    with pytest.raises(RuntimeError, match="expected 8 values"):
         controller.setTorqueRateLimit(np.ones(3))
 
 

@@ -25,18 +25,18 @@ def test_cmake_prefix_path_finds_orca_and_its_dependencies():
 
 
 def reference_model():
-    """The same Panda loaded by Pinocchio's own Python bindings."""
+    """The same Panda loaded by Pinocchio's own Python bindings (its finger joint 2 follows joint 1)."""
     import cmeel
 
     robots = Path(cmeel.__file__).resolve().parent.parent / "cmeel.prefix/share/example-robot-data/robots"
-    return pinocchio.buildModelFromUrdf(str(robots / "panda_description/urdf/panda.urdf"))
+    return pinocchio.buildModelFromUrdf(str(robots / "panda_description/urdf/panda.urdf"), mimic=True)
 
 
 def test_robot_model_dynamics_match_pinocchio():
     robot = orca.robot.RobotModel("panda")
     robot.loadModelFromFile(PANDA)
     n = robot.getNrOfDegreesOfFreedom()
-    assert n == 9
+    assert n == 8  # 7 arm joints and the fingers, which move together
     rng = np.random.default_rng(0)
     q = rng.uniform(robot.getJointPosMin(), robot.getJointPosMax())
     v = rng.uniform(-1, 1, n)
@@ -61,6 +61,6 @@ def test_errors_surface_with_their_message():
     with pytest.raises(RuntimeError, match="unknown frame 'nope'"):
         robot.getTransform("nope")
     # A state is control-loop input: refused with a reason, never raised.
-    robot.setRobotState(np.zeros(3), np.zeros(9))
+    robot.setRobotState(np.zeros(3), np.zeros(8))
     assert not robot.isStateValid()
-    assert "the joint position vector has size 3, expected 9" in robot.getStateError()
+    assert "the joint position vector has size 3, expected 8" in robot.getStateError()

@@ -25,7 +25,8 @@ def test_robot_model_matches_pinocchio(reference):
     robot = panda(q, v)
 
     assert robot.getNrOfDegreesOfFreedom() == model.nv == NDOF
-    assert robot.getJointNames() == list(model.names[1:])
+    # The driven joints: all but the mimic one (panda_finger_joint2 follows panda_finger_joint1).
+    assert robot.getJointNames() == [name for joint, name in zip(model.joints[1:], model.names[1:]) if joint.nv > 0]
     np.testing.assert_array_equal(robot.getJointPos(), q)
     np.testing.assert_array_equal(robot.getJointVel(), v)
     np.testing.assert_allclose(robot.getJointPosMin(), model.lowerPositionLimit)
@@ -117,3 +118,20 @@ controller:
     # The command holds the pendulum against gravity: not the zero torque the
     # description's letter would have allowed.
     assert np.abs(controller.getJointTorqueCommand()).max() > 0.05
+
+
+def test_a_link_named_as_a_joint_is_the_frame_meant():
+    """Pinocchio makes two frames of a name a link and a joint share; the link's is meant."""
+    xml = """<robot name="same_names"><link name="base"/>
+      <link name="arm"><inertial><origin xyz="0.3 0 0"/><mass value="1"/>
+        <inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
+      <joint name="arm" type="revolute"><parent link="base"/><child link="arm"/><origin xyz="0 0 0.5"/>
+        <axis xyz="0 0 1"/><limit effort="10" velocity="2" lower="-2" upper="2"/></joint></robot>"""
+    robot = orca.robot.RobotModel()
+    robot.loadModelFromString(xml)
+    model = pinocchio.buildModelFromXML(xml)
+    assert [f.name for f in model.frames].count("arm") == 2
+    link = model.getFrameId("arm", pinocchio.FrameType.BODY)
+    assert robot.getFrameIndex("arm") == link
+    robot.setRobotState(np.array([0.7]), np.array([0.0]))
+    np.testing.assert_allclose(robot.getTransform("arm")[:3, 3], [0.0, 0.0, 0.5], atol=1e-12)

@@ -36,8 +36,8 @@ def test_yaml_and_python_controllers_give_identical_torques():
         c.activateTasksAndConstraints()
     rng = np.random.default_rng(3)
     for k in range(5):
-        q = HOME + rng.uniform(-0.05, 0.05, 9)
-        qd = rng.uniform(-0.2, 0.2, 9)
+        q = HOME + rng.uniform(-0.05, 0.05, HOME.size)
+        qd = rng.uniform(-0.2, 0.2, HOME.size)
         robot.setRobotState(q, qd)
         yaml_robot.setRobotState(q, qd)
         assert controller.update(k * 1e-3, 1e-3) and yaml_controller.update(k * 1e-3, 1e-3)
@@ -87,8 +87,8 @@ def problems_of(tmp_path, text):
     [
         (("type: JointAccelerationTask", "type: JointAccelTask"), "controller.tasks[1].type: unknown type 'JointAccelTask'"),
         (("kd: 28", "kdd: 28"), "controller.tasks[0].servo.kdd: unknown key"),
-        (("desired_position: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02]", "desired_position: [0.0, 1.0]"),
-         "controller.tasks[1].desired_position: expected a list of 9 numbers, found a list of 2"),
+        (("desired_position: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02]", "desired_position: [0.0, 1.0]"),
+         "controller.tasks[1].desired_position: expected a list of 8 numbers, found a list of 2"),
         (("control_frame: panda_hand", "control_frame: panda_palm"),
          "controller.tasks[0].servo.control_frame: RobotModel 'panda': unknown frame 'panda_palm'"),
         (("panda_description/urdf/panda.urdf", "panda_description/urdf/missing.urdf"), "robot.urdf_url: "),
@@ -147,6 +147,10 @@ def test_cli_runs_end_to_end_with_metrics_plots_and_video(tmp_path):
 def test_cli_check_lists_problems():
     good = run_cli("check", str(EXAMPLES / "panda_reach.yaml"))
     assert good.returncode == 0 and "valid" in good.stdout
+    # The driven joints, in the order of the file's per-joint lists, and the one that follows.
+    assert ("joints (8, the order of every per-joint list): panda_joint1, panda_joint2, panda_joint3, panda_joint4, "
+            "panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1") in good.stdout
+    assert "panda_finger_joint2 follows panda_finger_joint1: q = 1 q_leader + 0" in good.stdout
     bad = run_cli("check", str(ROOT / "tests" / "python" / "does_not_exist.yaml"))
     assert bad.returncode == 1 and "cannot open the file" in bad.stdout
 

@@ -156,7 +156,7 @@ def test_python_task_errors_surface_with_their_message():
         def onUpdateAffineFunction(self, current_time, dt):
             pass
 
-    with pytest.raises(RuntimeError, match=r"task 'wrong': after onResize, E is 3x2, expected 9 columns"):
+    with pytest.raises(RuntimeError, match=r"task 'wrong': after onResize, E is 3x2, expected 8 columns"):
         controller.addTask(WrongColumns("wrong", CV.JointAcceleration))
     assert [t.getName() for t in controller.getTasks()] == ["GlobalRegularisation"]
 
@@ -198,7 +198,7 @@ def test_python_task_errors_surface_with_their_message():
         def onUpdateConstraintFunction(self, current_time, dt):
             pass
 
-    with pytest.raises(RuntimeError, match=r"isBound\(\) is True but C is 1x9, expected 9x9"):
+    with pytest.raises(RuntimeError, match=r"isBound\(\) is True but C is 1x8, expected 8x8"):
         controller.addConstraint(WrongBound("wrong_bound", CV.JointTorque))
 
 

@@ -26,6 +26,21 @@ namespace orca::robot {
 /// their origin with world-aligned axes: Jacobians map nu to the frame's
 /// [linear; angular] velocity in world axes, and getFrameBiasAcc is the
 /// classical acceleration of the frame origin when dnu = 0 (dJ nu). SI units.
+///
+/// Joints. Every joint kind Pinocchio builds from a URDF is controlled.
+/// Revolute, continuous and prismatic joints have one degree of freedom
+/// each (a continuous joint's position is its angle). A planar joint has
+/// three, named <joint>_x, <joint>_y, <joint>_theta, and a floating joint
+/// below the root six, <joint>_x, _y, _z, _rx, _ry, _rz: their positions
+/// are the translation then the rotation (the angle about the plane's
+/// normal, or the rotation vector), their velocities the joint's twist in
+/// its own frame (Pinocchio's), and they have no position limits. A
+/// <mimic> joint is not a degree of freedom: it follows its leader
+/// (q = multiplier q_leader + offset, in any order of the tree), its
+/// inertia is in the leader's column and the leader's torque drives both;
+/// getMimicJoints() lists it. Trees of one-dof and free joints are computed
+/// by orca's own passes in the world frame, a tree with a planar joint by
+/// Pinocchio's algorithms (usesPinocchioAlgorithms()).
 class RobotModel {
 public:
     explicit RobotModel(std::string name = "");
@@ -76,8 +91,26 @@ public:
     int getNrOfDegreesOfFreedom() const;
     /// ndof + 6 on a floating base, ndof on a fixed one.
     int getGeneralizedVelocitySize() const;
+    /// The driven joints, one name per degree of freedom.
     const std::vector<std::string>& getJointNames() const;
+    /// A joint that follows another (URDF <mimic>) and is not a dof.
+    struct MimicJoint {
+        std::string name;
+        std::string leader; ///< a name of getJointNames()
+        double multiplier = 1.0;
+        double offset = 0.0;
+    };
+    const std::vector<MimicJoint>& getMimicJoints() const;
+    /// Whether Pinocchio's algorithms compute this model (it has a planar
+    /// joint) rather than orca's passes.
+    bool usesPinocchioAlgorithms() const;
     const Eigen::VectorXd& getJointPos() const;
+    /// The displacement from joint positions `from` to `to`, one entry per
+    /// degree of freedom, in the velocity's coordinates: to - from for a
+    /// one-dof joint, the relative motion's twist (Pinocchio's difference)
+    /// for a planar or free joint. `out` has ndof entries.
+    void getJointPosDifference(const Eigen::VectorXd& from, const Eigen::VectorXd& to,
+                               Eigen::Ref<Eigen::VectorXd> out) const;
     const Eigen::VectorXd& getJointVel() const;
     /// nu = [nu_fb ; qdot] as defined above.
     const Eigen::VectorXd& getGeneralizedVelocity() const;
