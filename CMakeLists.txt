@@ -65,6 +65,7 @@ set(ORCA_SOURCES
   src/constraint/PointContact.cc
   src/constraint/ViableJointLimitConstraint.cc
   src/controller/Controller.cc
+  src/controller/DriveCommand.cc
   src/controller/ObjectRegistry.cc
   src/controller/PairwisePriorities.cc
   src/controller/TorqueOutput.cc

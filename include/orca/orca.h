@@ -20,6 +20,7 @@
 #include <orca/constraint/LinearizedCoulombConstraint.h>
 #include <orca/constraint/PointContact.h>
 #include <orca/constraint/ViableJointLimitConstraint.h>
+#include <orca/controller/CommandMode.h>
 #include <orca/controller/Controller.h>
 #include <orca/controller/FallbackPolicy.h>
 #include <orca/formulation/BoundedRows.h>

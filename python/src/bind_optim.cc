@@ -97,6 +97,16 @@ void bindOptim(nb::module_& m)
         .value("SafeCommand", CommandSource::SafeCommand, "gravity compensation and damping")
         .def("__str__", [](CommandSource v) { return toString(v); });
 
+    nb::enum_<CommandMode>(m, "CommandMode",
+                           "What the drives get: Torque; JointImpedance (q_des, dq_des from the measured state, "
+                           "tau_ff so that the drive applies the torque command there); JointPosition and "
+                           "JointVelocity (integrated commands within the limits and the maximum step).")
+        .value("Torque", CommandMode::Torque)
+        .value("JointImpedance", CommandMode::JointImpedance)
+        .value("JointPosition", CommandMode::JointPosition)
+        .value("JointVelocity", CommandMode::JointVelocity)
+        .def("__str__", [](CommandMode v) { return toString(v); });
+
     nb::enum_<ReturnCode>(m, "ReturnCode", "Outcome of one control cycle.")
         .value("Success", ReturnCode::Success)
         .value("NotSolvedYet", ReturnCode::NotSolvedYet, "update() has not run")
@@ -248,6 +258,20 @@ void bindOptim(nb::module_& m)
              "none.")
         .def("getTorqueRateLimit", &Controller::getTorqueRateLimit)
         .def("getCommandSource", &Controller::getCommandSource, "Where the current command came from.")
+        .def("setCommandMode", &Controller::setCommandMode, "mode"_a,
+             "What the drives get (CommandMode); a new mode starts from the measured state.")
+        .def("getCommandMode", &Controller::getCommandMode)
+        .def("setDriveGains", &Controller::setDriveGains, "stiffness"_a, "damping"_a,
+             "The drives' kp and kd per joint (>= 0): JointImpedance's, and the simulated servos'.")
+        .def("getDriveStiffness", &Controller::getDriveStiffness)
+        .def("getDriveDamping", &Controller::getDriveDamping)
+        .def("setMaximumCommandStep", &Controller::setMaximumCommandStep, "step"_a,
+             "The most a position or velocity command moves per cycle (inf for none).")
+        .def("getMaximumCommandStep", &Controller::getMaximumCommandStep)
+        .def("getJointPositionCommand", &Controller::getJointPositionCommand, "q_des of the last update (a copy).")
+        .def("getJointVelocityCommand", &Controller::getJointVelocityCommand, "dq_des of the last update (a copy).")
+        .def("getJointFeedforwardTorque", &Controller::getJointFeedforwardTorque,
+             "tau_ff of the last update (a copy): with the drive's kp, kd, the torque command at the measured state.")
         .def("getErrorMessage", &Controller::getErrorMessage,
              "What the task or constraint that failed the last update raised (empty otherwise).")
         .def("solutionFound", &Controller::solutionFound)

@@ -10,6 +10,32 @@
 namespace orca::common {
 
 namespace {
+/// command_mode (torque, joint_impedance, joint_position, joint_velocity),
+/// drive_stiffness and drive_damping (one number or one per joint), and
+/// max_command_step.
+void readCommandMode(const ConfigurationNode& node, optim::Controller& controller, int ndof)
+{
+    const int mode = node.getChoice("command_mode", {"torque", "joint_impedance", "joint_position", "joint_velocity"}, 0);
+    if (mode >= 0) // (a problem is reported otherwise)
+        controller.setCommandMode(static_cast<optim::CommandMode>(mode));
+    if (node.has("drive_stiffness") || node.has("drive_damping")) {
+        const Eigen::VectorXd stiffness = node.getVector("drive_stiffness", ndof, true, Eigen::VectorXd::Zero(ndof));
+        const Eigen::VectorXd damping = node.getVector("drive_damping", ndof, true, Eigen::VectorXd::Zero(ndof));
+        try {
+            controller.setDriveGains(stiffness, damping);
+        } catch (const Error& e) {
+            node.reportError(node.has("drive_stiffness") ? "drive_stiffness" : "drive_damping", e.what());
+        }
+    }
+    if (node.has("max_command_step")) {
+        try {
+            controller.setMaximumCommandStep(node.getVector("max_command_step", ndof, true));
+        } catch (const Error& e) {
+            node.reportError("max_command_step", e.what());
+        }
+    }
+}
+
 
 std::string joinNames(const std::vector<std::string>& names)
 {
@@ -133,6 +159,7 @@ ControllerConfiguration ControllerConfiguration::fromNode(const ConfigurationNod
             node.reportError("torque_rate_limit", e.what());
         }
     }
+    readCommandMode(node, *config.controller, config.robot->getNrOfDegreesOfFreedom());
     const Factory& factory = Factory::instance();
     auto& controller = *config.controller;
     loadObjects<task::GenericTask>(

@@ -5,6 +5,7 @@
 #include <orca/robot/RobotModel.h>
 #include <orca/task/RegularisationTask.h>
 
+#include "controller/DriveCommand.h"
 #include "controller/ObjectRegistry.h"
 #include "controller/PairwisePriorities.h"
 #include "controller/TorqueOutput.h"
@@ -56,6 +57,8 @@ Controller::Controller(std::string name, std::shared_ptr<robot::RobotModel> robo
     last_gravity_.setZero(ndof);
     output_ = std::make_unique<TorqueOutput>();
     output_->resize(name_, ndof, robot_->getJointTorqueMax());
+    drive_ = std::make_unique<DriveCommand>();
+    drive_->resize(name_, ndof, robot_->getJointPosMin(), robot_->getJointPosMax(), robot_->getJointVelMax());
 }
 
 Controller::~Controller() = default;
@@ -119,6 +122,8 @@ bool Controller::update(double current_time, double dt)
     } else
         output_->afterFailure(safeCommand(), dt);
     joint_torque_command_ = output_->command();
+    drive_->update(robot_->getJointPos(), robot_->getJointVel(), joint_acceleration_command_, joint_torque_command_,
+                   solved, dt);
     if (!solved || !on_update_end_)
         return solved;
     try {
@@ -151,6 +156,19 @@ const FallbackPolicy& Controller::getFallbackPolicy() const { return output_->ge
 void Controller::setTorqueRateLimit(const Eigen::VectorXd& max_rate) { output_->setRateLimit(max_rate); }
 const Eigen::VectorXd& Controller::getTorqueRateLimit() const { return output_->getRateLimit(); }
 CommandSource Controller::getCommandSource() const { return output_->source(); }
+void Controller::setCommandMode(CommandMode mode) { drive_->setMode(mode); }
+CommandMode Controller::getCommandMode() const { return drive_->mode(); }
+void Controller::setDriveGains(const Eigen::VectorXd& stiffness, const Eigen::VectorXd& damping)
+{
+    drive_->setGains(stiffness, damping);
+}
+const Eigen::VectorXd& Controller::getDriveStiffness() const { return drive_->stiffness(); }
+const Eigen::VectorXd& Controller::getDriveDamping() const { return drive_->damping(); }
+void Controller::setMaximumCommandStep(const Eigen::VectorXd& step) { drive_->setMaximumStep(step); }
+const Eigen::VectorXd& Controller::getMaximumCommandStep() const { return drive_->maximumStep(); }
+const Eigen::VectorXd& Controller::getJointPositionCommand() const { return drive_->position(); }
+const Eigen::VectorXd& Controller::getJointVelocityCommand() const { return drive_->velocity(); }
+const Eigen::VectorXd& Controller::getJointFeedforwardTorque() const { return drive_->feedforward(); }
 
 void Controller::setProblemReduction(bool reduce) { strategy_->setProblemReduction(reduce); }
 bool Controller::getProblemReduction() const { return strategy_->getProblemReduction(); }

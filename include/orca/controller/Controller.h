@@ -1,5 +1,6 @@
 #pragma once
 
+#include <orca/controller/CommandMode.h>
 #include <orca/controller/FallbackPolicy.h>
 #include <orca/formulation/ControlVariableMapping.h>
 #include <orca/formulation/Formulation.h>
@@ -34,6 +35,7 @@ class Strategy;
 class QPAssembler;
 class PairwisePriorities;
 class TorqueOutput;
+class DriveCommand;
 
 /// The whole-body controller. Each update(t, dt) reads the robot's state,
 /// updates every active task and constraint, assembles the QP on
@@ -147,6 +149,28 @@ public:
     /// with InvalidInput, why the state was refused or which object gave a NaN.
     const std::string& getErrorMessage() const { return error_message_; }
 
+    /// What the drives get (see CommandMode; Torque by default). A new mode
+    /// starts from the measured state at the next update.
+    void setCommandMode(CommandMode mode);
+    CommandMode getCommandMode() const;
+    /// The drives' stiffness kp and damping kd per joint (JointImpedance; the
+    /// simulation's servos take them in the position and velocity modes).
+    /// orca::Error unless ndof finite values >= 0 each (zero by default).
+    void setDriveGains(const Eigen::VectorXd& stiffness, const Eigen::VectorXd& damping);
+    const Eigen::VectorXd& getDriveStiffness() const;
+    const Eigen::VectorXd& getDriveDamping() const;
+    /// The most the position (JointPosition) or velocity (JointVelocity)
+    /// command moves per cycle; +inf for none (the default). orca::Error for a
+    /// wrong size or a value <= 0.
+    void setMaximumCommandStep(const Eigen::VectorXd& step);
+    const Eigen::VectorXd& getMaximumCommandStep() const;
+    /// The commands of the last update in the current mode: q_des, dq_des and
+    /// tau_ff (JointImpedance: the drive applies getJointTorqueCommand() at the
+    /// measured state; Torque: tau_ff is the torque command).
+    const Eigen::VectorXd& getJointPositionCommand() const;
+    const Eigen::VectorXd& getJointVelocityCommand() const;
+    const Eigen::VectorXd& getJointFeedforwardTorque() const;
+
     const Eigen::VectorXd& getSolution() const { return solution_; }
     const Eigen::VectorXd& getJointTorqueCommand() const { return joint_torque_command_; }
     const Eigen::VectorXd& getJointAccelerationCommand() const { return joint_acceleration_command_; }
@@ -219,6 +243,7 @@ private:
     mutable bool reference_current_ = false;
 
     std::unique_ptr<TorqueOutput> output_;
+    std::unique_ptr<DriveCommand> drive_;
     Eigen::VectorXd solution_;
     Eigen::VectorXd solution_torque_; ///< this cycle's, before the output stage
     Eigen::VectorXd joint_torque_command_;
