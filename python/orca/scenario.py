@@ -7,6 +7,7 @@ plus what the simulation does with it, run in closed loop in MuJoCo.
       duration: 8.0             # s
       controller_period: 0.001  # s (1 kHz)
       simulation_timestep: 0.001
+      drive_rate: 4000          # Hz, drives beside Torque mode (default: every simulation step)
       initial_posture: [...]    # default: robot.home_posture
       initial_base_pose:        # floating base: the base frame's pose in the world
         {position: [0, 0, 1.02], orientation: [1, 0, 0, 0]}
@@ -130,6 +131,7 @@ class Scenario:
         self.duration = node.getDouble("duration", 5.0) if node else 5.0
         self.controller_period = node.getDouble("controller_period", 0.001) if node else 0.001
         self.simulation_timestep = node.getDouble("simulation_timestep", 0.001) if node else 0.001
+        self.drive_rate = node.getDouble("drive_rate", 0.0) if node and node.has("drive_rate") else None
         self.floor = True  # the simulation's floor (a script may take it away)
         if node is not None:
             self._check_times(node)
@@ -166,6 +168,17 @@ class Scenario:
             node.reportError("simulation_timestep", f"expected a timestep > 0 dividing controller_period "
                              f"({self.controller_period} s), found {self.simulation_timestep}")
             self.simulation_timestep = self.controller_period
+        if self.drive_rate is not None:
+            # The drives' law is evaluated on whole simulation steps, a whole
+            # number of times per control period.
+            per_period = self.controller_period * self.drive_rate
+            steps = 1.0 / (self.drive_rate * self.simulation_timestep) if self.drive_rate > 0 else 0.0
+            if not (per_period >= 1.0 - 1e-9 and abs(per_period - round(per_period)) < 1e-9
+                    and steps >= 1.0 - 1e-9 and abs(steps - round(steps)) < 1e-9):
+                node.reportError("drive_rate", f"expected a rate (Hz) that is a whole multiple of the control rate "
+                                 f"and whose period is whole simulation steps ({self.simulation_timestep} s), found "
+                                 f"{self.drive_rate}")
+                self.drive_rate = None
 
     def _read_trajectory(self, node, ndof):
         name = node.getString("task")
@@ -356,7 +369,8 @@ class Scenario:
             if record_frames is not None and t >= next_frame:
                 record_frames(sim)
                 next_frame += 1.0 / getattr(record_frames, "fps", 30.0)
-            sim.step(torque, self.controller_period)
+            sim.step_drives(controller, tau_max, self.controller_period,
+                            1.0 / self.drive_rate if self.drive_rate else None)
             if progress and (k % max(1, steps // 50) == 0 or k == steps - 1):
                 _progress_bar(k + 1, steps)
         if progress:

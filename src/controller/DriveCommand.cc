@@ -100,11 +100,13 @@ void DriveCommand::impedance(const Eigen::VectorXd& q, const Eigen::VectorXd& dq
 void DriveCommand::position(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,
                             bool solved, double dt)
 {
-    if (!started_)
+    if (!started_) { // the mode's first command starts from the measured state
         position_ = q;
+        velocity_ = dq;
+    }
     started_ = true;
     for (Eigen::Index i = 0; i < q.size(); ++i) {
-        const double wanted = solved ? dq[i] + ddq[i] * dt : 0.0; // held after a failure
+        const double wanted = solved ? velocity_[i] + ddq[i] * dt : 0.0; // held after a failure
         const double step = std::clamp(wanted * dt, -max_step_[i], max_step_[i]);
         const double next = std::clamp(position_[i] + step, position_min_[i], position_max_[i]);
         velocity_[i] = (next - position_[i]) / dt;

@@ -12,15 +12,30 @@ from orca.scenario import Scenario
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
-def _run(name):
-    """The scenario examples/NAME.yaml and what its run recorded."""
-    scenario = Scenario.from_file(EXAMPLES / f"{name}.yaml")
+def _run(name, tmp_path=None, drives=None):
+    """The scenario examples/NAME.yaml and what its run recorded; with `drives`
+    (controller keys), commanded through those drives, simulated at 4 kHz."""
+    path = EXAMPLES / f"{name}.yaml"
+    if drives is not None:
+        text = path.read_text().replace("  qp_solver: eiquadprog\n", "  qp_solver: eiquadprog\n" + drives, 1)
+        text = text.replace("\nscenario:\n", "\nscenario:\n  simulation_timestep: 0.00025\n  drive_rate: 4000\n", 1)
+        path = tmp_path / f"{name}_drives.yaml"
+        path.write_text(text)
+    scenario = Scenario.from_file(path)
     return scenario, scenario.run()
 
 
-@pytest.fixture(scope="module")
-def stand():
-    return _run("go1_stand")
+# Unitree's motor drivers run a joint impedance law at a higher rate than the
+# controller: kp 20 N.m/rad and kd 0.5 N.m.s/rad, the gains of its examples.
+IMPEDANCE = "  command_mode: joint_impedance\n  drive_stiffness: 20\n  drive_damping: 0.5\n"
+
+
+@pytest.fixture(scope="module", params=["torque", "joint_impedance"])
+def stand(request, tmp_path_factory):
+    """go1_stand as it is (torque), and through 4 kHz joint impedance drives: the same figures hold."""
+    if request.param == "torque":
+        return _run("go1_stand")
+    return _run("go1_stand", tmp_path_factory.mktemp("drives"), IMPEDANCE)
 
 
 def test_go1_stand_moves_its_trunk_through_every_reference_within_bounds(stand):

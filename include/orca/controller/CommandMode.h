@@ -15,9 +15,10 @@ namespace orca::optim {
 ///    state the drive applies exactly the torque command. After a failed
 ///    cycle ddq is taken as zero and tau is the fallback's torque.
 ///  - JointPosition: q_des for position servos, integrated from the last
-///    command (q_des += dq_des dt with dq_des = dq + ddq dt), so that a
-///    servo's steady error under load is integrated away; kept within the
-///    position limits and moving by at most the maximum step per cycle.
+///    command, not the measured state (dq_des += ddq dt, q_des += dq_des dt),
+///    so that the servo's steady error under a load (gravity) is integrated
+///    away by the tasks' feedback; kept within the position limits and moving
+///    by at most the maximum step per cycle (dq_des is the step taken).
 ///    After a failed cycle the last q_des is held (dq_des = 0).
 ///  - JointVelocity: dq_des for velocity servos, integrated from the last
 ///    command (dq_des += ddq dt), within the velocity limits, changing by at
