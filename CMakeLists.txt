@@ -92,6 +92,8 @@ set(ORCA_SOURCES
   src/robot/RobotModel.cc
   src/robot/UrdfTree.cc
   src/robot/WorldFrameDynamics.cc
+  src/runtime/RealTimeLoop.cc
+  src/runtime/SimulatedRobot.cc
   src/servo/CartesianAccelerationPID.cc
   src/servo/PIDController.cc
   src/strategy/Generalized.cc

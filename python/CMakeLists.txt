@@ -14,7 +14,8 @@ nanobind_add_module(_orca NB_STATIC
   src/bind_task.cc
   src/bind_constraint.cc
   src/bind_configuration.cc
-  src/bind_trajectory.cc)
+  src/bind_trajectory.cc
+  src/bind_runtime.cc)
 target_link_libraries(_orca PRIVATE orca)
 target_compile_options(_orca PRIVATE -Wall -Wextra)
 # Every binding file starts with nanobind, Eigen and orca's public headers:

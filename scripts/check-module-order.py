@@ -27,6 +27,7 @@ MODULES = [
     "strategy",  # the resolution strategies (one level, levels, generalized)
     "controller",  # the Controller: the cycle's order, the registry, the output stage
     "locomotion",  # footstep plans, CoM patterns, walking on top of the controller
+    "runtime",  # the real-time loop, the robot interface, the simulated robot
     "configuration",  # YAML: ConfigurationNode, the factory, ControllerConfiguration
     "python",  # the nanobind bindings, python/src
 ]

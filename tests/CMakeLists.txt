@@ -44,6 +44,7 @@ add_executable(orca_unit_tests
   cpp/test_soft_constraints.cc
   cpp/test_solver_budgets.cc
   cpp/test_command_modes.cc
+  cpp/test_runtime.cc
   cpp/test_torque_output.cc
   cpp/test_tasks.cc
   cpp/test_trajectory.cc

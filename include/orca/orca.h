@@ -39,6 +39,9 @@
 #include <orca/robot/BaseType.h>
 #include <orca/robot/PackagePaths.h>
 #include <orca/robot/RobotModel.h>
+#include <orca/runtime/RealTimeLoop.h>
+#include <orca/runtime/RobotInterface.h>
+#include <orca/runtime/SimulatedRobot.h>
 #include <orca/servo/CartesianAccelerationPID.h>
 #include <orca/servo/PIDController.h>
 #include <orca/strategy/ResolutionStrategy.h>

@@ -114,6 +114,41 @@ def _check(args):
     return 1
 
 
+def _run(args):
+    """The controller of a configuration or scenario file in the real-time loop,
+    against the simulated robot (its fixed base at the file's initial posture)."""
+    from . import runtime
+    from .scenario import Scenario
+
+    scenario = Scenario.from_file(args.config)
+    robot, controller = scenario.robot, scenario.controller
+    if robot.isFloatingBase():
+        raise RuntimeError("orca run simulates a fixed-base robot; this file's robot has a floating base")
+    period = args.period
+    simulated = runtime.SimulatedRobot(robot.getUrdfUrl(), scenario.initial_posture, period, args.substeps)
+    controller.activateTasksAndConstraints()
+    loop = runtime.RealTimeLoop(controller, robot, simulated, period)
+    if not args.no_realtime:
+        loop.requestRealTime(args.priority)
+    cycles = max(1, int(round(args.seconds / period)))
+    print(f"running {cycles} cycles at {1.0 / period:g} Hz ({args.seconds:g} s) against the simulated robot ...")
+    report = loop.run(cycles)
+    print(_loop_summary(report))
+    return 0
+
+
+def _loop_summary(report):
+    lines = [f"scheduling: {report.scheduling}; memory {'locked' if report.memory_locked else 'not locked'}",
+             f"cycles: {report.cycles}, failed: {report.failed_cycles}, overruns: {report.overruns} "
+             f"({report.missed_periods} periods missed)"]
+    for name, label in (("jitter", "period jitter (wake-up after the period's start)"),
+                        ("compute", "compute time (Controller::update)"),
+                        ("cycle", "cycle time (read, update, write)")):
+        s = getattr(report, name)
+        lines.append(f"{label}: median {s.median:.1f} us, p99 {s.p99:.1f} us, max {s.max:.1f} us")
+    return "\n".join(lines)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="orca", description="ORCA whole-body controller")
     parser.add_argument("--cmake-prefix-path", action="store_true",
@@ -128,6 +163,15 @@ def main(argv=None):
     check = commands.add_parser("check", help="validate a configuration or scenario file, reporting every problem")
     check.add_argument("config", help="YAML file")
     check.set_defaults(run=_check)
+    run = commands.add_parser("run", help="run a controller in the real-time loop against a simulated robot, "
+                                          "printing the loop's timing")
+    run.add_argument("config", help="configuration or scenario YAML file (a fixed-base robot)")
+    run.add_argument("--seconds", type=float, default=10.0, help="how long to run (10)")
+    run.add_argument("--period", type=float, default=0.001, help="the loop's period in s (0.001)")
+    run.add_argument("--substeps", type=int, default=1, help="simulation steps per period (1)")
+    run.add_argument("--priority", type=int, default=80, help="SCHED_FIFO priority asked for (80)")
+    run.add_argument("--no-realtime", action="store_true", help="do not ask for SCHED_FIFO and locked memory")
+    run.set_defaults(run=_run)
     args = parser.parse_args(argv)
     if args.cmake_prefix_path:
         from . import _paths

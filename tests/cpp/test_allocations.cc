@@ -229,3 +229,39 @@ TEST(AllocationsByJointKind, NonePerCycleWithAPlanarAndAMimicJoint)
     EXPECT_EQ(successes, 200);
     EXPECT_EQ(allocations, 0) << "heap allocations in 200 cycles on a planar arm with a mimic joint";
 }
+
+// The real-time loop with the simulated robot: nothing allocated between
+// one cycle's read and the next, once the controller has run its first cycles.
+TEST(AllocationsInTheLoop, NoneBetweenCycles)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    Eigen::VectorXd home(n);
+    home << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02;
+    optim::Controller controller("c", robot);
+    auto posture = controller.addTask<task::JointAccelerationTask>("posture");
+    posture->pid()->setProportionalGain(100.0);
+    posture->pid()->setDerivativeGain(20.0);
+    posture->setDesired(home, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n));
+    controller.addConstraint<constraint::JointTorqueLimitConstraint>("torque");
+    controller.setCommandMode(optim::CommandMode::JointImpedance);
+    controller.setDriveGains(Eigen::VectorXd::Constant(n, 50.0), Eigen::VectorXd::Constant(n, 1.0));
+    controller.activateTasksAndConstraints();
+    runtime::SimulatedRobot simulated(test::kPandaUrdf, home, 0.001, 2);
+    struct Counting : runtime::RobotInterface {
+        runtime::RobotInterface& inner;
+        std::vector<long> at_read;
+        explicit Counting(runtime::RobotInterface& r) : inner(r) { at_read.reserve(400); }
+        bool readState(robot::RobotModel& robot) override
+        {
+            at_read.push_back(test::heap_allocations.load()); // reserved: no allocation
+            return inner.readState(robot);
+        }
+        void writeCommand(const optim::Controller& c) override { inner.writeCommand(c); }
+    } counting(simulated);
+    runtime::RealTimeLoop loop(controller, *robot, counting, 0.001);
+    const auto report = loop.run(300);
+    ASSERT_EQ(report.cycles, 300);
+    EXPECT_EQ(report.failed_cycles, 0);
+    EXPECT_EQ(counting.at_read.back() - counting.at_read[5], 0) << "heap allocations in 295 cycles of the loop";
+}
