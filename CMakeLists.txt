@@ -60,6 +60,7 @@ set(ORCA_SOURCES
   src/constraint/JointBoundConstraint.cc
   src/constraint/JointPositionLimitConstraint.cc
   src/constraint/JointTorqueLimitConstraint.cc
+  src/constraint/JointTorqueRateConstraint.cc
   src/constraint/JointVelocityLimitConstraint.cc
   src/constraint/LinearizedCoulombConstraint.cc
   src/constraint/PointContact.cc

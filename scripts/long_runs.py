@@ -58,6 +58,11 @@ def panda(seconds, rng, args):
     if args.rate_limit > 0.0:
         ndof = scenario.robot.getNrOfDegreesOfFreedom()
         scenario.controller.setTorqueRateLimit(np.full(ndof, args.rate_limit))
+        rate = scenario.controller.getConstraint("TorqueRateLimit")
+        if args.soft_rate_limit > 0.0:
+            rate.makeSoft(args.soft_rate_limit)
+        elif args.soft_rate_limit < 0.0:
+            rate.makeHard()
     servo = scenario.controller.getTask("hand").servoController()
     targets = []
 
@@ -90,6 +95,9 @@ def main():
     parser.add_argument("--floor", action="store_true", help="the Panda's run with the floor (its links strike it)")
     parser.add_argument("--rate-limit", type=float, default=0.0,
                         help="N.m/s, a torque rate limit on the Panda's command (0: none; libfranka's is 1000)")
+    parser.add_argument("--soft-rate-limit", type=float, default=0.0,
+                        help="the QP's rate limit soft with this weight, or hard if < 0 (default: the "
+                             "controller's, soft at 1e4)")
     parser.add_argument("--soft-limits", type=float, default=0.0,
                         help="makes the Panda's position and velocity limits soft with this weight (0: hard)")
     args = parser.parse_args()

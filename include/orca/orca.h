@@ -16,6 +16,7 @@
 #include <orca/constraint/JointBoundConstraint.h>
 #include <orca/constraint/JointPositionLimitConstraint.h>
 #include <orca/constraint/JointTorqueLimitConstraint.h>
+#include <orca/constraint/JointTorqueRateConstraint.h>
 #include <orca/constraint/JointVelocityLimitConstraint.h>
 #include <orca/constraint/LinearizedCoulombConstraint.h>
 #include <orca/constraint/PointContact.h>

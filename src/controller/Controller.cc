@@ -1,6 +1,7 @@
 #include <orca/common/Error.h>
 #include <orca/constraint/DynamicsEquationConstraint.h>
 #include <orca/constraint/FloatingBaseNotActuatedConstraint.h>
+#include <orca/constraint/JointTorqueRateConstraint.h>
 #include <orca/controller/Controller.h>
 #include <orca/robot/RobotModel.h>
 #include <orca/task/RegularisationTask.h>
@@ -13,11 +14,13 @@
 #include "strategy/Strategy.h"
 
 #include <cmath>
+#include <limits>
 
 namespace orca::optim {
 
 namespace {
 constexpr double kDefaultGlobalRegularisation = 1e-8;
+constexpr double kTorqueRateLimitWeight = 1e4;
 } // namespace
 
 Controller::Controller(std::string name, std::shared_ptr<robot::RobotModel> robot, ResolutionStrategy strategy,
@@ -53,6 +56,7 @@ Controller::Controller(std::string name, std::shared_ptr<robot::RobotModel> robo
     joint_torque_command_.setZero(ndof);
     joint_acceleration_command_.setZero(ndof);
     solution_torque_.setZero(ndof);
+    previous_torque_.setZero(ndof);
     safe_command_.setZero(ndof);
     last_gravity_.setZero(ndof);
     output_ = std::make_unique<TorqueOutput>();
@@ -102,6 +106,18 @@ void Controller::setGlobalRegularisationWeight(double weight)
 bool Controller::update(double current_time, double dt)
 {
     bool solved = false;
+    if (rate_limit_) {
+        // Around the last command, in tau_j's terms (the gravity the command
+        // leaves to the drives added back).
+        if (output_->source() == CommandSource::NoCommand || !robot_->isStateValid()) {
+            rate_limit_->clearPreviousTorque();
+        } else {
+            previous_torque_ = joint_torque_command_;
+            if (remove_gravity_)
+                previous_torque_ += robot_->getGeneralizedGravityTorques().tail(previous_torque_.size());
+            rate_limit_->setPreviousTorque(previous_torque_, dt);
+        }
+    }
     if (!robot_->isStateValid()) {
         return_code_ = ReturnCode::InvalidInput;
         error_message_ = robot_->getStateError();
@@ -153,7 +169,27 @@ const Eigen::VectorXd& Controller::safeCommand()
 
 void Controller::setFallbackPolicy(const FallbackPolicy& policy) { output_->setFallbackPolicy(policy); }
 const FallbackPolicy& Controller::getFallbackPolicy() const { return output_->getFallbackPolicy(); }
-void Controller::setTorqueRateLimit(const Eigen::VectorXd& max_rate) { output_->setRateLimit(max_rate); }
+void Controller::setTorqueRateLimit(const Eigen::VectorXd& max_rate)
+{
+    output_->setRateLimit(max_rate); // checks it
+    const Eigen::VectorXd& rate = output_->getRateLimit();
+    if (!rate_limit_) {
+        if (rate.size() == 0)
+            return;
+        rate_limit_ = std::make_shared<constraint::JointTorqueRateConstraint>("TorqueRateLimit");
+        // Soft: held hard, it leaves no torque to brake before a position
+        // limit (the Panda long run failed half its cycles); at 1e4 none
+        // failed (docs/reliability.md).
+        rate_limit_->makeSoft(kTorqueRateLimitWeight);
+        registry_->addConstraint(rate_limit_, true);
+        const auto state = dynamics_->getState();
+        if (state == common::TaskState::Activating || state == common::TaskState::Activated)
+            rate_limit_->activate();
+    }
+    const int ndof = robot_->getNrOfDegreesOfFreedom();
+    rate_limit_->setMaximumRate(rate.size() > 0 ? rate
+                                                : Eigen::VectorXd::Constant(ndof, std::numeric_limits<double>::infinity()));
+}
 const Eigen::VectorXd& Controller::getTorqueRateLimit() const { return output_->getRateLimit(); }
 CommandSource Controller::getCommandSource() const { return output_->source(); }
 void Controller::setCommandMode(CommandMode mode) { drive_->setMode(mode); }

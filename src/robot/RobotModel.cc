@@ -2,6 +2,7 @@
 #include <orca/robot/PackagePaths.h>
 
 #include <orca/common/Error.h>
+#include <orca/math/SE3Error.h>
 #include <orca/robot/RobotModel.h>
 
 #include "robot/MimicReduction.h"
@@ -11,7 +12,6 @@
 
 #include <pinocchio/algorithm/joint-configuration.hpp>
 #include <pinocchio/multibody/model.hpp>
-#include <pinocchio/spatial/explog.hpp>
 #include <pinocchio/parsers/urdf.hpp>
 
 #include <Eigen/Geometry>
@@ -95,7 +95,7 @@ struct RobotModel::Impl {
         int idx_q = 0;
         int first_dof = 0; ///< in joint_pos
         /// Its placement for a multi-dof joint's positions p, for differences.
-        pinocchio::SE3 placement(const Eigen::VectorXd& p) const;
+        std::pair<Eigen::Matrix3d, Eigen::Vector3d> placement(const Eigen::VectorXd& p) const;
     };
     std::vector<JointCoordinates> coordinates;
     /// Per follower (a <mimic> joint), where its position sits in q, made
@@ -321,7 +321,7 @@ struct RobotModel::Impl {
                 break;
             case Kind::Free:
                 q.segment<3>(i) = joint_pos.segment<3>(d);
-                q.segment<4>(i + 3) = Eigen::Quaterniond(pinocchio::exp3(joint_pos.segment<3>(d + 3))).coeffs();
+                q.segment<4>(i + 3) = Eigen::Quaterniond(math::exp3(joint_pos.segment<3>(d + 3))).coeffs();
                 break;
             }
         }
@@ -337,12 +337,12 @@ struct RobotModel::Impl {
     }
 };
 
-pinocchio::SE3 RobotModel::Impl::JointCoordinates::placement(const Eigen::VectorXd& p) const
+std::pair<Eigen::Matrix3d, Eigen::Vector3d> RobotModel::Impl::JointCoordinates::placement(const Eigen::VectorXd& p) const
 {
     if (kind == Kind::Planar)
         return {Eigen::AngleAxisd(p[first_dof + 2], Eigen::Vector3d::UnitZ()).toRotationMatrix(),
                 Eigen::Vector3d(p[first_dof], p[first_dof + 1], 0.0)};
-    return {pinocchio::exp3(p.segment<3>(first_dof + 3)), p.segment<3>(first_dof)};
+    return {math::exp3(p.segment<3>(first_dof + 3)), p.segment<3>(first_dof)};
 }
 
 namespace {
@@ -633,13 +633,14 @@ void RobotModel::getJointPosDifference(const Eigen::VectorXd& from, const Eigen:
     for (const auto& joint : impl.coordinates) {
         if (joint.kind != Kind::Planar && joint.kind != Kind::Free)
             continue;
-        const pinocchio::Motion twist = pinocchio::log6(joint.placement(from).actInv(joint.placement(to)));
+        const auto [R_from, p_from] = joint.placement(from);
+        const auto [R_to, p_to] = joint.placement(to);
+        const math::Vector6d twist = math::log6(R_from.transpose() * R_to, R_from.transpose() * (p_to - p_from));
         if (joint.kind == Kind::Planar) {
-            out.segment<2>(joint.first_dof) = twist.linear().head<2>();
-            out[joint.first_dof + 2] = twist.angular().z();
+            out.segment<2>(joint.first_dof) = twist.head<2>();
+            out[joint.first_dof + 2] = twist[5];
         } else {
-            out.segment<3>(joint.first_dof) = twist.linear();
-            out.segment<3>(joint.first_dof + 3) = twist.angular();
+            out.segment<6>(joint.first_dof) = twist;
         }
     }
 }

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 
 using namespace orca;
@@ -149,6 +150,39 @@ TEST(TorqueOutput, TheRateLimitBoundsEveryChangeAndPassesSmallOnes)
     }
     EXPECT_TRUE(limited) << "no step was at the limit: the test checked nothing";
     EXPECT_TRUE(reached);
+}
+
+// The QP knows the rate limit: held hard, the solution itself stays within
+// rate x dt of the last command, so the output stage has nothing to cut; soft
+// (the default), it pays for each step beyond and stays far closer than
+// without the constraint.
+TEST(TorqueOutput, TheQPKeepsTheRateLimitItself)
+{
+    double largest_step[3] = {0.0, 0.0, 0.0}; // without the constraint, soft, hard
+    for (int variant = 0; variant < 3; ++variant) {
+        PandaPosture p;
+        const Eigen::VectorXd max_rate = Eigen::VectorXd::Constant(p.n, 100.0);
+        p.controller.setTorqueRateLimit(max_rate);
+        auto& constraint = *p.controller.getConstraint("TorqueRateLimit");
+        EXPECT_TRUE(constraint.isSoft());
+        if (variant == 0)
+            constraint.deactivate();
+        if (variant == 2)
+            constraint.makeHard();
+        ASSERT_TRUE(p.controller.update(0.0, kDt));
+        p.posture->setDesired(p.q0 + Eigen::VectorXd::Constant(p.n, 0.05), Eigen::VectorXd::Zero(p.n),
+                              Eigen::VectorXd::Zero(p.n));
+        Eigen::VectorXd previous = p.controller.getJointTorqueCommand();
+        for (int cycle = 1; cycle < 200; ++cycle) {
+            ASSERT_TRUE(p.controller.update(cycle * kDt, kDt)) << "variant " << variant << " cycle " << cycle;
+            largest_step[variant] = std::max(largest_step[variant], (p.solutionTorque() - previous).cwiseAbs().maxCoeff());
+            previous = p.controller.getJointTorqueCommand();
+        }
+    }
+    const double bound = 100.0 * kDt;
+    EXPECT_GT(largest_step[0], 10.0 * bound) << "the posture's jump did not need a large step";
+    EXPECT_LT(largest_step[1], 0.1 * largest_step[0]);
+    EXPECT_LT(largest_step[2], bound * (1.0 + 1e-6));
 }
 
 TEST(TorqueOutput, TheCommandStaysWithinTheTorqueLimitsWhateverTheSolution)

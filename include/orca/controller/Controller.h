@@ -26,6 +26,7 @@ class GenericTask;
 namespace orca::constraint {
 class GenericConstraint;
 class DynamicsEquationConstraint;
+class JointTorqueRateConstraint;
 }
 
 namespace orca::optim {
@@ -139,6 +140,11 @@ public:
     /// The most each joint torque may change per second (N.m/s), applied to
     /// every command after the first; +inf for none on a joint, an empty
     /// vector for none at all. orca::Error for a wrong size or a value <= 0.
+    /// The QP knows it: a constraint "TorqueRateLimit" (JointTorqueRateConstraint,
+    /// soft with the weight 1e4; getConstraint("TorqueRateLimit") to change
+    /// the weight or make it hard) keeps tau_j within rate x dt of the last
+    /// command, so the solution keeps its other limits too; the output stage
+    /// limits the command again (the fallback's command after a failure).
     void setTorqueRateLimit(const Eigen::VectorXd& max_rate);
     const Eigen::VectorXd& getTorqueRateLimit() const;
     /// Where the current command came from.
@@ -230,6 +236,7 @@ private:
     std::unique_ptr<ObjectRegistry> registry_;
     std::shared_ptr<task::GenericTask> global_regularisation_;
     std::shared_ptr<constraint::DynamicsEquationConstraint> dynamics_;
+    std::shared_ptr<constraint::JointTorqueRateConstraint> rate_limit_; ///< once a rate limit is set
     /// This cycle's active tasks (but the regularisation), in the order of
     /// formulation_.tasks, and constraints.
     std::vector<task::GenericTask*> active_tasks_;
@@ -246,6 +253,7 @@ private:
     std::unique_ptr<DriveCommand> drive_;
     Eigen::VectorXd solution_;
     Eigen::VectorXd solution_torque_; ///< this cycle's, before the output stage
+    Eigen::VectorXd previous_torque_; ///< the rate limit's centre
     Eigen::VectorXd joint_torque_command_;
     Eigen::VectorXd joint_acceleration_command_;
     Eigen::VectorXd safe_command_, last_gravity_;
