@@ -67,8 +67,13 @@ ReturnCode ProxQPSolver::solveWithinBudget(const Problem& problem)
         d.u.resize(n_in);
         solution_.setZero(n);
     }
+    // Absolute and relative to the problem's scale: ProxQP stops when the
+    // residuals are below eps_abs + eps_rel * (the largest of the terms that
+    // make them). With task weights of 1e8 (a priority emulated by weights)
+    // the terms are ~1e8 and an absolute 1e-9 is below the round-off: every
+    // solve ran out of iterations.
     d.qp->settings.eps_abs = tolerance_;
-    d.qp->settings.eps_rel = 0.0;
+    d.qp->settings.eps_rel = 1e-3 * tolerance_;
     d.qp->settings.verbose = false;
     // Its infeasibility certificates are tested at 1e-4 by default, which
     // on the contact problems flagged feasible instances as infeasible.

@@ -191,3 +191,29 @@ def test_priority_levels_from_python():
     assert controller.getTaskPriority(posture.getName(), "reach") == 1.0
     with pytest.raises(RuntimeError, match=r"\[0, 1\]"):
         controller.setTaskPriority("reach", posture.getName(), 1.5)
+
+
+@pytest.mark.parametrize("solver", list(orca.optim.QPSolverImplType))
+def test_every_backend_solves_weights_spread_from_1_to_1e8(solver):
+    """A priority emulated by weights: the hand's task at weight w over a posture
+    at weight 1, w from 1 to 1e8. Every backend solves every cycle, and the
+    hand's residual ||E x + f|| falls as its weight grows (ProxQP ran out of
+    iterations at 1e8 with an absolute tolerance only)."""
+    residuals = []
+    for weight in (1.0, 1e2, 1e4, 1e6, 1e8):
+        robot = panda(Q0, np.linspace(-0.3, 0.3, NDOF))
+        controller = orca.optim.Controller("c", robot, orca.optim.ResolutionStrategy.OneLevelWeighted, solver)
+        hand = reach_task(robot)
+        hand.setWeight(weight)
+        controller.addTask(hand)
+        posture = cpp_posture(Q0 + 0.3)  # a posture the reach cannot keep
+        controller.addTask(posture)
+        controller.addConstraint(orca.constraint.JointTorqueLimitConstraint("torque_limits"))
+        controller.activateTasksAndConstraints()
+        for k in range(5):
+            assert controller.update(k * 1e-3, 1e-3), (weight, controller.getReturnCode())
+        segment = controller.getControlVariableMapping().getSegment(hand.getControlVariable())
+        x = controller.getSolution()[segment.start:segment.start + segment.size]
+        residuals.append(np.linalg.norm(hand.getE() @ x + hand.getf()))
+    print(solver, "hand residuals:", ["%.2e" % r for r in residuals])
+    assert all(later < 0.2 * earlier for earlier, later in zip(residuals, residuals[1:]))
