@@ -198,33 +198,21 @@ class MujocoSimulation:
     def clear_external_forces(self):
         self.data.xfrc_applied[:] = 0.0
 
-    def step_drives(self, controller, torque_max, duration, drive_period=None):
+    def step_drives(self, controller, duration, drive_period=None):
         """Runs the controller's last command for `duration` seconds as its drives
-        would, by its CommandMode: torque motors (Torque); each joint's
-        impedance law kp (q_des - q) + kd (dq_des - dq) + tau_ff (JointImpedance);
-        position servos kp (q_des - q) + kd (dq_des - dq) (JointPosition);
-        velocity servos kd (dq_des - dq) (JointVelocity); kp and kd the
-        controller's drive gains. The law is evaluated from the simulated state
-        every `drive_period` seconds (default: every MuJoCo step; 0.25 ms for
-        4 kHz drives) and clamped to the motors' torque limits `torque_max`."""
-        mode = controller.getCommandMode()
-        if mode == _orca.optim.CommandMode.Torque:
+        would, by its CommandMode (Controller.getDriveTorque: the torque itself,
+        the joint impedance law, position or velocity servos with the
+        controller's drive gains, within the torque limits), evaluated from the
+        simulated state every `drive_period` seconds (default: every MuJoCo
+        step; 0.25 ms for 4 kHz drives)."""
+        if controller.getCommandMode() == _orca.optim.CommandMode.Torque:
             return self.step(controller.getJointTorqueCommand(), duration)
-        kp, kd = controller.getDriveStiffness(), controller.getDriveDamping()
-        q_des, dq_des = controller.getJointPositionCommand(), controller.getJointVelocityCommand()
-        feedforward = controller.getJointFeedforwardTorque()
-        if mode == _orca.optim.CommandMode.JointVelocity:
-            kp = np.zeros_like(kp)
-            feedforward = np.zeros_like(feedforward)
-        limit = np.where(np.isfinite(torque_max) & (np.asarray(torque_max) > 0), torque_max, np.inf)
         timestep = self.model.opt.timestep
         substeps = max(1, int(round((drive_period or timestep) / timestep)))
         steps = max(1, int(round(duration / timestep)))
         for k in range(steps):
             if k % substeps == 0:
-                q, dq = self.data.qpos[self._qpos], self.data.qvel[self._qvel]
-                law = kp * (q_des - q) + kd * (dq_des - dq) + feedforward
-                self.data.ctrl[:] = np.clip(law, -limit, limit)
+                self.data.ctrl[:] = controller.getDriveTorque(self.data.qpos[self._qpos], self.data.qvel[self._qvel])
             mujoco.mj_step(self.model, self.data)
 
     def step(self, torque, duration):

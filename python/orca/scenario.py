@@ -80,6 +80,11 @@ class Event:
     transition: float = 0.0
 
 
+
+def _whole(ratio):
+    """Whether a ratio of periods is a whole number, at least 1 (to round-off)."""
+    return ratio >= 1.0 - 1e-9 and abs(ratio - round(ratio)) < 1e-9
+
 class Scenario:
     """A controller and the simulation it runs in (see the module's doc for the format)."""
 
@@ -164,7 +169,7 @@ class Scenario:
             self.controller_period = 0.001
         # MuJoCo advances by whole steps per control period.
         ratio = self.controller_period / self.simulation_timestep if self.simulation_timestep > 0 else 0.0
-        if not (ratio >= 1.0 - 1e-9 and abs(ratio - round(ratio)) < 1e-9):
+        if not _whole(ratio):
             node.reportError("simulation_timestep", f"expected a timestep > 0 dividing controller_period "
                              f"({self.controller_period} s), found {self.simulation_timestep}")
             self.simulation_timestep = self.controller_period
@@ -173,8 +178,7 @@ class Scenario:
             # number of times per control period.
             per_period = self.controller_period * self.drive_rate
             steps = 1.0 / (self.drive_rate * self.simulation_timestep) if self.drive_rate > 0 else 0.0
-            if not (per_period >= 1.0 - 1e-9 and abs(per_period - round(per_period)) < 1e-9
-                    and steps >= 1.0 - 1e-9 and abs(steps - round(steps)) < 1e-9):
+            if not (_whole(per_period) and _whole(steps)):
                 node.reportError("drive_rate", f"expected a rate (Hz) that is a whole multiple of the control rate "
                                  f"and whose period is whole simulation steps ({self.simulation_timestep} s), found "
                                  f"{self.drive_rate}")
@@ -369,8 +373,7 @@ class Scenario:
             if record_frames is not None and t >= next_frame:
                 record_frames(sim)
                 next_frame += 1.0 / getattr(record_frames, "fps", 30.0)
-            sim.step_drives(controller, tau_max, self.controller_period,
-                            1.0 / self.drive_rate if self.drive_rate else None)
+            sim.step_drives(controller, self.controller_period, 1.0 / self.drive_rate if self.drive_rate else None)
             if progress and (k % max(1, steps // 50) == 0 or k == steps - 1):
                 _progress_bar(k + 1, steps)
         if progress:

@@ -270,6 +270,21 @@ void bindOptim(nb::module_& m)
         .def("getMaximumCommandStep", &Controller::getMaximumCommandStep)
         .def("getJointPositionCommand", &Controller::getJointPositionCommand, "q_des of the last update (a copy).")
         .def("getJointVelocityCommand", &Controller::getJointVelocityCommand, "dq_des of the last update (a copy).")
+        .def(
+            "getDriveTorque",
+            [](const Controller& c, const Eigen::VectorXd& q, const Eigen::VectorXd& dq) {
+                const auto n = c.getJointTorqueCommand().size();
+                if (q.size() != n || dq.size() != n)
+                    throw Error("Controller: getDriveTorque takes " + std::to_string(n) +
+                                " joint positions and velocities, got " + std::to_string(q.size()) + " and " +
+                                std::to_string(dq.size()));
+                Eigen::VectorXd out(n);
+                c.getDriveTorque(q, dq, out);
+                return out;
+            },
+            "q"_a, "dq"_a,
+            "The torque the drives apply at (q, dq) under the last commands, by mode (the torque, the impedance "
+            "law, a position or velocity servo with the drive gains), within the torque limits.")
         .def("getJointFeedforwardTorque", &Controller::getJointFeedforwardTorque,
              "tau_ff of the last update (a copy): with the drive's kp, kd, the torque command at the measured state.")
         .def("getErrorMessage", &Controller::getErrorMessage,

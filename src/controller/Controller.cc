@@ -62,7 +62,8 @@ Controller::Controller(std::string name, std::shared_ptr<robot::RobotModel> robo
     output_ = std::make_unique<TorqueOutput>();
     output_->resize(name_, ndof, robot_->getJointTorqueMax());
     drive_ = std::make_unique<DriveCommand>();
-    drive_->resize(name_, ndof, robot_->getJointPosMin(), robot_->getJointPosMax(), robot_->getJointVelMax());
+    drive_->resize(name_, ndof, robot_->getJointPosMin(), robot_->getJointPosMax(), robot_->getJointVelMax(),
+                   robot_->getJointTorqueMax());
 }
 
 Controller::~Controller() = default;
@@ -205,6 +206,11 @@ const Eigen::VectorXd& Controller::getMaximumCommandStep() const { return drive_
 const Eigen::VectorXd& Controller::getJointPositionCommand() const { return drive_->position(); }
 const Eigen::VectorXd& Controller::getJointVelocityCommand() const { return drive_->velocity(); }
 const Eigen::VectorXd& Controller::getJointFeedforwardTorque() const { return drive_->feedforward(); }
+void Controller::getDriveTorque(const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                                Eigen::Ref<Eigen::VectorXd> out) const
+{
+    drive_->driveTorque(q, dq, joint_torque_command_, out);
+}
 
 void Controller::setProblemReduction(bool reduce) { strategy_->setProblemReduction(reduce); }
 bool Controller::getProblemReduction() const { return strategy_->getProblemReduction(); }

@@ -20,12 +20,14 @@ const char* toString(CommandMode mode)
 }
 
 void DriveCommand::resize(const std::string& owner, int ndof, const Eigen::VectorXd& position_min,
-                          const Eigen::VectorXd& position_max, const Eigen::VectorXd& velocity_max)
+                          const Eigen::VectorXd& position_max, const Eigen::VectorXd& velocity_max,
+                          const Eigen::VectorXd& torque_max)
 {
     owner_ = owner;
     position_min_ = position_min;
     position_max_ = position_max;
     velocity_max_ = velocity_max;
+    torque_max_ = torque_max;
     stiffness_.setZero(ndof);
     damping_.setZero(ndof);
     max_step_.setConstant(ndof, std::numeric_limits<double>::infinity());
@@ -78,10 +80,25 @@ void DriveCommand::update(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, c
         position(q, dq, ddq, solved, dt);
         return;
     case CommandMode::JointVelocity:
-        if (!started_)
-            velocity_ = dq; // the mode's first command starts from the measured velocity
-        velocity(q, ddq, solved, dt);
+        velocity(q, dq, ddq, solved, dt);
         return;
+    }
+}
+
+void DriveCommand::driveTorque(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& tau,
+                               Eigen::Ref<Eigen::VectorXd> out) const
+{
+    for (Eigen::Index i = 0; i < q.size(); ++i) {
+        double torque = 0.0;
+        switch (mode_) {
+        case CommandMode::Torque: torque = tau[i]; break;
+        case CommandMode::JointImpedance:
+        case CommandMode::JointPosition: // (tau_ff is zero in the position mode)
+            torque = stiffness_[i] * (position_[i] - q[i]) + damping_[i] * (velocity_[i] - dq[i]) + feedforward_[i];
+            break;
+        case CommandMode::JointVelocity: torque = damping_[i] * (velocity_[i] - dq[i]); break;
+        }
+        out[i] = std::clamp(torque, -torque_max_[i], torque_max_[i]);
     }
 }
 
@@ -115,8 +132,11 @@ void DriveCommand::position(const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
     feedforward_.setZero();
 }
 
-void DriveCommand::velocity(const Eigen::VectorXd& q, const Eigen::VectorXd& ddq, bool solved, double dt)
+void DriveCommand::velocity(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,
+                            bool solved, double dt)
 {
+    if (!started_)
+        velocity_ = dq; // the mode's first command starts from the measured velocity
     started_ = true;
     for (Eigen::Index i = 0; i < q.size(); ++i) {
         double next = solved ? velocity_[i] + ddq[i] * dt : 0.0;

@@ -13,10 +13,11 @@ namespace orca::optim {
 /// the solution's joint accelerations and the torque command.
 class DriveCommand {
 public:
-    /// ndof joints with their position and velocity limits (+-inf: none),
-    /// for the controller named `owner` (in error messages).
+    /// ndof joints with their position, velocity and torque limits (+-inf:
+    /// none), for the controller named `owner` (in error messages).
     void resize(const std::string& owner, int ndof, const Eigen::VectorXd& position_min,
-                const Eigen::VectorXd& position_max, const Eigen::VectorXd& velocity_max);
+                const Eigen::VectorXd& position_max, const Eigen::VectorXd& velocity_max,
+                const Eigen::VectorXd& torque_max);
 
     /// A new mode starts from the measured state at its first command.
     void setMode(CommandMode mode);
@@ -37,6 +38,14 @@ public:
     void update(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,
                 const Eigen::VectorXd& tau, bool solved, double dt);
 
+    /// What the drives apply at the state (q, dq) for the last commands, by
+    /// mode: the torque command `tau`, the impedance law kp (q_des - q) +
+    /// kd (dq_des - dq) + tau_ff, a position servo kp (q_des - q) +
+    /// kd (dq_des - dq), a velocity servo kd (dq_des - dq); within the torque
+    /// limits. (For the simulations of the drives.)
+    void driveTorque(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& tau,
+                     Eigen::Ref<Eigen::VectorXd> out) const;
+
     const Eigen::VectorXd& position() const { return position_; }
     const Eigen::VectorXd& velocity() const { return velocity_; }
     const Eigen::VectorXd& feedforward() const { return feedforward_; }
@@ -46,11 +55,12 @@ private:
                    const Eigen::VectorXd& tau, bool solved, double dt);
     void position(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq, bool solved,
                   double dt);
-    void velocity(const Eigen::VectorXd& q, const Eigen::VectorXd& ddq, bool solved, double dt);
+    void velocity(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq, bool solved,
+                  double dt);
 
     std::string owner_;
     CommandMode mode_ = CommandMode::Torque;
-    Eigen::VectorXd position_min_, position_max_, velocity_max_;
+    Eigen::VectorXd position_min_, position_max_, velocity_max_, torque_max_;
     Eigen::VectorXd stiffness_, damping_, max_step_;
     Eigen::VectorXd position_, velocity_, feedforward_;
     bool started_ = false; ///< the mode's first command went out (position and velocity integrate from it)

@@ -6,15 +6,13 @@
 
 #include <Eigen/Cholesky>
 
-#include <algorithm>
-#include <cmath>
 
 namespace orca::runtime {
 
 struct SimulatedRobot::Dynamics {
     robot::RobotModel model{"simulated"};
     Eigen::LDLT<Eigen::MatrixXd> ldlt;
-    Eigen::VectorXd rhs, ddq, torque_max;
+    Eigen::VectorXd rhs, ddq;
 };
 
 SimulatedRobot::SimulatedRobot(const std::string& urdf_url, const Eigen::VectorXd& joint_pos, double period,
@@ -36,7 +34,6 @@ SimulatedRobot::SimulatedRobot(const std::string& urdf_url, const Eigen::VectorX
     dynamics_->ldlt = Eigen::LDLT<Eigen::MatrixXd>(n);
     dynamics_->rhs.setZero(n);
     dynamics_->ddq.setZero(n);
-    dynamics_->torque_max = dynamics_->model.getJointTorqueMax();
     dynamics_->model.setRobotState(q_, dq_);
 }
 
@@ -50,29 +47,10 @@ bool SimulatedRobot::readState(robot::RobotModel& robot)
 
 void SimulatedRobot::writeCommand(const optim::Controller& controller)
 {
-    using optim::CommandMode;
     auto& d = *dynamics_;
-    const CommandMode mode = controller.getCommandMode();
-    const Eigen::VectorXd& kp = controller.getDriveStiffness();
-    const Eigen::VectorXd& kd = controller.getDriveDamping();
-    const Eigen::VectorXd& q_des = controller.getJointPositionCommand();
-    const Eigen::VectorXd& dq_des = controller.getJointVelocityCommand();
     const double dt = period_ / substeps_;
     for (int step = 0; step < substeps_; ++step) {
-        for (Eigen::Index i = 0; i < q_.size(); ++i) {
-            double torque = 0.0;
-            switch (mode) {
-            case CommandMode::Torque: torque = controller.getJointTorqueCommand()[i]; break;
-            case CommandMode::JointImpedance:
-                torque = kp[i] * (q_des[i] - q_[i]) + kd[i] * (dq_des[i] - dq_[i]) +
-                         controller.getJointFeedforwardTorque()[i];
-                break;
-            case CommandMode::JointPosition: torque = kp[i] * (q_des[i] - q_[i]) + kd[i] * (dq_des[i] - dq_[i]); break;
-            case CommandMode::JointVelocity: torque = kd[i] * (dq_des[i] - dq_[i]); break;
-            }
-            const double limit = d.torque_max[i] > 0.0 ? d.torque_max[i] : std::numeric_limits<double>::infinity();
-            tau_[i] = std::clamp(torque, -limit, limit);
-        }
+        controller.getDriveTorque(q_, dq_, tau_);
         // M ddq = tau - (C + G), semi-implicit Euler.
         d.model.setRobotState(q_, dq_);
         d.ldlt.compute(d.model.getMassMatrix());

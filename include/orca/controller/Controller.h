@@ -176,6 +176,11 @@ public:
     const Eigen::VectorXd& getJointPositionCommand() const;
     const Eigen::VectorXd& getJointVelocityCommand() const;
     const Eigen::VectorXd& getJointFeedforwardTorque() const;
+    /// The torque the drives apply at the state (q, dq) under the last
+    /// commands, by mode: the torque command, the impedance law, a position
+    /// or velocity servo with the drive gains; within the torque limits. What
+    /// a simulation of the drives applies between two updates (ndof entries each).
+    void getDriveTorque(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, Eigen::Ref<Eigen::VectorXd> out) const;
 
     const Eigen::VectorXd& getSolution() const { return solution_; }
     const Eigen::VectorXd& getJointTorqueCommand() const { return joint_torque_command_; }
