@@ -98,33 +98,21 @@ void PinocchioDynamics::frameJacobian(int joint, const Eigen::Vector3d& point, E
     S.setZero(); // getJointJacobian writes the columns of the joint's support only
     pinocchio::getJointJacobian(model_, work_->data, static_cast<pinocchio::JointIndex>(joint), pinocchio::WORLD,
                                 Matrix6xRef(S));
-    // From the origin to the point: u + w x p.
-    for (Eigen::Index col = 0; col < S.cols(); ++col) {
-        J.block<3, 1>(0, col) = S.block<3, 1>(0, col) + S.block<3, 1>(3, col).cross(point);
-        J.block<3, 1>(3, col) = S.block<3, 1>(3, col);
-    }
+    for (Eigen::Index col = 0; col < S.cols(); ++col)
+        columnAt(S.col(col), point, J, col);
 }
 
 Eigen::Matrix<double, 6, 1> PinocchioDynamics::frameVelocity(int joint, const Eigen::Vector3d& point) const
 {
     const pinocchio::Motion& v = work_->velocity[joint];
-    Eigen::Matrix<double, 6, 1> velocity;
-    velocity.head<3>() = v.linear() + v.angular().cross(point);
-    velocity.tail<3>() = v.angular();
-    return velocity;
+    return velocityAt(v.linear(), v.angular(), point);
 }
 
 Eigen::Matrix<double, 6, 1> PinocchioDynamics::frameBiasAcceleration(int joint, const Eigen::Vector3d& point) const
 {
-    // The point's classical acceleration: the spatial one at the point plus
-    // w x (the point's velocity).
     const pinocchio::Motion& v = work_->velocity[joint];
     const pinocchio::Motion& a = work_->acceleration[joint];
-    const Eigen::Vector3d point_velocity = v.linear() + v.angular().cross(point);
-    Eigen::Matrix<double, 6, 1> acceleration;
-    acceleration.head<3>() = a.linear() + a.angular().cross(point) + v.angular().cross(point_velocity);
-    acceleration.tail<3>() = a.angular();
-    return acceleration;
+    return classicalAccelerationAt(v.linear(), v.angular(), a.linear(), a.angular(), point);
 }
 
 } // namespace orca::robot

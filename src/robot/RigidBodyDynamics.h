@@ -47,6 +47,36 @@ public:
     virtual const Eigen::VectorXd& biasForces() const = 0;     ///< C + G
     virtual const Eigen::VectorXd& gravityTorques() const = 0; ///< G
     virtual const Eigen::Vector3d& centerOfMass() const = 0;
+
+protected:
+    /// A body's spatial velocity (v, w) at the origin, at `point`: v + w x p.
+    static Eigen::Matrix<double, 6, 1> velocityAt(const Eigen::Vector3d& v, const Eigen::Vector3d& w,
+                                                  const Eigen::Vector3d& point)
+    {
+        Eigen::Matrix<double, 6, 1> velocity;
+        velocity.head<3>() = v + w.cross(point);
+        velocity.tail<3>() = w;
+        return velocity;
+    }
+    /// The classical acceleration of the body point at `point`, from the
+    /// body's spatial velocity (v, w) and acceleration (a, alpha) at the
+    /// origin: the spatial one at the point plus w x (the point's velocity).
+    static Eigen::Matrix<double, 6, 1> classicalAccelerationAt(const Eigen::Vector3d& v, const Eigen::Vector3d& w,
+                                                               const Eigen::Vector3d& a, const Eigen::Vector3d& alpha,
+                                                               const Eigen::Vector3d& point)
+    {
+        Eigen::Matrix<double, 6, 1> acceleration;
+        acceleration.head<3>() = a + alpha.cross(point) + w.cross(v + w.cross(point));
+        acceleration.tail<3>() = alpha;
+        return acceleration;
+    }
+    /// A Jacobian column S (at the origin) at `point`, into column `col` of J.
+    template <class Column>
+    static void columnAt(const Column& S, const Eigen::Vector3d& point, Eigen::Ref<Eigen::MatrixXd> J, Eigen::Index col)
+    {
+        J.block<3, 1>(0, col) = S.template head<3>() + S.template tail<3>().cross(point);
+        J.block<3, 1>(3, col) = S.template tail<3>();
+    }
 };
 
 } // namespace orca::robot

@@ -208,33 +208,21 @@ void WorldFrameDynamics::frameJacobian(int joint, const Eigen::Vector3d& point, 
     for (Eigen::Index col = 0; col < J.cols(); ++col)
         J.block<6, 1>(0, col).setZero();
     for (int k = joint; k > 0; k = joints_[k].parent) {
-        for (int col = joints_[k].idx_v; col < joints_[k].idx_v + joints_[k].nv; ++col) {
-            const auto S = J_.col(col);
-            J.block<3, 1>(0, col) = S.head<3>() + S.tail<3>().cross(point);
-            J.block<3, 1>(3, col) = S.tail<3>();
-        }
+        for (int col = joints_[k].idx_v; col < joints_[k].idx_v + joints_[k].nv; ++col)
+            columnAt(J_.col(col), point, J, col);
     }
 }
 
 Eigen::Matrix<double, 6, 1> WorldFrameDynamics::frameVelocity(int joint, const Eigen::Vector3d& point) const
 {
     const State& s = state_[joint];
-    Eigen::Matrix<double, 6, 1> velocity;
-    velocity.head<3>() = s.v_lin + s.v_ang.cross(point);
-    velocity.tail<3>() = s.v_ang;
-    return velocity;
+    return velocityAt(s.v_lin, s.v_ang, point);
 }
 
 Eigen::Matrix<double, 6, 1> WorldFrameDynamics::frameBiasAcceleration(int joint, const Eigen::Vector3d& point) const
 {
-    // The point's classical acceleration: the spatial one at the point
-    // plus w x (the point's velocity).
     const State& s = state_[joint];
-    const Eigen::Vector3d point_velocity = s.v_lin + s.v_ang.cross(point);
-    Eigen::Matrix<double, 6, 1> acceleration;
-    acceleration.head<3>() = s.a_lin + s.a_ang.cross(point) + s.v_ang.cross(point_velocity);
-    acceleration.tail<3>() = s.a_ang;
-    return acceleration;
+    return classicalAccelerationAt(s.v_lin, s.v_ang, s.a_lin, s.a_ang, point);
 }
 
 } // namespace orca::robot
