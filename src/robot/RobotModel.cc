@@ -304,15 +304,21 @@ struct RobotModel::Impl {
     void setConfiguration(const Eigen::VectorXd& joint_pos)
     {
         using Kind = JointCoordinates::Kind;
+        // A one-dof joint's position, an unbounded one's as (cos, sin).
+        const auto setOneDof = [this](int i, bool unbounded, double position) {
+            if (unbounded) {
+                q[i] = std::cos(position);
+                q[i + 1] = std::sin(position);
+            } else {
+                q[i] = position;
+            }
+        };
         for (const auto& joint : coordinates) {
             const int i = joint.idx_q, d = joint.first_dof;
             switch (joint.kind) {
             case Kind::OneDof:
-                q[i] = joint_pos[d];
-                break;
             case Kind::Unbounded:
-                q[i] = std::cos(joint_pos[d]);
-                q[i + 1] = std::sin(joint_pos[d]);
+                setOneDof(i, joint.kind == Kind::Unbounded, joint_pos[d]);
                 break;
             case Kind::Planar:
                 q.segment<2>(i) = joint_pos.segment<2>(d);
@@ -325,15 +331,9 @@ struct RobotModel::Impl {
                 break;
             }
         }
-        for (const auto& follower : followers) {
-            const double position = follower.multiplier * joint_pos[follower.leader_dof] + follower.offset;
-            if (follower.unbounded) {
-                q[follower.idx_q] = std::cos(position);
-                q[follower.idx_q + 1] = std::sin(position);
-            } else {
-                q[follower.idx_q] = position;
-            }
-        }
+        for (const auto& follower : followers)
+            setOneDof(follower.idx_q, follower.unbounded,
+                      follower.multiplier * joint_pos[follower.leader_dof] + follower.offset);
     }
 };
 
@@ -412,8 +412,9 @@ void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseT
                     "'; create a new RobotModel for another description");
     auto impl = std::make_unique<Impl>();
     const std::string source = url.empty() ? "the URDF string" : "'" + url + "'";
+    std::vector<UrdfMimic> mimic_tags;
     try {
-        checkUrdfTree(urdf_xml);
+        mimic_tags = readUrdfTree(urdf_xml);
         if (base == BaseType::Floating)
             pinocchio::urdf::buildModelFromXML(urdf_xml, pinocchio::JointModelFreeFlyer(), impl->model);
         else
@@ -432,7 +433,7 @@ void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseT
     // Every joint free in Pinocchio's model, the <mimic> couplings orca's own
     // (MimicReduction): Pinocchio's mimic joints need each leader parsed
     // before its followers, which Romeo's and Talos's full descriptions break.
-    impl->readJoints(first_joint, readMimicTags(urdf_xml), name_);
+    impl->readJoints(first_joint, mimic_tags, name_);
     impl->ndof = impl->nv - impl->nfb;
     for (const auto& frame : model.frames)
         impl->frame_names.push_back(frame.name);

@@ -9,7 +9,7 @@
 
 namespace orca::robot {
 
-void checkUrdfTree(const std::string& urdf_xml)
+std::vector<UrdfMimic> readUrdfTree(const std::string& urdf_xml)
 {
     namespace pt = boost::property_tree;
     pt::ptree document;
@@ -25,10 +25,14 @@ void checkUrdfTree(const std::string& urdf_xml)
         throw std::runtime_error("no <robot> element at the top");
     // child link -> (joint, parent link)
     std::map<std::string, std::pair<std::string, std::string>> parent_of;
+    std::vector<UrdfMimic> mimic_tags;
     for (const auto& [tag, element] : *robot) {
         if (tag != "joint")
             continue;
         const std::string joint = element.get("<xmlattr>.name", "");
+        if (const auto mimic = element.get_child_optional("mimic"))
+            mimic_tags.push_back({joint, mimic->get("<xmlattr>.joint", ""), mimic->get("<xmlattr>.multiplier", 1.0),
+                                  mimic->get("<xmlattr>.offset", 0.0)});
         const std::string parent = element.get("parent.<xmlattr>.link", "");
         const std::string child = element.get("child.<xmlattr>.link", "");
         if (child.empty())
@@ -47,23 +51,7 @@ void checkUrdfTree(const std::string& urdf_xml)
             at = parent_of.at(at).second;
         }
     }
-}
-
-std::vector<UrdfMimic> readMimicTags(const std::string& urdf_xml)
-{
-    namespace pt = boost::property_tree;
-    pt::ptree document;
-    std::istringstream text(urdf_xml);
-    pt::read_xml(text, document);
-    std::vector<UrdfMimic> tags;
-    for (const auto& [tag, element] : document.get_child("robot")) {
-        const auto mimic = tag == "joint" ? element.get_child_optional("mimic") : boost::none;
-        if (!mimic)
-            continue;
-        tags.push_back({element.get("<xmlattr>.name", ""), mimic->get("<xmlattr>.joint", ""),
-                        mimic->get("<xmlattr>.multiplier", 1.0), mimic->get("<xmlattr>.offset", 0.0)});
-    }
-    return tags;
+    return mimic_tags;
 }
 
 } // namespace orca::robot
