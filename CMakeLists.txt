@@ -34,6 +34,7 @@ find_package(proxsuite REQUIRED COMPONENTS proxsuite)
 find_package(eiquadprog REQUIRED)
 find_package(qpOASES REQUIRED)
 find_package(yaml-cpp REQUIRED)
+include(cmake/Daqp.cmake)
 # qpOASES' package config sets variables only: wrap them in a target like the
 # other dependencies (its headers then come in as system headers).
 if(NOT TARGET qpOASES::qpOASES)
@@ -76,6 +77,8 @@ set(ORCA_SOURCES
   src/math/ConstraintFunction.cc
   src/math/SE3Error.cc
   src/math/WeightedEuclidianNormFunction.cc
+  src/optim/ContradictoryEqualities.cc
+  src/optim/DaqpSolver.cc
   src/optim/EiquadprogSolver.cc
   src/optim/EqualityPartition.cc
   src/optim/HeldLevels.cc
@@ -160,7 +163,7 @@ function(orca_library_settings target)
   target_link_libraries(${target}
     PUBLIC Eigen3::Eigen
     PRIVATE pinocchio::pinocchio_default pinocchio::pinocchio_parsers eiquadprog::eiquadprog proxsuite::proxsuite
-            qpOASES::qpOASES yaml-cpp::yaml-cpp ${CMAKE_DL_LIBS})
+            qpOASES::qpOASES orca_daqp yaml-cpp::yaml-cpp ${CMAKE_DL_LIBS})
   target_precompile_headers(${target} PRIVATE ${ORCA_PRECOMPILED_HEADERS})
   if(ORCA_SANITIZE)
     # Under ASan, Eigen stops trusting malloc's alignment and frees with its own

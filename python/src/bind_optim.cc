@@ -66,6 +66,7 @@ void bindOptim(nb::module_& m)
         .value("proxqp", QPSolverImplType::proxqp)
         .value("eiquadprog", QPSolverImplType::eiquadprog)
         .value("qpOASES", QPSolverImplType::qpOASES)
+        .value("daqp", QPSolverImplType::daqp)
         .def("__str__", [](QPSolverImplType v) { return toString(v); });
 
     nb::enum_<ResolutionStrategy>(

@@ -110,7 +110,7 @@ ControllerConfiguration ControllerConfiguration::fromNode(const ConfigurationNod
     const ConfigurationNode node = root.child("controller");
     const std::string name = node.getString("name", "controller");
     const int strategy = node.getChoice("resolution_strategy", {"OneLevelWeighted", "MultiLevelWeighted", "Generalized"}, 0);
-    const int solver = node.getChoice("qp_solver", {"proxqp", "eiquadprog", "qpOASES"}, 1);
+    const int solver = node.getChoice("qp_solver", {"proxqp", "eiquadprog", "qpOASES", "daqp"}, 1);
     const bool remove_gravity = node.getBool("remove_gravity_torques", false);
     // Without a robot nothing below can be checked; its problem is already recorded.
     if (!config.robot) {

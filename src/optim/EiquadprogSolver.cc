@@ -1,10 +1,10 @@
 #include "optim/EiquadprogSolver.h"
 
+#include "optim/ContradictoryEqualities.h"
+
 #include <orca/optim/Problem.h>
 
 #include <eiquadprog/eiquadprog-fast.hpp>
-
-#include <Eigen/QR>
 
 #include <algorithm>
 #include <cmath>
@@ -128,18 +128,6 @@ void appendRow(std::vector<RowRun>& runs, int source, int target)
 }
 
 } // namespace
-
-/// Whether CE x + ce0 = 0 has no solution: rank [CE ce0] > rank CE (on the
-/// failure path only: it allocates).
-bool equalitiesContradict(const Eigen::MatrixXd& CE, const Eigen::VectorXd& ce0)
-{
-    Eigen::MatrixXd augmented(CE.rows(), CE.cols() + 1);
-    augmented << CE, ce0;
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_CE(CE), qr_augmented(augmented);
-    qr_CE.setThreshold(1e-9); // relative to the largest pivot
-    qr_augmented.setThreshold(1e-9);
-    return qr_augmented.rank() > qr_CE.rank();
-}
 
 struct EiquadprogSolver::Impl {
     eiquadprog::solvers::EiquadprogFast qp;
@@ -296,7 +284,8 @@ ReturnCode EiquadprogSolver::solveWithinBudget(const Problem& problem)
     // whether they contradict each other; contradictory ones (ce0 not in the
     // span of CE's rows, the rank grows with it) have no solution.
     case EIQUADPROG_FAST_REDUNDANT_EQUALITIES:
-        return equalitiesContradict(d.CE, d.ce0) ? ReturnCode::PrimalInfeasible : ReturnCode::NumericalFailure;
+        // (CE x + ce0 = 0 is CE x = -ce0.)
+        return equalitiesContradict(d.CE, -d.ce0) ? ReturnCode::PrimalInfeasible : ReturnCode::NumericalFailure;
     default: return ReturnCode::NumericalFailure;
     }
 }

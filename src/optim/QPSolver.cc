@@ -1,3 +1,4 @@
+#include "optim/DaqpSolver.h"
 #include "optim/EiquadprogSolver.h"
 #include "optim/ProxQPSolver.h"
 #include "optim/QPOASESSolver.h"
@@ -15,9 +16,10 @@ std::unique_ptr<QPSolver> QPSolver::create(QPSolverImplType type)
     case QPSolverImplType::proxqp: return std::make_unique<ProxQPSolver>();
     case QPSolverImplType::eiquadprog: return std::make_unique<EiquadprogSolver>();
     case QPSolverImplType::qpOASES: return std::make_unique<QPOASESSolver>();
+    case QPSolverImplType::daqp: return std::make_unique<DaqpSolver>();
     }
     throw Error(std::string("QPSolver: unknown backend '") + toString(type) +
-                "'; available: proxqp, eiquadprog, qpOASES");
+                "'; available: proxqp, eiquadprog, qpOASES, daqp");
 }
 
 ReturnCode QPSolver::solve(const Problem& problem)

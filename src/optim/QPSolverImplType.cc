@@ -8,6 +8,7 @@ const char* toString(QPSolverImplType type)
     case QPSolverImplType::proxqp: return "proxqp";
     case QPSolverImplType::eiquadprog: return "eiquadprog";
     case QPSolverImplType::qpOASES: return "qpOASES";
+    case QPSolverImplType::daqp: return "daqp";
     }
     return "unknown";
 }

@@ -103,7 +103,8 @@ TEST_P(Allocations, NonePerCycleAfterTheFirst)
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, Allocations,
-                         ::testing::Values(optim::QPSolverImplType::eiquadprog, optim::QPSolverImplType::proxqp),
+                         ::testing::Values(optim::QPSolverImplType::eiquadprog, optim::QPSolverImplType::proxqp,
+                                           optim::QPSolverImplType::daqp),
                          [](const auto& info) { return std::string(optim::toString(info.param)); });
 
 TEST(AllocationsByPriority, NonePerCycleAfterTheFirstWithThreeLevels)

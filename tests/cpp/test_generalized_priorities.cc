@@ -6,6 +6,7 @@
 #include "BalanceChecks.h"
 #include "ConflictingPanda.h"
 #include "TalosBalanceController.h"
+#include "Backends.h"
 #include "TestRobots.h"
 
 #include <orca/orca.h>
@@ -24,8 +25,7 @@ constexpr auto kGeneralized = optim::ResolutionStrategy::Generalized;
 class GeneralizedPriorities : public ::testing::TestWithParam<optim::QPSolverImplType> {};
 
 INSTANTIATE_TEST_SUITE_P(Backends, GeneralizedPriorities,
-                         ::testing::Values(optim::QPSolverImplType::proxqp, optim::QPSolverImplType::eiquadprog,
-                                           optim::QPSolverImplType::qpOASES),
+                         test::everyBackend(),
                          [](const auto& info) { return std::string(optim::toString(info.param)); });
 
 /// Relative distance of two vectors.

@@ -5,6 +5,7 @@
 // command stays finite and within the torque limits; the next valid cycle
 // solves again.
 #include "TalosBalanceController.h"
+#include "Backends.h"
 #include "TestRobots.h"
 
 #include <orca/orca.h>
@@ -25,8 +26,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 class InvalidInput : public ::testing::TestWithParam<optim::QPSolverImplType> {};
 
 INSTANTIATE_TEST_SUITE_P(Backends, InvalidInput,
-                         ::testing::Values(optim::QPSolverImplType::proxqp, optim::QPSolverImplType::eiquadprog,
-                                           optim::QPSolverImplType::qpOASES),
+                         test::everyBackend(),
                          [](const auto& info) { return std::string(optim::toString(info.param)); });
 
 /// update() after `input` fails with InvalidInput and a message holding

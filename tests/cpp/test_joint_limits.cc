@@ -3,6 +3,7 @@
 // simulating the braking), the QP stays feasible from any state inside the
 // limits and even from states that cannot be saved, and a joint driven
 // against its limits never crosses them.
+#include "Backends.h"
 #include "TestRobots.h"
 
 #include <orca/orca.h>
@@ -164,8 +165,7 @@ TEST_P(JointLimitsFeasibility, QPStaysFeasibleInsideAndAtTheLimitsMovingOutwardA
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, JointLimitsFeasibility,
-                         ::testing::Values(optim::QPSolverImplType::proxqp, optim::QPSolverImplType::eiquadprog,
-                                           optim::QPSolverImplType::qpOASES),
+                         test::everyBackend(),
                          [](const auto& info) { return std::string(optim::toString(info.param)); });
 
 TEST(JointLimits, AJointDrivenAgainstItsLimitsNeverCrossesThem)

@@ -1,6 +1,7 @@
 // Point contacts on a Go1 (four ball feet): the rows against their closed
 // form, Newton and Euler on the trunk, the reduced problem against the full
 // one, and the forces through a contact's ramp.
+#include "Backends.h"
 #include "TestRobots.h"
 
 #include <orca/orca.h>
@@ -350,6 +351,5 @@ TEST_P(PointContacts, ForcesMoveContinuouslyThroughTheRamps)
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, PointContacts,
-                         ::testing::Values(optim::QPSolverImplType::eiquadprog, optim::QPSolverImplType::proxqp,
-                                           optim::QPSolverImplType::qpOASES),
+                         test::everyBackend(),
                          [](const auto& info) { return std::string(optim::toString(info.param)); });

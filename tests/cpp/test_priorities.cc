@@ -6,6 +6,7 @@
 #include "ConflictingPanda.h"
 #include "BalanceChecks.h"
 #include "TalosBalanceController.h"
+#include "Backends.h"
 #include "TestRobots.h"
 
 #include <orca/orca.h>
@@ -27,8 +28,7 @@ constexpr double kDt = 0.001;
 class Priorities : public ::testing::TestWithParam<optim::QPSolverImplType> {};
 
 INSTANTIATE_TEST_SUITE_P(Backends, Priorities,
-                         ::testing::Values(optim::QPSolverImplType::proxqp, optim::QPSolverImplType::eiquadprog,
-                                           optim::QPSolverImplType::qpOASES),
+                         test::everyBackend(),
                          [](const auto& info) { return std::string(optim::toString(info.param)); });
 
 } // namespace

@@ -1,6 +1,7 @@
 // QP solutions against the closed form (no active inequality) and against
 // the KKT conditions (active torque limits), for every backend.
 #include "FixedFunctions.h"
+#include "Backends.h"
 #include "TestRobots.h"
 
 #include <orca/orca.h>
@@ -65,8 +66,7 @@ inline void PrintTo(QPSolverImplType type, std::ostream* os)
 } // namespace orca::optim
 
 INSTANTIATE_TEST_SUITE_P(Backends, QPSolver,
-                         ::testing::Values(optim::QPSolverImplType::proxqp, optim::QPSolverImplType::eiquadprog,
-                                           optim::QPSolverImplType::qpOASES),
+                         test::everyBackend(),
                          backendName);
 
 TEST_P(QPSolver, MatchesTheClosedFormWithoutActiveInequalities)
@@ -174,9 +174,14 @@ TEST_P(QPSolver, WarmStartKeepsTheSameSolution)
     EXPECT_LT((controller.getSolution() - first).norm(), 1e-6 * first.norm());
     // eiquadprog has no warm start: each solve starts from the unconstrained
     // minimiser, so only the solution is compared.
-    // The same problem again: a warm start must need fewer iterations.
+    // The same problem again: a warm start must need fewer iterations
+    // (DAQP counts one when the unconstrained minimiser is the solution,
+    // warm or cold).
     if (GetParam() != optim::QPSolverImplType::eiquadprog) {
-        EXPECT_LT(controller.getSolver().getIterations(), cold_iterations);
+        if (GetParam() == optim::QPSolverImplType::daqp && cold_iterations == 1)
+            EXPECT_EQ(controller.getSolver().getIterations(), 1);
+        else
+            EXPECT_LT(controller.getSolver().getIterations(), cold_iterations);
     }
 }
 

@@ -3,6 +3,7 @@
 // instances both give the same X, on every backend.
 #include "FixedFunctions.h"
 #include "TalosBalanceController.h"
+#include "Backends.h"
 #include "TestRobots.h"
 
 #include <orca/orca.h>
@@ -223,8 +224,7 @@ TEST_P(ReducedProblem, ContradictoryEqualitiesAreReportedAndAFullyDeterminedXIsC
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, ReducedProblem,
-                         ::testing::Values(optim::QPSolverImplType::proxqp, optim::QPSolverImplType::eiquadprog,
-                                           optim::QPSolverImplType::qpOASES),
+                         test::everyBackend(),
                          [](const auto& info) { return std::string(optim::toString(info.param)); });
 
 namespace {

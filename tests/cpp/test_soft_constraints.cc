@@ -5,6 +5,7 @@
 // solution.
 #include "FixedFunctions.h"
 #include "TalosBalanceController.h"
+#include "Backends.h"
 #include "TestRobots.h"
 
 #include <orca/orca.h>
@@ -30,9 +31,7 @@ std::string caseName(const ::testing::TestParamInfo<Case>& info)
 class SoftConstraints : public ::testing::TestWithParam<Case> {};
 
 INSTANTIATE_TEST_SUITE_P(Backends, SoftConstraints,
-                         ::testing::Combine(::testing::Values(optim::QPSolverImplType::proxqp,
-                                                              optim::QPSolverImplType::eiquadprog,
-                                                              optim::QPSolverImplType::qpOASES),
+                         ::testing::Combine(test::everyBackend(),
                                             ::testing::Bool()),
                          caseName);
 

@@ -2,6 +2,7 @@
 // running out is reported, the command stays what it was, and no backend
 // runs on (ProxQP took tens of seconds on some infeasible problems before).
 #include "TalosBalanceController.h"
+#include "Backends.h"
 #include "TestRobots.h"
 
 #include <orca/orca.h>
@@ -19,8 +20,7 @@ namespace {
 class SolverBudgets : public ::testing::TestWithParam<optim::QPSolverImplType> {};
 
 INSTANTIATE_TEST_SUITE_P(Backends, SolverBudgets,
-                         ::testing::Values(optim::QPSolverImplType::proxqp, optim::QPSolverImplType::eiquadprog,
-                                           optim::QPSolverImplType::qpOASES),
+                         test::everyBackend(),
                          [](const auto& info) { return std::string(optim::toString(info.param)); });
 
 /// Talos standing upright on both feet, or upside down (its weight would have

@@ -71,7 +71,7 @@ def test_enums_have_the_cpp_value_names():
             "Success", "NotSolvedYet", "PrimalInfeasible", "DualInfeasible", "MaxIterationsReached", "TimeBudgetExceeded",
             "InvalidInput", "NumericalFailure", "TaskFailure",
         ],
-        orca.optim.QPSolverImplType: ["proxqp", "eiquadprog", "qpOASES"],
+        orca.optim.QPSolverImplType: ["proxqp", "eiquadprog", "qpOASES", "daqp"],
         orca.optim.CommandSource: ["NoCommand", "Solution", "HeldCommand", "SafeCommand"],
         orca.optim.ResolutionStrategy: ["OneLevelWeighted", "MultiLevelWeighted", "Generalized"],
         orca.common.TaskState: ["Init", "Activating", "Activated", "Deactivating", "Deactivated", "Error"],

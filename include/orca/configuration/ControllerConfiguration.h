@@ -29,7 +29,7 @@ class ConfigurationNode;
 ///   controller:
 ///     name: controller
 ///     resolution_strategy: OneLevelWeighted
-///     qp_solver: eiquadprog       # (the default) or proxqp, qpOASES
+///     qp_solver: eiquadprog       # (the default) or proxqp, qpOASES, daqp
 ///     remove_gravity_torques: false
 ///     tasks:                      # each: name, type (a Factory name), then its parameters
 ///       - {name: reach, type: CartesianTask, weight: 1, servo: {control_frame: panda_hand, kp: 100, kd: 20}}

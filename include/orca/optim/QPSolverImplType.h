@@ -3,7 +3,7 @@
 namespace orca::optim {
 
 /// QP solver backends, all behind optim::QPSolver.
-enum class QPSolverImplType { proxqp, eiquadprog, qpOASES };
+enum class QPSolverImplType { proxqp, eiquadprog, qpOASES, daqp };
 
 const char* toString(QPSolverImplType type);
 
