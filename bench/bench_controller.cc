@@ -8,7 +8,7 @@
 //   bench_controller [--cycles N] [--warmup N]
 //                    [--scenario panda_reach|panda_reach_mimic|talos_balance|talos_balance_levels|
 //                                talos_balance_generalized]
-//                    [--backend proxqp|eiquadprog|qpOASES|tsid]
+//                    [--backend proxqp|eiquadprog|qpOASES|daqp|tsid]
 #include "HeapAllocationCounter.h"
 #include "PandaReachScenario.h"
 #include "TalosBalanceBench.h"
@@ -249,7 +249,7 @@ int main(int argc, char** argv)
     std::printf("| scenario | controller, backend | QP variables | equalities | inequalities | median [us] | p99 [us] | max [us] | allocations / cycle | failures |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     const auto solvers = {optim::QPSolverImplType::proxqp, optim::QPSolverImplType::eiquadprog,
-                          optim::QPSolverImplType::qpOASES};
+                          optim::QPSolverImplType::qpOASES, optim::QPSolverImplType::daqp};
     std::vector<std::pair<std::string, double>> ratios, levels_ratios;
     // Every scenario's contestants are timed in turns (timeInTurns): the
     // backends, TSID beside them, and for the priority levels the single
