@@ -82,6 +82,11 @@ TEST_P(Priorities, ThreeLevelsOnTalosKeepTheDynamicsAndTheContacts)
     ASSERT_TRUE(controller->update(0.0, kDt))
         << optim::toString(controller->getReturnCode()) << " at level " << controller->getNumberOfSolvedLevels();
     EXPECT_EQ(controller->getNumberOfSolvedLevels(), 3);
+    // The last QP solved, the third level's: on the first level's variables,
+    // less those the levels above hold.
+    const auto& solved = controller->getSolvedProblem();
+    EXPECT_GT(solved.getNumberOfVariables(), 0);
+    EXPECT_LE(solved.getNumberOfVariables(), controller->getProblem().getNumberOfVariables());
 
     test::expectBalanceConsistent(*controller, *robot);
     const Eigen::VectorXd& x = controller->getSolution();
