@@ -9,7 +9,7 @@ PREFIX_PATH = $$($(PYTHON) -m orca --cmake-prefix-path)
 # use the orca (and dependencies) of the current Python environment.
 CONFIGURE = cmake -U "*_DIR" -DCMAKE_PREFIX_PATH="$(PREFIX_PATH)"
 
-.PHONY: system-packages install install-test wheel demo demo-cpp test test-cpp test-python test-sanitizers fuzz bench check-modules clean
+.PHONY: system-packages install install-test wheel demo demo-cpp test test-cpp test-python test-sanitizers fuzz bench bench-build bench-python check-modules clean
 
 system-packages:
 	bash scripts/install-system-packages.sh
@@ -62,14 +62,23 @@ fuzz:
 # would otherwise wake threads inside the loop.
 TSID ?= 0
 TSID_PREFIX ?= $(CURDIR)/$(BUILD)/tsid-install
-bench: install
+bench-build: install
 	if [ "$(TSID)" = 1 ] && [ ! -d "$(TSID_PREFIX)" ]; then bench/build-tsid.sh "$(TSID_PREFIX)"; fi
 	$(CONFIGURE) -DORCA_BENCH_TSID=$(if $(filter 1,$(TSID)),ON,OFF) -Dtsid_DIR="$(TSID_PREFIX)/lib/cmake/tsid" \
 	  -S bench -B $(BUILD)/bench
 	cmake --build $(BUILD)/bench -j $(JOBS)
+bench: bench-build
 	# (libtsid's own run path is only $$ORIGIN: its dependencies are found through the wheels' lib directory)
 	OMP_NUM_THREADS=1 LD_LIBRARY_PATH="$$($(PYTHON) -m cmeel cmake)/lib" \
 	  $(BUILD)/bench/bench_controller --cycles 5000 --warmup 500
+
+# orca's cycle from Python beside PlaCo's (in a virtual environment of its
+# own, made once: PlaCo pins Pinocchio 3.8) and beside orca's C++ cycle.
+PLACO_VENV ?= $(CURDIR)/$(BUILD)/placo-venv
+bench-python: bench-build
+	if [ ! -x "$(PLACO_VENV)/bin/python" ]; then bash bench/python/setup-placo.sh "$(PLACO_VENV)"; fi
+	OMP_NUM_THREADS=1 $(PYTHON) bench/python/peers.py --placo-python "$(PLACO_VENV)/bin/python" \
+	  --bench-controller $(BUILD)/bench/bench_controller
 
 # Each module includes only the modules before it (the order is in the script).
 # Not part of `make test` until the tree follows it.
