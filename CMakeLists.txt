@@ -77,6 +77,7 @@ set(ORCA_SOURCES
   src/math/ConstraintFunction.cc
   src/math/SE3Error.cc
   src/math/WeightedEuclidianNormFunction.cc
+  src/optim/ActiveSetGuess.cc
   src/optim/ContradictoryEqualities.cc
   src/optim/DaqpSolver.cc
   src/optim/EiquadprogSolver.cc

@@ -42,6 +42,8 @@ public:
     const Problem& problem() const { return reduced_; }
     /// v = N u + v0.
     void recover(const Eigen::VectorXd& u, Eigen::VectorXd& v) const;
+    /// The u of a v on which G v = h holds (its free entries).
+    void coordinatesOf(const Eigen::VectorXd& v, Eigen::VectorXd& u) const;
 
 private:
     Eigen::MatrixXd H_;

@@ -76,6 +76,11 @@ public:
     {
         lower_levels_[level - 1]->recover(u, y);
     }
+    /// The lower level's u of a y that holds the levels above.
+    void lowerLevelCoordinates(std::size_t level, const Eigen::VectorXd& y, Eigen::VectorXd& u) const
+    {
+        lower_levels_[level - 1]->coordinatesOf(y, u);
+    }
 
     /// out = C P and offset = C p for a matrix C on the columns `columns` of
     /// X: its rows on problem()'s y.

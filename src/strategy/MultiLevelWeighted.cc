@@ -33,8 +33,8 @@ ReturnCode MultiLevelWeighted::solve(const Formulation& formulation, Eigen::Vect
     v_ = solver_->getPrimalSolution();
     held_.clear(first.getNumberOfVariables());
     held_.holdSlacks(assembler_, formulation.constraints);
-    while (lower_solvers_.size() + 1 < levels_.size())
-        lower_solvers_.push_back(QPSolver::create(solver_->getImplType()));
+    while (lower_levels_.size() + 1 < levels_.size())
+        lower_levels_.emplace_back().solver = QPSolver::create(solver_->getImplType());
     for (std::size_t k = 1; k < levels_.size(); ++k) {
         held_tasks_.clear();
         formulation.appendTasks(held_tasks_, levels_[k - 1]);
@@ -50,13 +50,28 @@ ReturnCode MultiLevelWeighted::solve(const Formulation& formulation, Eigen::Vect
             return ReturnCode::NumericalFailure;
         if (problem.getNumberOfVariables() == 0)
             continue; // the levels above determine v, and v satisfies them: it stays
-        auto& solver = *lower_solvers_[k - 1];
+        auto& level = lower_levels_[k - 1];
+        assembler_.lowerLevelCoordinates(k, v_, level.at);
+        // (The backend solves the first problem of each size itself, so
+        // that its buffers are made then, not in a later cycle.)
+        const bool sized = level.rows == problem.getNumberOfConstraints() &&
+                           level.variables == problem.getNumberOfVariables();
+        if (sized && level.guess.solve(problem, level.at, level.u)) {
+            assembler_.recoverLowerLevel(k, level.u, v_);
+            continue;
+        }
+        auto& solver = *level.solver;
         solver.setTolerance(solver_->getTolerance());
         solver.setIterationBudget(solver_->getIterationBudget());
         solver.setTimeBudget(solver_->getTimeBudget());
         code = solver.solve(problem);
         if (code != ReturnCode::Success)
             return code;
+        level.guess.reserve(problem.getNumberOfVariables(), problem.getNumberOfConstraints());
+        level.u.resize(problem.getNumberOfVariables());
+        level.guess.remember(problem, solver.getPrimalSolution());
+        level.rows = problem.getNumberOfConstraints();
+        level.variables = problem.getNumberOfVariables();
         assembler_.recoverLowerLevel(k, solver.getPrimalSolution(), v_);
     }
     assembler_.recover(v_, x);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "optim/ActiveSetGuess.h"
 #include "optim/HeldLevels.h"
 #include "strategy/Strategy.h"
 
@@ -15,6 +16,11 @@ namespace orca::optim {
 /// variables, eliminating only the rows it holds (QPAssembler::buildLowerLevel).
 /// A task meant only to regularise belongs to the lowest level: held, it
 /// would leave nothing to the levels below.
+///
+/// A lower level is first solved by guessing its active set
+/// (ActiveSetGuess: the one above's at v, else its own last one), which
+/// most often holds; the level's backend solves it when the guess fails
+/// the optimality conditions (and the first problem of each size).
 class MultiLevelWeighted : public Strategy {
 public:
     explicit MultiLevelWeighted(QPSolverImplType solver) : Strategy(solver) {}
@@ -27,8 +33,16 @@ private:
     void gatherLevel(const Formulation& formulation, int level);
 
     std::vector<int> levels_; ///< this cycle's levels, highest first
-    /// The backends of the levels below the first, each keeping its warm start.
-    std::vector<std::unique_ptr<QPSolver>> lower_solvers_;
+    /// A level below the first: its backend, keeping its warm start, and a
+    /// guess of its active set (most often the one above's at v_), tried
+    /// first; each with buffers of its own sizes.
+    struct LowerLevel {
+        std::unique_ptr<QPSolver> solver;
+        ActiveSetGuess guess;
+        Eigen::VectorXd at, u; ///< v_ in the level's variables, and its solution
+        int rows = -1, variables = -1; ///< the sizes the backend last solved
+    };
+    std::vector<LowerLevel> lower_levels_;
     std::vector<WeightedRows> cost_, held_tasks_;
     HeldLevels held_;
     Eigen::VectorXd v_; ///< the last level's solution on the first QP's variables

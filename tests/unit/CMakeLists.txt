@@ -2,6 +2,7 @@
 # link the installed liborca, whose symbols they call, compiled as its dense
 # sources are.
 add_executable(orca_private_tests
+  test_active_set_guess.cc
   test_add_gram.cc
   test_equality_partition.cc
   test_held_levels.cc

@@ -1,0 +1,196 @@
+#include "optim/ActiveSetGuess.h"
+
+#include <orca/optim/Problem.h>
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <cmath>
+
+namespace orca::optim {
+
+namespace {
+// A row is taken as active where the point is this close to its bound,
+// relative to the bound's size: the point comes from a solve at the
+// backends' tolerances (1e-9).
+constexpr double kActiveTolerance = 1e-7;
+// The result's rows must hold, and its multipliers have their sign, to
+// this tolerance relative to the size of their terms: the guess's solve is
+// direct, its errors are round-off.
+constexpr double kOptimalityTolerance = 1e-10;
+// Bounds beyond it are absent, as for every backend.
+constexpr double kInfiniteBound = 1e20;
+
+/// +1 (at its lower side), -1 (at its upper side), 0 (an equality) or 2
+/// (inactive) for a value between two bounds.
+int sideAt(double value, double lower, double upper)
+{
+    if (lower == upper)
+        return 0;
+    if (lower > -kInfiniteBound && value - lower <= kActiveTolerance * (1.0 + std::abs(lower)))
+        return 1;
+    if (upper < kInfiniteBound && upper - value <= kActiveTolerance * (1.0 + std::abs(upper)))
+        return -1;
+    return 2;
+}
+
+/// lower <= value <= upper, to the tolerance relative to the size of the
+/// terms that make the value (round-off, not a violation, is forgiven).
+bool holds(double value, double lower, double upper, double size)
+{
+    const double tolerance = kOptimalityTolerance * (1.0 + size);
+    return value >= lower - tolerance && value <= upper + tolerance;
+}
+} // namespace
+
+void ActiveSetGuess::reserve(Eigen::Index n, Eigen::Index m)
+{
+    // At most n rows can be active in a non-degenerate guess, so the
+    // matrices are sized by n only, and used through blocks.
+    if (C_.cols() != n) {
+        C_.resize(n, n);
+        Y_.resize(n, n);
+        S_.resize(n, n);
+        L_.resize(n, n);
+        d_.resize(n);
+        lambda_.resize(n);
+        w_.resize(n);
+    }
+    at_.reserve(static_cast<std::size_t>(n));
+    remembered_.reserve(static_cast<std::size_t>(n));
+    if (Au_.size() < m) {
+        Au_.resize(m);
+        row_size_.resize(m);
+    }
+}
+
+bool ActiveSetGuess::gather(const Problem& problem, const Eigen::VectorXd& point, std::vector<Active>& active)
+{
+    const auto& A = problem.getConstraintMatrix();
+    const auto& lb = problem.getVariableLowerBound();
+    const auto& ub = problem.getVariableUpperBound();
+    const Eigen::Index n = problem.getNumberOfVariables();
+    const Eigen::Index m = problem.getNumberOfConstraints();
+    active.clear();
+    const auto add = [&](Eigen::Index index, int side) {
+        if (side == 2)
+            return true;
+        if (static_cast<Eigen::Index>(active.size()) == n)
+            return false;
+        active.push_back({static_cast<int>(index), side}); // (within the reserved capacity)
+        return true;
+    };
+    auto Ap = Au_.head(m);
+    Ap.noalias() = A * point;
+    for (Eigen::Index i = 0; i < m; ++i)
+        if (!add(i, sideAt(Ap[i], problem.getLowerBound()[i], problem.getUpperBound()[i])))
+            return false;
+    for (Eigen::Index j = 0; j < n; ++j)
+        if (!add(m + j, sideAt(point[j], lb[j], ub[j])))
+            return false;
+    return true;
+}
+
+bool ActiveSetGuess::solve(const Problem& problem, const Eigen::VectorXd& at, Eigen::VectorXd& u)
+{
+    const Eigen::Index n = problem.getNumberOfVariables();
+    if (at.size() != n || n == 0 || C_.cols() != n || Au_.size() < problem.getNumberOfConstraints())
+        return false;
+    if (gather(problem, at, at_) && solveWith(problem, at_, u)) {
+        remembered_ = at_;
+        return true;
+    }
+    return !remembered_.empty() && solveWith(problem, remembered_, u);
+}
+
+void ActiveSetGuess::remember(const Problem& problem, const Eigen::VectorXd& solution)
+{
+    if (solution.size() != C_.cols() || Au_.size() < problem.getNumberOfConstraints() ||
+        !gather(problem, solution, remembered_))
+        remembered_.clear();
+}
+
+bool ActiveSetGuess::solveWith(const Problem& problem, const std::vector<Active>& active, Eigen::VectorXd& u)
+{
+    const auto& H = problem.getHessian();
+    const auto& A = problem.getConstraintMatrix();
+    const auto& lbA = problem.getLowerBound();
+    const auto& ubA = problem.getUpperBound();
+    const auto& lb = problem.getVariableLowerBound();
+    const auto& ub = problem.getVariableUpperBound();
+    const Eigen::Index n = problem.getNumberOfVariables();
+    const Eigen::Index m = problem.getNumberOfConstraints();
+    const auto k = static_cast<Eigen::Index>(active.size());
+    for (Eigen::Index a = 0; a < k; ++a) {
+        const auto [index, side] = active[static_cast<std::size_t>(a)];
+        if (index < m) {
+            C_.row(a) = A.row(index);
+            d_[a] = side >= 0 ? lbA[index] : ubA[index];
+        } else {
+            C_.row(a).setZero();
+            C_(a, index - m) = 1.0;
+            d_[a] = side >= 0 ? lb[index - m] : ub[index - m];
+        }
+    }
+
+    // H = L L'.
+    auto L = L_.topLeftCorner(n, n);
+    L = H;
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L);
+    if (llt.info() != Eigen::Success)
+        return false;
+    auto w = w_.head(n);
+    w = problem.getGradient();
+    llt.matrixL().solveInPlace(w);
+    u.resize(n); // (the caller's: the same size as its last use)
+    u = -w;
+    if (k > 0) {
+        // Y = L^-1 C', S = Y'Y, S lambda = d + Y'w, u = L^-T (Y lambda - w).
+        auto Y = Y_.leftCols(k);
+        Y = C_.topRows(k).transpose();
+        // Column by column: with a matrix right-hand side Eigen's
+        // triangular solve takes a blocking workspace from the heap.
+        for (Eigen::Index c = 0; c < k; ++c) {
+            auto column = Y.col(c);
+            llt.matrixL().solveInPlace(column);
+        }
+        auto S = S_.topLeftCorner(k, k);
+        S.noalias() = Y.transpose() * Y;
+        auto lambda = lambda_.head(k);
+        lambda = d_.head(k);
+        lambda.noalias() += Y.transpose() * w;
+        Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> schur(S);
+        if (schur.info() != Eigen::Success)
+            return false;
+        schur.solveInPlace(lambda);
+        u.noalias() += Y * lambda;
+        // Each multiplier with the sign of its side, relative to the size
+        // of the stationarity terms (H u + g = C' lambda).
+        const double scale = 1.0 + lambda.cwiseAbs().maxCoeff();
+        for (Eigen::Index a = 0; a < k; ++a)
+            if (active[static_cast<std::size_t>(a)].side * lambda[a] < -kOptimalityTolerance * scale)
+                return false;
+    }
+    llt.matrixU().solveInPlace(u);
+    if (!u.allFinite())
+        return false;
+
+    // Every row and bound holds at u (row_size: sum_j |A_ij|, column by
+    // column, A being column-major).
+    const double u_size = u.cwiseAbs().maxCoeff();
+    auto Au = Au_.head(m);
+    Au.noalias() = A * u;
+    auto row_size = row_size_.head(m);
+    row_size.setZero();
+    for (Eigen::Index j = 0; j < n; ++j)
+        row_size += A.col(j).cwiseAbs();
+    for (Eigen::Index i = 0; i < m; ++i)
+        if (!holds(Au[i], lbA[i], ubA[i], u_size * row_size[i]))
+            return false;
+    for (Eigen::Index j = 0; j < n; ++j)
+        if (!holds(u[j], lb[j], ub[j], u_size))
+            return false;
+    return true;
+}
+
+} // namespace orca::optim

@@ -1,0 +1,106 @@
+// ActiveSetGuess: a guess is kept only when it is the optimum. On a QP with
+// active inequalities and bounds (the reduced QP of RowsFixture, its
+// inequalities tightened), every accepted guess is eiquadprog's minimiser,
+// the guess at the minimiser itself is accepted, a remembered active set
+// serves when the point gives a wrong one, and wrong guesses are refused.
+#include "RowsFixture.h"
+
+#include "optim/ActiveSetGuess.h"
+#include "optim/QPAssembler.h"
+
+#include <orca/optim/QPSolver.h>
+
+#include <gtest/gtest.h>
+
+using namespace orca;
+
+namespace {
+struct TightQP : test::RowsFixture {
+    optim::QPAssembler assembler;
+    Eigen::VectorXd minimiser;
+
+    TightQP()
+    {
+        // Tight enough that some rows are active at the minimiser.
+        inequality.lowerBound().setConstant(-0.05);
+        inequality.upperBound().setConstant(0.02);
+        bound.lowerBound().setConstant(-0.1);
+        bound.upperBound().setConstant(0.1);
+        EXPECT_EQ(assembler.build(kSize, cost(), constraints()), optim::ReturnCode::Success) << assembler.error();
+        auto solver = optim::QPSolver::create(optim::QPSolverImplType::eiquadprog);
+        EXPECT_EQ(solver->solve(problem()), optim::ReturnCode::Success);
+        minimiser = solver->getPrimalSolution();
+    }
+    const optim::Problem& problem() const { return assembler.problem(); }
+
+    /// How many of the rows and bounds are at a bound at x.
+    int activeAt(const Eigen::VectorXd& x) const
+    {
+        const auto& qp = problem();
+        const Eigen::VectorXd Ax = qp.getConstraintMatrix() * x;
+        int count = 0;
+        for (Eigen::Index i = 0; i < Ax.size(); ++i)
+            count += std::min(Ax[i] - qp.getLowerBound()[i], qp.getUpperBound()[i] - Ax[i]) < 1e-9 ? 1 : 0;
+        for (Eigen::Index j = 0; j < x.size(); ++j)
+            count += std::min(x[j] - qp.getVariableLowerBound()[j], qp.getVariableUpperBound()[j] - x[j]) < 1e-9 ? 1 : 0;
+        return count;
+    }
+};
+} // namespace
+
+TEST(ActiveSetGuess, AcceptsOnlyTheMinimiser)
+{
+    TightQP qp;
+    const int n = qp.problem().getNumberOfVariables();
+    ASSERT_GT(qp.activeAt(qp.minimiser), 0) << "the test needs active constraints";
+    optim::ActiveSetGuess guess;
+    guess.reserve(n, qp.problem().getNumberOfConstraints());
+    Eigen::VectorXd u;
+
+    // At the minimiser, its own active set: accepted, the same point.
+    ASSERT_TRUE(guess.solve(qp.problem(), qp.minimiser, u));
+    EXPECT_LT((u - qp.minimiser).norm(), 1e-9 * (1.0 + qp.minimiser.norm()));
+
+    // From random points (a fresh guess each time, nothing remembered):
+    // most guesses are wrong and refused (196 of 200 with this seed, 3 rows
+    // active at the minimiser); every accepted one is the minimiser.
+    std::mt19937 rng(3);
+    std::normal_distribution<double> normal;
+    int accepted = 0, refused = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        optim::ActiveSetGuess fresh;
+        fresh.reserve(n, qp.problem().getNumberOfConstraints());
+        Eigen::VectorXd at = qp.minimiser;
+        for (int j = 0; j < n; ++j)
+            at[j] += 0.05 * normal(rng);
+        // Half of them put on a bound, so that their guesses are not empty.
+        if (trial % 2 == 0)
+            at[trial % n] = qp.problem().getVariableUpperBound()[trial % n] < 1e20
+                                ? qp.problem().getVariableUpperBound()[trial % n]
+                                : at[trial % n];
+        if (fresh.solve(qp.problem(), at, u)) {
+            ++accepted;
+            EXPECT_LT((u - qp.minimiser).norm(), 1e-8 * (1.0 + qp.minimiser.norm())) << "trial " << trial;
+        } else {
+            ++refused;
+        }
+    }
+    EXPECT_GT(refused, 0);
+    EXPECT_GT(accepted, 0) << refused << " refused";
+}
+
+TEST(ActiveSetGuess, ARememberedActiveSetServesWhenThePointGivesAWrongOne)
+{
+    TightQP qp;
+    const int n = qp.problem().getNumberOfVariables();
+    optim::ActiveSetGuess guess;
+    guess.reserve(n, qp.problem().getNumberOfConstraints());
+    Eigen::VectorXd u;
+    // The unconstrained side of nowhere: far from every bound, its guess is
+    // "nothing active", which the minimiser contradicts.
+    const Eigen::VectorXd far = Eigen::VectorXd::Constant(n, 1e3);
+    EXPECT_FALSE(guess.solve(qp.problem(), far, u));
+    guess.remember(qp.problem(), qp.minimiser);
+    ASSERT_TRUE(guess.solve(qp.problem(), far, u));
+    EXPECT_LT((u - qp.minimiser).norm(), 1e-9 * (1.0 + qp.minimiser.norm()));
+}
