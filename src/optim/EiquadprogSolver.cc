@@ -1,5 +1,6 @@
 #include "optim/EiquadprogSolver.h"
 
+#include "optim/ActiveSetGuess.h"
 #include "optim/ContradictoryEqualities.h"
 
 #include <orca/optim/Problem.h>
@@ -140,6 +141,10 @@ struct EiquadprogSolver::Impl {
     std::vector<Sides> sides; ///< per row of A, then per variable
     int rows_of_A = -1;
     bool layout_changed = true;
+    // The warm start eiquadprog lacks: the last solution's active set,
+    // tried first on a problem of the same sizes.
+    ActiveSetGuess guess;
+    int guessed_n = -1, guessed_m = -1;
 };
 
 EiquadprogSolver::EiquadprogSolver()
@@ -164,6 +169,10 @@ ReturnCode EiquadprogSolver::solveWithinBudget(const Problem& problem)
     iterations_ = 0;
     if (solution_.size() != n)
         solution_.setZero(n);
+    if (n == d.guessed_n && m == d.guessed_m && d.guess.solve(problem, solution_, d.x)) {
+        solution_ = d.x;
+        return ReturnCode::Success; // (no working-set change: 0 iterations)
+    }
 
     // Which sides of each row and each variable are present: CE and CI's
     // layout, the same from cycle to cycle unless a bound turns infinite or
@@ -273,6 +282,10 @@ ReturnCode EiquadprogSolver::solveWithinBudget(const Problem& problem)
             !isOptimal(d.qp, H, problem.getGradient(), d.CE, d.ce0, d.CI, d.ci0, d.x, d.residual))
             return ReturnCode::NumericalFailure;
         solution_ = d.x;
+        d.guess.reserve(n, m);
+        d.guess.remember(problem, d.x);
+        d.guessed_n = n;
+        d.guessed_m = m;
         return ReturnCode::Success;
     // With a positive definite H the cost is bounded below: eiquadprog says
     // UNBOUNDED when no primal or dual step can satisfy a violated
