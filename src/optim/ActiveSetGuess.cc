@@ -94,25 +94,49 @@ bool ActiveSetGuess::gather(const Problem& problem, const Eigen::VectorXd& point
 bool ActiveSetGuess::solve(const Problem& problem, const Eigen::VectorXd& at, Eigen::VectorXd& u)
 {
     const Eigen::Index n = problem.getNumberOfVariables();
-    if (at.size() != n || n == 0 || C_.cols() != n || Au_.size() < problem.getNumberOfConstraints())
+    const Eigen::Index m = problem.getNumberOfConstraints();
+    if (at.size() != n || u.size() != n || n == 0 || C_.cols() != n || Au_.size() < m)
         return false;
+    // What every guess shares: H = L L', w = L^-1 g, and the rows' sizes
+    // for the feasibility check (sum_j |A_ij|, column by column).
+    auto L = L_.topLeftCorner(n, n);
+    L = problem.getHessian();
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L);
+    if (llt.info() != Eigen::Success)
+        return false;
+    auto w = w_.head(n);
+    w = problem.getGradient();
+    L.triangularView<Eigen::Lower>().solveInPlace(w);
+    const auto& A = problem.getConstraintMatrix();
+    auto row_size = row_size_.head(m);
+    row_size.setZero();
+    for (Eigen::Index j = 0; j < n; ++j)
+        row_size += A.col(j).cwiseAbs();
+
     if (gather(problem, at, at_) && solveWith(problem, at_, u)) {
-        remembered_ = at_;
+        remembered_ = at_; // (within the reserved capacity)
+        remembered_n_ = n;
+        remembered_m_ = m;
         return true;
     }
-    return !remembered_.empty() && solveWith(problem, remembered_, u);
+    if (remembered_.empty() || remembered_n_ != n || remembered_m_ != m || !solveWith(problem, remembered_, u))
+        return false;
+    // The remembered set held: what is active at u is this cycle's.
+    if (!gather(problem, u, remembered_))
+        remembered_.clear();
+    return true;
 }
 
 void ActiveSetGuess::remember(const Problem& problem, const Eigen::VectorXd& solution)
 {
-    if (solution.size() != C_.cols() || Au_.size() < problem.getNumberOfConstraints() ||
-        !gather(problem, solution, remembered_))
+    remembered_n_ = problem.getNumberOfVariables();
+    remembered_m_ = problem.getNumberOfConstraints();
+    if (solution.size() != C_.cols() || Au_.size() < remembered_m_ || !gather(problem, solution, remembered_))
         remembered_.clear();
 }
 
 bool ActiveSetGuess::solveWith(const Problem& problem, const std::vector<Active>& active, Eigen::VectorXd& u)
 {
-    const auto& H = problem.getHessian();
     const auto& A = problem.getConstraintMatrix();
     const auto& lbA = problem.getLowerBound();
     const auto& ubA = problem.getUpperBound();
@@ -121,39 +145,34 @@ bool ActiveSetGuess::solveWith(const Problem& problem, const std::vector<Active>
     const Eigen::Index n = problem.getNumberOfVariables();
     const Eigen::Index m = problem.getNumberOfConstraints();
     const auto k = static_cast<Eigen::Index>(active.size());
+    // The guessed rows, each at the bound of its side; a guess whose side
+    // no longer matches the bounds (an equality that has opened, a side
+    // that has gone) is refused: its multiplier's sign would be unchecked.
     for (Eigen::Index a = 0; a < k; ++a) {
         const auto [index, side] = active[static_cast<std::size_t>(a)];
-        if (index < m) {
+        const bool row = index < m;
+        const double lower = row ? lbA[index] : lb[index - m];
+        const double upper = row ? ubA[index] : ub[index - m];
+        if ((side == 0) != (lower == upper) || (side > 0 && !(lower > -kInfiniteBound)) ||
+            (side < 0 && !(upper < kInfiniteBound)))
+            return false;
+        if (row) {
             C_.row(a) = A.row(index);
-            d_[a] = side >= 0 ? lbA[index] : ubA[index];
         } else {
             C_.row(a).setZero();
             C_(a, index - m) = 1.0;
-            d_[a] = side >= 0 ? lb[index - m] : ub[index - m];
         }
+        d_[a] = side >= 0 ? lower : upper;
     }
 
-    // H = L L'.
-    auto L = L_.topLeftCorner(n, n);
-    L = H;
-    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L);
-    if (llt.info() != Eigen::Success)
-        return false;
-    auto w = w_.head(n);
-    w = problem.getGradient();
-    llt.matrixL().solveInPlace(w);
-    u.resize(n); // (the caller's: the same size as its last use)
+    const auto L = L_.topLeftCorner(n, n);
+    const auto w = w_.head(n);
     u = -w;
     if (k > 0) {
         // Y = L^-1 C', S = Y'Y, S lambda = d + Y'w, u = L^-T (Y lambda - w).
         auto Y = Y_.leftCols(k);
         Y = C_.topRows(k).transpose();
-        // Column by column: with a matrix right-hand side Eigen's
-        // triangular solve takes a blocking workspace from the heap.
-        for (Eigen::Index c = 0; c < k; ++c) {
-            auto column = Y.col(c);
-            llt.matrixL().solveInPlace(column);
-        }
+        L.triangularView<Eigen::Lower>().solveInPlace(Y);
         auto S = S_.topLeftCorner(k, k);
         S.noalias() = Y.transpose() * Y;
         auto lambda = lambda_.head(k);
@@ -171,25 +190,29 @@ bool ActiveSetGuess::solveWith(const Problem& problem, const std::vector<Active>
             if (active[static_cast<std::size_t>(a)].side * lambda[a] < -kOptimalityTolerance * scale)
                 return false;
     }
-    llt.matrixU().solveInPlace(u);
+    L.triangularView<Eigen::Lower>().transpose().solveInPlace(u);
     if (!u.allFinite())
         return false;
 
-    // Every row and bound holds at u (row_size: sum_j |A_ij|, column by
-    // column, A being column-major).
+    // Every row and bound holds at u, the guessed ones at their bound (which
+    // a singular C'H^-1C that still factorised would not ensure).
     const double u_size = u.cwiseAbs().maxCoeff();
     auto Au = Au_.head(m);
     Au.noalias() = A * u;
-    auto row_size = row_size_.head(m);
-    row_size.setZero();
-    for (Eigen::Index j = 0; j < n; ++j)
-        row_size += A.col(j).cwiseAbs();
+    const auto row_size = row_size_.head(m);
     for (Eigen::Index i = 0; i < m; ++i)
         if (!holds(Au[i], lbA[i], ubA[i], u_size * row_size[i]))
             return false;
     for (Eigen::Index j = 0; j < n; ++j)
         if (!holds(u[j], lb[j], ub[j], u_size))
             return false;
+    for (Eigen::Index a = 0; a < k; ++a) {
+        const int index = active[static_cast<std::size_t>(a)].index;
+        const double value = index < m ? Au[index] : u[index - m];
+        const double size = index < m ? u_size * row_size[index] : u_size;
+        if (!holds(value, d_[a], d_[a], size))
+            return false;
+    }
     return true;
 }
 

@@ -9,22 +9,26 @@ namespace orca::optim {
 class Problem;
 
 /// A QP solved by guessing its active set, for when good guesses are at
-/// hand: for a level of a cascade, the constraints at a bound at the level
-/// above's solution, and the ones this level's last solution had. The
+/// hand: the constraints at a bound at a given point (for a level of a
+/// cascade, the level above's solution; for a controller's QP, the last
+/// cycle's), else the active set of the last solution remembered. The
 /// guessed rows are held as equalities,
 ///     min 1/2 u'H u + g'u  s.t.  C u = d,
 /// solved through the Cholesky factor of H (H = L L', Y = L^-1 C',
 /// Y'Y lambda = d + Y' L^-1 g, u = L^-T (Y lambda - L^-1 g)), and the result
 /// kept only if it meets the optimality conditions of the whole QP: every
-/// row and bound holds, and every multiplier has the sign of its side
-/// (lambda >= 0 on a lower bound, <= 0 on an upper one). H being positive
-/// definite, such a u is the minimiser. Otherwise (a constraint the guess
-/// missed or one it should have let go, H or C'H^-1C singular) solve()
-/// says no and the caller asks a backend. Allocates only in reserve().
+/// row and bound holds, the guessed ones at their bound, and every
+/// multiplier has the sign of its side (lambda >= 0 on a lower bound, <= 0
+/// on an upper one, either on an equality). H being positive definite, such
+/// a u is the minimiser. Otherwise (a constraint the guess missed or one it
+/// should have let go, a guess that no longer matches the bounds, H or
+/// C'H^-1C not positive definite) solve() says no and the caller asks a
+/// backend. Allocates only in reserve().
 class ActiveSetGuess {
 public:
-    /// The minimiser into u when the active set at `at`, or the one last
-    /// remembered, is the optimum's.
+    /// The minimiser into u (of the problem's size already) when the active
+    /// set at `at`, or the one remembered for a problem of these sizes, is
+    /// the optimum's.
     bool solve(const Problem& problem, const Eigen::VectorXd& at, Eigen::VectorXd& u);
     /// Keeps the active set at `solution` (a backend's) for the next solve.
     void remember(const Problem& problem, const Eigen::VectorXd& solution);
@@ -41,10 +45,12 @@ private:
     /// The constraints at a bound at `point` into `active`; false if more
     /// than n (degenerate: the backend's to sort out).
     bool gather(const Problem& problem, const Eigen::VectorXd& point, std::vector<Active>& active);
-    /// The QP with `active` held, into u, if it is the optimum.
+    /// The QP with `active` held, into u, if it is the optimum (H's factor
+    /// and the rows' sizes already made by solve()).
     bool solveWith(const Problem& problem, const std::vector<Active>& active, Eigen::VectorXd& u);
 
     std::vector<Active> at_, remembered_;
+    Eigen::Index remembered_n_ = -1, remembered_m_ = -1; ///< the sizes of the problem remembered_ is of
     // n x n, n: the variables (k <= n active rows, their first k rows or columns).
     Eigen::MatrixXd L_;              ///< H's Cholesky factor
     Eigen::MatrixXd C_, Y_, S_;      ///< the active rows, L^-1 C', Y'Y

@@ -97,7 +97,9 @@ DaqpSolver::DaqpSolver()
     // The equalities eliminated (the dynamics, the contacts): without it,
     // the least-distance form of a full problem (a regularisation of 1e-8
     // beside soft weights of 1e4) was reported infeasible where it is not.
-    // The elimination's buffers are allocated in the first solves only.
+    // On a problem with equality rows (no reduction: setProblemReduction(
+    // false)) DAQP forms the elimination again at every update, allocating;
+    // the reduced problems have none, and nothing is allocated per cycle.
     s.eq_reduction = DAQP_EQ_REDUCTION_ON;
     s.presolve = 0; // (for mixed-integer problems only)
 }

@@ -144,7 +144,6 @@ struct EiquadprogSolver::Impl {
     // The warm start eiquadprog lacks: the last solution's active set,
     // tried first on a problem of the same sizes.
     ActiveSetGuess guess;
-    int guessed_n = -1, guessed_m = -1;
 };
 
 EiquadprogSolver::EiquadprogSolver()
@@ -169,7 +168,7 @@ ReturnCode EiquadprogSolver::solveWithinBudget(const Problem& problem)
     iterations_ = 0;
     if (solution_.size() != n)
         solution_.setZero(n);
-    if (n == d.guessed_n && m == d.guessed_m && d.guess.solve(problem, solution_, d.x)) {
+    if (d.guess.solve(problem, solution_, d.x)) {
         solution_ = d.x;
         return ReturnCode::Success; // (no working-set change: 0 iterations)
     }
@@ -284,8 +283,6 @@ ReturnCode EiquadprogSolver::solveWithinBudget(const Problem& problem)
         solution_ = d.x;
         d.guess.reserve(n, m);
         d.guess.remember(problem, d.x);
-        d.guessed_n = n;
-        d.guessed_m = m;
         return ReturnCode::Success;
     // With a positive definite H the cost is bounded below: eiquadprog says
     // UNBOUNDED when no primal or dual step can satisfy a violated

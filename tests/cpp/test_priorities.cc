@@ -82,11 +82,6 @@ TEST_P(Priorities, ThreeLevelsOnTalosKeepTheDynamicsAndTheContacts)
     ASSERT_TRUE(controller->update(0.0, kDt))
         << optim::toString(controller->getReturnCode()) << " at level " << controller->getNumberOfSolvedLevels();
     EXPECT_EQ(controller->getNumberOfSolvedLevels(), 3);
-    // The last QP solved, the third level's: on the first level's variables,
-    // less those the levels above hold.
-    const auto& solved = controller->getSolvedProblem();
-    EXPECT_GT(solved.getNumberOfVariables(), 0);
-    EXPECT_LE(solved.getNumberOfVariables(), controller->getProblem().getNumberOfVariables());
 
     test::expectBalanceConsistent(*controller, *robot);
     const Eigen::VectorXd& x = controller->getSolution();
@@ -96,6 +91,11 @@ TEST_P(Priorities, ThreeLevelsOnTalosKeepTheDynamicsAndTheContacts)
     for (const std::string name : {"torso", "momentum", "posture", "wrenches"})
         alone->removeTask(name);
     ASSERT_TRUE(alone->update(0.0, kDt));
+    // The last QP solved, the third level's: the first level's variables
+    // (alone's only QP, the same constraints) less those the levels above hold.
+    const int first_level_variables = alone->getSolvedProblem().getNumberOfVariables();
+    EXPECT_GT(controller->getSolvedProblem().getNumberOfVariables(), 0);
+    EXPECT_LT(controller->getSolvedProblem().getNumberOfVariables(), first_level_variables);
     const auto& com = *controller->getTask("com");
     EXPECT_LT(std::abs(residual(com, x).norm() - residual(*alone->getTask("com"), alone->getSolution()).norm()), 1e-6);
 }

@@ -172,17 +172,16 @@ TEST_P(QPSolver, WarmStartKeepsTheSameSolution)
     const int cold_iterations = controller.getSolver().getIterations();
     ASSERT_TRUE(controller.update(0.001, 0.001));
     EXPECT_LT((controller.getSolution() - first).norm(), 1e-6 * first.norm());
-    // eiquadprog has no warm start: each solve starts from the unconstrained
-    // minimiser, so only the solution is compared.
     // The same problem again: a warm start must need fewer iterations
     // (DAQP counts one when the unconstrained minimiser is the solution,
-    // warm or cold).
-    if (GetParam() != optim::QPSolverImplType::eiquadprog) {
-        if (GetParam() == optim::QPSolverImplType::daqp && cold_iterations == 1)
-            EXPECT_EQ(controller.getSolver().getIterations(), 1);
-        else
-            EXPECT_LT(controller.getSolver().getIterations(), cold_iterations);
-    }
+    // warm or cold). eiquadprog tries the last active set before its own
+    // cold solve, which holds here: no working-set change.
+    if (GetParam() == optim::QPSolverImplType::eiquadprog)
+        EXPECT_EQ(controller.getSolver().getIterations(), 0);
+    else if (GetParam() == optim::QPSolverImplType::daqp && cold_iterations == 1)
+        EXPECT_EQ(controller.getSolver().getIterations(), 1);
+    else
+        EXPECT_LT(controller.getSolver().getIterations(), cold_iterations);
 }
 
 TEST_P(QPSolver, ReportsContradictoryEqualitiesWithoutThrowing)

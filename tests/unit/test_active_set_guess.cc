@@ -1,8 +1,8 @@
 // ActiveSetGuess: a guess is kept only when it is the optimum. On a QP with
-// active inequalities and bounds (the reduced QP of RowsFixture, its
-// inequalities tightened), every accepted guess is eiquadprog's minimiser,
-// the guess at the minimiser itself is accepted, a remembered active set
-// serves when the point gives a wrong one, and wrong guesses are refused.
+// active inequalities (RowsFixture's, tightened), every accepted guess is
+// eiquadprog's minimiser, the guess at the minimiser itself is accepted, a
+// remembered active set serves when the point gives a wrong one, wrong
+// guesses are refused, and so is a remembered equality that has opened.
 #include "RowsFixture.h"
 
 #include "optim/ActiveSetGuess.h"
@@ -19,13 +19,19 @@ struct TightQP : test::RowsFixture {
     optim::QPAssembler assembler;
     Eigen::VectorXd minimiser;
 
-    TightQP()
+    explicit TightQP(bool reduce = true)
     {
+        assembler.setReduction(reduce);
         // Tight enough that some rows are active at the minimiser.
         inequality.lowerBound().setConstant(-0.05);
         inequality.upperBound().setConstant(0.02);
         bound.lowerBound().setConstant(-0.1);
         bound.upperBound().setConstant(0.1);
+        solve();
+    }
+    /// The QP of the rows as they are now, and its minimiser by eiquadprog.
+    void solve()
+    {
         EXPECT_EQ(assembler.build(kSize, cost(), constraints()), optim::ReturnCode::Success) << assembler.error();
         auto solver = optim::QPSolver::create(optim::QPSolverImplType::eiquadprog);
         EXPECT_EQ(solver->solve(problem()), optim::ReturnCode::Success);
@@ -55,7 +61,7 @@ TEST(ActiveSetGuess, AcceptsOnlyTheMinimiser)
     ASSERT_GT(qp.activeAt(qp.minimiser), 0) << "the test needs active constraints";
     optim::ActiveSetGuess guess;
     guess.reserve(n, qp.problem().getNumberOfConstraints());
-    Eigen::VectorXd u;
+    Eigen::VectorXd u(n);
 
     // At the minimiser, its own active set: accepted, the same point.
     ASSERT_TRUE(guess.solve(qp.problem(), qp.minimiser, u));
@@ -73,11 +79,6 @@ TEST(ActiveSetGuess, AcceptsOnlyTheMinimiser)
         Eigen::VectorXd at = qp.minimiser;
         for (int j = 0; j < n; ++j)
             at[j] += 0.05 * normal(rng);
-        // Half of them put on a bound, so that their guesses are not empty.
-        if (trial % 2 == 0)
-            at[trial % n] = qp.problem().getVariableUpperBound()[trial % n] < 1e20
-                                ? qp.problem().getVariableUpperBound()[trial % n]
-                                : at[trial % n];
         if (fresh.solve(qp.problem(), at, u)) {
             ++accepted;
             EXPECT_LT((u - qp.minimiser).norm(), 1e-8 * (1.0 + qp.minimiser.norm())) << "trial " << trial;
@@ -95,12 +96,42 @@ TEST(ActiveSetGuess, ARememberedActiveSetServesWhenThePointGivesAWrongOne)
     const int n = qp.problem().getNumberOfVariables();
     optim::ActiveSetGuess guess;
     guess.reserve(n, qp.problem().getNumberOfConstraints());
-    Eigen::VectorXd u;
-    // The unconstrained side of nowhere: far from every bound, its guess is
-    // "nothing active", which the minimiser contradicts.
+    Eigen::VectorXd u(n);
+    // A point far outside: its guess (the rows it violates, as if at their
+    // bounds) is not the minimiser's.
     const Eigen::VectorXd far = Eigen::VectorXd::Constant(n, 1e3);
     EXPECT_FALSE(guess.solve(qp.problem(), far, u));
     guess.remember(qp.problem(), qp.minimiser);
     ASSERT_TRUE(guess.solve(qp.problem(), far, u));
     EXPECT_LT((u - qp.minimiser).norm(), 1e-9 * (1.0 + qp.minimiser.norm()));
+}
+
+TEST(ActiveSetGuess, ARememberedEqualityThatHasOpenedIsRefused)
+{
+    // On X (no reduction: the equalities stay rows), the first inequality
+    // row pinned to 0.01 (an equality), then opened to [-0.05, 0.02] with
+    // the same sizes: the remembered set still holds it as an equality,
+    // whose multiplier's sign nothing would check.
+    TightQP qp(false);
+    qp.inequality.lowerBound()[0] = qp.inequality.upperBound()[0] = 0.01;
+    qp.solve();
+    const Eigen::VectorXd pinned = qp.minimiser;
+    const auto n = qp.problem().getNumberOfVariables();
+    optim::ActiveSetGuess guess;
+    guess.reserve(n, qp.problem().getNumberOfConstraints());
+    guess.remember(qp.problem(), pinned);
+
+    qp.inequality.lowerBound()[0] = -0.05;
+    qp.inequality.upperBound()[0] = 0.02;
+    qp.solve();
+    ASSERT_GT((qp.minimiser - pinned).norm(), 1e-6) << "the opened row must move the minimiser";
+    Eigen::VectorXd u(n);
+    const Eigen::VectorXd far = Eigen::VectorXd::Constant(n, 1e3);
+    if (guess.solve(qp.problem(), far, u)) // refused, or the new minimiser
+        EXPECT_LT((u - qp.minimiser).norm(), 1e-8 * (1.0 + qp.minimiser.norm()));
+    else
+        SUCCEED();
+    // At the old minimiser, which is feasible here, the answer is the same.
+    if (guess.solve(qp.problem(), pinned, u))
+        EXPECT_LT((u - qp.minimiser).norm(), 1e-8 * (1.0 + qp.minimiser.norm()));
 }

@@ -19,13 +19,15 @@ class Problem;
 ///
 /// Each solve is bounded: by an iteration budget (MaxIterationsReached when
 /// it runs out) and, if one is set, a time budget (TimeBudgetExceeded). An
-/// iteration is the backend's own: a working-set change for eiquadprog and
-/// qpOASES, an outer (proximal) iteration for ProxQP, whose getIterations()
-/// counts its inner ones. qpOASES stops at the time budget
-/// by itself, ProxQP is run in rounds of iterations and stopped between two
-/// rounds, and eiquadprog, whose iterations cannot be interrupted, is timed
-/// and its result refused when late: the budget then bounds what is
-/// accepted, and the iteration budget bounds the time.
+/// iteration is the backend's own: a working-set change for eiquadprog,
+/// qpOASES and DAQP (eiquadprog reports 0 when the last solution's active
+/// set, tried first, is the optimum), an outer (proximal) iteration for
+/// ProxQP, whose getIterations() counts its inner ones. qpOASES and DAQP
+/// stop at the time budget by themselves, ProxQP is run in rounds of
+/// iterations and stopped between two rounds, and eiquadprog, whose
+/// iterations cannot be interrupted, is timed and its result refused when
+/// late: the budget then bounds what is accepted, and the iteration budget
+/// bounds the time.
 class QPSolver {
 public:
     virtual ~QPSolver() = default;
