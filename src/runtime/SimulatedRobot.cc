@@ -31,10 +31,13 @@ SimulatedRobot::SimulatedRobot(const std::string& urdf_url, const Eigen::VectorX
     q_ = joint_pos;
     dq_.setZero(n);
     tau_.setZero(n);
-    dynamics_->ldlt = Eigen::LDLT<Eigen::MatrixXd>(n);
     dynamics_->rhs.setZero(n);
     dynamics_->ddq.setZero(n);
     dynamics_->model.setRobotState(q_, dq_);
+    // Factorised once here, so that its buffers exist before the first step
+    // (Eigen's sized LDLT constructor leaves its status unset, which a move
+    // out of it then reads).
+    dynamics_->ldlt.compute(dynamics_->model.getMassMatrix());
 }
 
 SimulatedRobot::~SimulatedRobot() = default;
