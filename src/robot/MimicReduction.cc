@@ -6,14 +6,12 @@ namespace orca::robot {
 
 MimicReduction::MimicReduction(std::unique_ptr<RigidBodyDynamics> extended, std::vector<int> column_of,
                                std::vector<double> factor, int nv)
-    : extended_(std::move(extended))
+    : RigidBodyDynamics(nv)
+    , extended_(std::move(extended))
     , column_of_(std::move(column_of))
     , factor_(std::move(factor))
     , v_extended_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(column_of_.size())))
     , J_extended_(6, static_cast<Eigen::Index>(column_of_.size()))
-    , M_(Eigen::MatrixXd::Zero(nv, nv))
-    , bias_(Eigen::VectorXd::Zero(nv))
-    , gravity_torques_(Eigen::VectorXd::Zero(nv))
 {
 }
 
@@ -46,6 +44,7 @@ void MimicReduction::compute(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
             M_(column_of_[r], column_of_[c]) += factor_[r] * factor_[c] * M_extended(r, c);
     reduceForces(extended_->biasForces(), bias_);
     reduceForces(extended_->gravityTorques(), gravity_torques_);
+    com_ = extended_->centerOfMass();
 }
 
 void MimicReduction::computeCentroidal(const Eigen::VectorXd&, const Eigen::Vector3d& gravity, Centroidal& out) const

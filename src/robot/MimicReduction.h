@@ -39,11 +39,6 @@ public:
         return extended_->frameBiasAcceleration(joint, point);
     }
 
-    const Eigen::MatrixXd& massMatrix() const override { return M_; }
-    const Eigen::VectorXd& biasForces() const override { return bias_; }
-    const Eigen::VectorXd& gravityTorques() const override { return gravity_torques_; }
-    const Eigen::Vector3d& centerOfMass() const override { return extended_->centerOfMass(); }
-
 private:
     /// out = G' in (in has nv_ext entries, out nv).
     void reduceForces(const Eigen::VectorXd& in, Eigen::VectorXd& out) const;
@@ -57,8 +52,6 @@ private:
     Eigen::VectorXd v_extended_;
     mutable Eigen::MatrixXd J_extended_;
     mutable Centroidal centroidal_extended_;
-    Eigen::MatrixXd M_;
-    Eigen::VectorXd bias_, gravity_torques_;
 };
 
 } // namespace orca::robot

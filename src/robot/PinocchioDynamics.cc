@@ -40,11 +40,9 @@ struct PinocchioDynamics::Work {
 };
 
 PinocchioDynamics::PinocchioDynamics(const pinocchio::Model& model)
-    : model_(model)
+    : RigidBodyDynamics(model.nv)
+    , model_(model)
     , work_(std::make_unique<Work>(model))
-    , M_(Eigen::MatrixXd::Zero(model.nv, model.nv))
-    , bias_(Eigen::VectorXd::Zero(model.nv))
-    , gravity_torques_(Eigen::VectorXd::Zero(model.nv))
 {
 }
 

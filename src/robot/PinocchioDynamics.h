@@ -31,18 +31,10 @@ public:
     Eigen::Matrix<double, 6, 1> frameVelocity(int joint, const Eigen::Vector3d& point) const override;
     Eigen::Matrix<double, 6, 1> frameBiasAcceleration(int joint, const Eigen::Vector3d& point) const override;
 
-    const Eigen::MatrixXd& massMatrix() const override { return M_; }
-    const Eigen::VectorXd& biasForces() const override { return bias_; }
-    const Eigen::VectorXd& gravityTorques() const override { return gravity_torques_; }
-    const Eigen::Vector3d& centerOfMass() const override { return com_; }
-
 private:
     struct Work; ///< Pinocchio's data and the buffers its algorithms fill
     const pinocchio::Model& model_;
     std::unique_ptr<Work> work_;
-    Eigen::MatrixXd M_;
-    Eigen::VectorXd bias_, gravity_torques_;
-    Eigen::Vector3d com_ = Eigen::Vector3d::Zero();
 };
 
 } // namespace orca::robot

@@ -43,12 +43,25 @@ public:
     virtual Eigen::Matrix<double, 6, 1> frameVelocity(int joint, const Eigen::Vector3d& point) const = 0;
     virtual Eigen::Matrix<double, 6, 1> frameBiasAcceleration(int joint, const Eigen::Vector3d& point) const = 0;
 
-    virtual const Eigen::MatrixXd& massMatrix() const = 0;     ///< M, armature included
-    virtual const Eigen::VectorXd& biasForces() const = 0;     ///< C + G
-    virtual const Eigen::VectorXd& gravityTorques() const = 0; ///< G
-    virtual const Eigen::Vector3d& centerOfMass() const = 0;
+    // What compute() leaves, whoever computes it.
+    const Eigen::MatrixXd& massMatrix() const { return M_; }                ///< M, armature included
+    const Eigen::VectorXd& biasForces() const { return bias_; }             ///< C + G
+    const Eigen::VectorXd& gravityTorques() const { return gravity_torques_; } ///< G
+    const Eigen::Vector3d& centerOfMass() const { return com_; }
 
 protected:
+    /// The quantities above for nv velocities, zero until compute().
+    explicit RigidBodyDynamics(Eigen::Index nv)
+        : M_(Eigen::MatrixXd::Zero(nv, nv))
+        , bias_(Eigen::VectorXd::Zero(nv))
+        , gravity_torques_(Eigen::VectorXd::Zero(nv))
+    {
+    }
+
+    Eigen::MatrixXd M_;
+    Eigen::VectorXd bias_, gravity_torques_;
+    Eigen::Vector3d com_ = Eigen::Vector3d::Zero();
+
     /// A body's spatial velocity (v, w) at the origin, at `point`: v + w x p.
     static Eigen::Matrix<double, 6, 1> velocityAt(const Eigen::Vector3d& v, const Eigen::Vector3d& w,
                                                   const Eigen::Vector3d& point)

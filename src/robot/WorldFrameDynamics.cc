@@ -17,7 +17,8 @@ Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& a)
 } // namespace
 
 WorldFrameDynamics::WorldFrameDynamics(std::vector<TreeJoint> joints, const Eigen::VectorXd& armature)
-    : joints_(std::move(joints))
+    : RigidBodyDynamics(armature.size())
+    , joints_(std::move(joints))
     , armature_(armature)
 {
     rotation_terms_.resize(joints_.size());
@@ -31,9 +32,6 @@ WorldFrameDynamics::WorldFrameDynamics(std::vector<TreeJoint> joints, const Eige
     const auto nv = armature.size();
     J_.setZero(6, nv);
     Ag_.setZero(6, nv);
-    M_.setZero(nv, nv);
-    bias_.setZero(nv);
-    gravity_torques_.setZero(nv);
 }
 
 // (In two fixed-size halves: a comma initialiser of two 3-vectors into the

@@ -64,11 +64,6 @@ public:
     Eigen::Matrix<double, 6, 1> frameVelocity(int joint, const Eigen::Vector3d& point) const override;
     Eigen::Matrix<double, 6, 1> frameBiasAcceleration(int joint, const Eigen::Vector3d& point) const override;
 
-    const Eigen::MatrixXd& massMatrix() const override { return M_; }
-    const Eigen::VectorXd& biasForces() const override { return bias_; }
-    const Eigen::VectorXd& gravityTorques() const override { return gravity_torques_; }
-    const Eigen::Vector3d& centerOfMass() const override { return com_; }
-
 private:
     /// Per joint: the joint frame's placement, the spatial velocity and
     /// acceleration (dnu = 0) of its body, and the force the body needs and
@@ -99,9 +94,6 @@ private:
     Eigen::VectorXd armature_;
     Eigen::Matrix<double, 6, Eigen::Dynamic> J_;  ///< S_i, joint by joint, [linear; angular]
     Eigen::Matrix<double, 6, Eigen::Dynamic> Ag_; ///< about the origin
-    Eigen::MatrixXd M_;
-    Eigen::VectorXd bias_, gravity_torques_;
-    Eigen::Vector3d com_ = Eigen::Vector3d::Zero();
 };
 
 } // namespace orca::robot
