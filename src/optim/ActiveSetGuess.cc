@@ -1,5 +1,7 @@
 #include "optim/ActiveSetGuess.h"
 
+#include "optim/AbsentBound.h"
+
 #include <orca/optim/Problem.h>
 
 #include <Eigen/Cholesky>
@@ -18,8 +20,6 @@ constexpr double kActiveTolerance = 1e-7;
 // this tolerance relative to the size of their terms: the guess's solve is
 // direct, its errors are round-off.
 constexpr double kOptimalityTolerance = 1e-10;
-// Bounds beyond it are absent, as for every backend.
-constexpr double kInfiniteBound = 1e20;
 
 /// +1 (at its lower side), -1 (at its upper side), 0 (an equality) or 2
 /// (inactive) for a value between two bounds.

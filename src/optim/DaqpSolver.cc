@@ -1,5 +1,6 @@
 #include "optim/DaqpSolver.h"
 
+#include "optim/AbsentBound.h"
 #include "optim/ContradictoryEqualities.h"
 
 #include <orca/optim/Problem.h>
@@ -16,10 +17,8 @@ namespace orca::optim {
 namespace {
 using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-// The other backends read bounds beyond +-1e20 as absent; DAQP's absent
-// bound is 1e30, and an actual infinity would turn its bound checks into NaN.
-constexpr double kInfiniteBound = 1e20;
-
+// A bound beyond kInfiniteBound becomes DAQP's absent one, 1e30: an actual
+// infinity would turn its bound checks into NaN.
 template <class From, class To>
 void clampBounds(const From& from, To&& to)
 {

@@ -1,5 +1,6 @@
 #include "optim/EiquadprogSolver.h"
 
+#include "optim/AbsentBound.h"
 #include "optim/ActiveSetGuess.h"
 #include "optim/ContradictoryEqualities.h"
 
@@ -14,8 +15,6 @@
 namespace orca::optim {
 
 namespace {
-// The other backends read bounds beyond +-1e20 as absent; so does this one.
-constexpr double kInfiniteBound = 1e20;
 
 // Written so that a NaN bound counts as present: it then poisons the result,
 // which the finiteness check rejects, instead of being dropped silently.

@@ -1,5 +1,7 @@
 #include "optim/ProxQPSolver.h"
 
+#include "optim/AbsentBound.h"
+
 #include <orca/optim/Problem.h>
 
 #include <proxsuite/proxqp/dense/dense.hpp>
@@ -7,8 +9,6 @@
 namespace orca::optim {
 
 namespace {
-// ProxQP reads bounds beyond +-1e20 as absent.
-constexpr double kInfiniteBound = 1e20;
 // Outer iterations between two looks at the clock when there is a time budget.
 constexpr int kOuterIterationsPerRound = 5;
 
