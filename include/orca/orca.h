@@ -6,6 +6,7 @@
 #include <orca/configuration/ConfigurationNode.h>
 #include <orca/configuration/ControllerConfiguration.h>
 #include <orca/configuration/Factory.h>
+#include <orca/configuration/TypeDescription.h>
 #include <orca/constraint/Contact.h>
 #include <orca/constraint/ContactExistenceConditionConstraint.h>
 #include <orca/constraint/DynamicsEquationConstraint.h>

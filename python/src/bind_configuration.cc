@@ -10,6 +10,7 @@ using common::ConfigurationDocument;
 using common::ConfigurationNode;
 using common::ControllerConfiguration;
 using common::Factory;
+using common::TypeDescription;
 using constraint::GenericConstraint;
 using task::GenericTask;
 using namespace nb::literals;
@@ -76,6 +77,9 @@ void bindConfiguration(nb::module_& m)
         .def("source", &ConfigurationDocument::source)
         .def("checkUnknownKeys", &ConfigurationDocument::checkUnknownKeys,
              "Adds a problem for every key nobody read.")
+        .def("knownKeys", &ConfigurationDocument::knownKeys, "path"_a,
+             "The keys the readers of the map at path ('controller.tasks[2]', '' for the top) asked for, present "
+             "or not.")
         .def("problems", &ConfigurationDocument::problems)
         .def("throwIfProblems", &ConfigurationDocument::throwIfProblems,
              "Raises RuntimeError listing every problem, if any.");
@@ -93,6 +97,34 @@ void bindConfiguration(nb::module_& m)
                     "Builds from the robot and controller keys of root, recording problems in its document.")
         .def_static("check", &ControllerConfiguration::check, "path"_a, "Every problem of a file ([] if valid).");
 
+    nb::class_<TypeDescription> description(
+        m, "TypeDescription",
+        "What the YAML reference says of a task or constraint type: a summary and each key its loader reads.");
+    nb::class_<TypeDescription::Key>(description, "Key", "One key: its name, an example value, its default, its meaning.")
+        .def(nb::init<>())
+        .def(
+            "__init__",
+            [](TypeDescription::Key* key, std::string name, std::string example, std::string fallback,
+               std::string meaning) {
+                new (key) TypeDescription::Key{std::move(name), std::move(example), std::move(fallback),
+                                               std::move(meaning)};
+            },
+            "name"_a, "example"_a, "fallback"_a, "meaning"_a)
+        .def_rw("name", &TypeDescription::Key::name, "e.g. 'friction_coeff'; 'servo.kp' for a key under servo")
+        .def_rw("example", &TypeDescription::Key::example, "a value as YAML writes it")
+        .def_rw("fallback", &TypeDescription::Key::fallback,
+                "what holds when the key is absent ('required' if it must be given)")
+        .def_rw("meaning", &TypeDescription::Key::meaning);
+    description.def(nb::init<>())
+        .def(
+            "__init__",
+            [](TypeDescription* d, std::string summary, std::vector<TypeDescription::Key> keys) {
+                new (d) TypeDescription{std::move(summary), std::move(keys)};
+            },
+            "summary"_a, "keys"_a = std::vector<TypeDescription::Key>{})
+        .def_rw("summary", &TypeDescription::summary)
+        .def_rw("keys", &TypeDescription::keys);
+
     nb::class_<Factory>(
         m, "Factory",
         "The registry of the task and constraint types a configuration can name in `type:`, each with a creator "
@@ -102,10 +134,11 @@ void bindConfiguration(nb::module_& m)
         .def_static("instance", &Factory::instance, nb::rv_policy::reference)
         .def(
             "registerTask",
-            [](Factory& f, const std::string& type, Factory::TaskCreator creator, PythonLoader<GenericTask> loader) {
-                f.registerTask(type, std::move(creator), fromPython(std::move(loader)));
+            [](Factory& f, const std::string& type, Factory::TaskCreator creator, PythonLoader<GenericTask> loader,
+               TypeDescription description) {
+                f.registerTask(type, std::move(creator), fromPython(std::move(loader)), std::move(description));
             },
-            "type"_a, "creator"_a, "loader"_a.none() = nb::none(),
+            "type"_a, "creator"_a, "loader"_a.none() = nb::none(), "description"_a = TypeDescription{},
             "creator(name, node) returns the task (e.g. a Python subclass of GenericTask); loader(task, node), "
             "if given, reads the type's own keys into it once it is added to the controller, e.g.\n"
             "    Factory.instance().registerTask('Spring', lambda name, node: Spring(name),\n"
@@ -114,18 +147,30 @@ void bindConfiguration(nb::module_& m)
         .def(
             "registerConstraint",
             [](Factory& f, const std::string& type, Factory::ConstraintCreator creator,
-               PythonLoader<GenericConstraint> loader) {
-                f.registerConstraint(type, std::move(creator), fromPython(std::move(loader)));
+               PythonLoader<GenericConstraint> loader, TypeDescription description) {
+                f.registerConstraint(type, std::move(creator), fromPython(std::move(loader)), std::move(description));
             },
-            "type"_a, "creator"_a, "loader"_a.none() = nb::none(),
+            "type"_a, "creator"_a, "loader"_a.none() = nb::none(), "description"_a = TypeDescription{},
             "creator(name, node) returns the constraint; loader(constraint, node), if given, reads the type's own "
             "keys into it once it is added to the controller.")
+        .def("createTask", &Factory::createTask, "type"_a, "name"_a, "node"_a,
+             "A new task of a registered type (None for an unknown type); its keys are read by loadTask, once it "
+             "is added to a controller.")
+        .def("createConstraint", &Factory::createConstraint, "type"_a, "name"_a, "node"_a,
+             "A new constraint of a registered type (None for an unknown type); its keys are read by "
+             "loadConstraint, once it is added to a controller.")
         .def("loadTask", &Factory::loadTask, "type"_a, "task"_a, "node"_a,
              "Reads the keys every task has, then those of the loader registered for type.")
         .def("loadConstraint", &Factory::loadConstraint, "type"_a, "constraint"_a, "node"_a,
              "Reads the keys every constraint has, then those of the loader registered for type.")
         .def("getTaskTypes", &Factory::getTaskTypes)
-        .def("getConstraintTypes", &Factory::getConstraintTypes);
+        .def("getConstraintTypes", &Factory::getConstraintTypes)
+        .def("getTaskDescription", &Factory::getTaskDescription, "type"_a,
+             "The description registered with a task type (empty for an unknown type).")
+        .def("getConstraintDescription", &Factory::getConstraintDescription, "type"_a,
+             "The description registered with a constraint type (empty for an unknown type).")
+        .def_static("getCommonTaskKeys", &Factory::getCommonTaskKeys, "The keys every task has.")
+        .def_static("getCommonConstraintKeys", &Factory::getCommonConstraintKeys, "The keys every constraint has.");
 }
 
 } // namespace orca::python

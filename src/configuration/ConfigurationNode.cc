@@ -374,6 +374,14 @@ void ConfigurationDocument::checkUnknownKeys()
     walk(*d.root, "", 0);
 }
 
+std::vector<std::string> ConfigurationDocument::knownKeys(const std::string& path) const
+{
+    const auto known = document_->known_keys.find(path);
+    if (known == document_->known_keys.end())
+        return {};
+    return {known->second.begin(), known->second.end()};
+}
+
 const std::vector<std::string>& ConfigurationDocument::problems() const { return document_->problems; }
 
 void ConfigurationDocument::throwIfProblems() const

@@ -37,7 +37,114 @@ void loadLimits(JointLimits& constraint, const ConfigurationNode& node)
     const Eigen::VectorXd max = node.getVector("max", ndof, true, constraint.getMaxLimit());
     node.guard(node.has("min") ? "min" : "max", [&] { constraint.setLimits(min, max); });
 }
+using Keys = std::vector<TypeDescription::Key>;
+
+Keys contactFrameKeys()
+{
+    return {{"contact_frame", "left_sole_link", "required", "the frame at the contact (its z the normal)"}};
+}
+
+Keys existenceKeys()
+{
+    return {{"existence_damping", "10.0", "0",
+             "kd (1/s) in a_contact = -kd v_contact: a contact that slipped comes to rest"}};
+}
+
+Keys frictionKeys(const std::string& cone_frame)
+{
+    return {
+        {"friction_coeff", "0.7", "0.5", "Coulomb's mu"},
+        {"margin", "0.05", "0", "subtracted from mu, a safety margin"},
+        {"number_of_faces", "8", "4", "the faces of the pyramid that approximates the cone (>= 3)"},
+        {"cone_orientation", "[1.0, 0.0, 0.0, 0.0]", "identity",
+         "the cone's axes as a quaternion [qw, qx, qy, qz], relative to " + cone_frame},
+        {"normal_force_limits", "[10.0, 1000.0]", "[0, none]", "[f_min, f_max] of the normal force, N"},
+    };
+}
+
+Keys join(std::initializer_list<Keys> parts)
+{
+    Keys keys;
+    for (const auto& part : parts)
+        keys.insert(keys.end(), part.begin(), part.end());
+    return keys;
+}
+
+Keys limitKeys(const std::string& unit, const std::string& fallback)
+{
+    return {{"min", "-1.0", fallback, "lower limit, one number for every joint or one per joint (" + unit + ")"},
+            {"max", "1.0", fallback, "upper limit, one number for every joint or one per joint (" + unit + ")"}};
+}
+
+Keys viableLimitKeys(const std::string& unit)
+{
+    return join({limitKeys(unit, "the URDF's"),
+                 {{"max_acceleration", "10.0", "10",
+                   "the braking capacity (rad/s^2) the limit is kept viable with, one number or one per joint"}}});
+}
 } // namespace
+
+std::vector<TypeDescription::Key> commonConstraintKeys()
+{
+    return {
+        {"soft_weight", "1000.0", "0", "0: hard; > 0: soft, its violation weighed in the cost with this weight"},
+        {"ramp_duration", "0.3", "0",
+         "seconds over which it is brought in at activation and released at deactivation (0: at once)"},
+    };
+}
+
+TypeDescription contactDescription()
+{
+    return {"A surface contact: the frame does not accelerate and its wrench stays in the friction cone, "
+            "its centre of pressure in the rectangle.",
+            join({contactFrameKeys(), existenceKeys(), frictionKeys("the contact frame"),
+                  {{"contact_rectangle", "[-0.1, 0.1, -0.05, 0.05]", "unbounded",
+                    "[x_min, x_max, y_min, y_max] of the centre of pressure in the contact frame, m"}}})};
+}
+
+TypeDescription pointContactDescription()
+{
+    return {"A point contact (a ball foot): the point does not accelerate and its force stays in the "
+            "friction cone; no moment.",
+            join({contactFrameKeys(), existenceKeys(), frictionKeys("the world (the ground's normal is its z)"),
+                  {{"foot_radius", "0.02", "0",
+                    "a ball foot of this radius about the frame: the contact is at its lowest point, m"}}})};
+}
+
+TypeDescription contactExistenceConditionConstraintDescription()
+{
+    return {"The contact frame does not accelerate (linear rows): a_contact = -kd v_contact.",
+            join({contactFrameKeys(), existenceKeys()})};
+}
+
+TypeDescription linearizedCoulombConstraintDescription()
+{
+    return {"An external wrench's force in a linearised friction cone, its normal force within limits.",
+            join({contactFrameKeys(), frictionKeys("the contact frame")})};
+}
+
+TypeDescription jointTorqueLimitConstraintDescription()
+{
+    return {"tau_min <= tau_j <= tau_max.", limitKeys("N.m or N", "the URDF's effort")};
+}
+
+TypeDescription jointAccelerationLimitConstraintDescription()
+{
+    return {"dnu_min <= dnu_j <= dnu_max.", limitKeys("rad/s^2 or m/s^2", "none")};
+}
+
+TypeDescription jointPositionLimitConstraintDescription()
+{
+    return {"The joint positions kept in their limits, bounding the acceleration so that braking at "
+            "max_acceleration still stops within them (viability).",
+            viableLimitKeys("rad or m")};
+}
+
+TypeDescription jointVelocityLimitConstraintDescription()
+{
+    return {"The joint velocities kept in their limits, through the acceleration over the next cycle.",
+            viableLimitKeys("rad/s or m/s")};
+}
 
 void loadConstraintKeys(constraint::GenericConstraint& constraint, const ConfigurationNode& node)
 {

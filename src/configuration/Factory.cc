@@ -26,6 +26,7 @@ struct Factory::Registry {
     struct Type {
         Creator create;
         Loader load;
+        TypeDescription description;
     };
     mutable std::mutex mutex;
     std::map<std::string, Type<TaskCreator, TaskLoader>> tasks;
@@ -87,26 +88,34 @@ std::vector<std::string> keysOf(const Map& map, std::mutex& mutex)
 Factory::Factory()
     : registry_(std::make_shared<Registry>())
 {
-    registerTask<task::AngularMomentumTask>("AngularMomentumTask", loadAngularMomentumTask);
-    registerTask<task::CartesianTask>("CartesianTask", loadCartesianTask);
-    registerTask<task::CoMTask>("CoMTask", loadCoMTask);
-    registerTask<task::JointAccelerationTask>("JointAccelerationTask", loadJointAccelerationTask);
-    registerTask<task::JointTorqueTask>("JointTorqueTask", loadJointTorqueTask);
-    registerTask("RegularisationTask", createRegularisationTask);
-    registerTask<task::WrenchTask>("WrenchTask", loadWrenchTask);
-    registerConstraint<constraint::JointTorqueLimitConstraint>("JointTorqueLimitConstraint", loadJointBoundConstraint);
-    registerConstraint<constraint::Contact>("Contact", loadContact);
-    registerConstraint<constraint::PointContact>("PointContact", loadPointContact);
+    registerTask<task::AngularMomentumTask>("AngularMomentumTask", loadAngularMomentumTask,
+                                            angularMomentumTaskDescription());
+    registerTask<task::CartesianTask>("CartesianTask", loadCartesianTask, cartesianTaskDescription());
+    registerTask<task::CoMTask>("CoMTask", loadCoMTask, coMTaskDescription());
+    registerTask<task::JointAccelerationTask>("JointAccelerationTask", loadJointAccelerationTask,
+                                              jointAccelerationTaskDescription());
+    registerTask<task::JointTorqueTask>("JointTorqueTask", loadJointTorqueTask, jointTorqueTaskDescription());
+    registerTask("RegularisationTask", createRegularisationTask, {}, regularisationTaskDescription());
+    registerTask<task::WrenchTask>("WrenchTask", loadWrenchTask, wrenchTaskDescription());
+    registerConstraint<constraint::JointTorqueLimitConstraint>("JointTorqueLimitConstraint", loadJointBoundConstraint,
+                                                               jointTorqueLimitConstraintDescription());
+    registerConstraint<constraint::Contact>("Contact", loadContact, contactDescription());
+    registerConstraint<constraint::PointContact>("PointContact", loadPointContact, pointContactDescription());
     registerConstraint<constraint::JointAccelerationLimitConstraint>("JointAccelerationLimitConstraint",
-                                                                     loadJointBoundConstraint);
+                                                                     loadJointBoundConstraint,
+                                                                     jointAccelerationLimitConstraintDescription());
     registerConstraint<constraint::JointPositionLimitConstraint>("JointPositionLimitConstraint",
-                                                                 loadViableJointLimitConstraint);
+                                                                 loadViableJointLimitConstraint,
+                                                                 jointPositionLimitConstraintDescription());
     registerConstraint<constraint::JointVelocityLimitConstraint>("JointVelocityLimitConstraint",
-                                                                 loadViableJointLimitConstraint);
-    registerConstraint<constraint::ContactExistenceConditionConstraint>("ContactExistenceConditionConstraint",
-                                                                        loadContactExistenceConditionConstraint);
+                                                                 loadViableJointLimitConstraint,
+                                                                 jointVelocityLimitConstraintDescription());
+    registerConstraint<constraint::ContactExistenceConditionConstraint>(
+        "ContactExistenceConditionConstraint", loadContactExistenceConditionConstraint,
+        contactExistenceConditionConstraintDescription());
     registerConstraint<constraint::LinearizedCoulombConstraint>("LinearizedCoulombConstraint",
-                                                                loadLinearizedCoulombConstraint);
+                                                                loadLinearizedCoulombConstraint,
+                                                                linearizedCoulombConstraintDescription());
 }
 
 Factory& Factory::instance()
@@ -115,16 +124,18 @@ Factory& Factory::instance()
     return factory;
 }
 
-void Factory::registerTask(const std::string& type, TaskCreator creator, TaskLoader load)
+void Factory::registerTask(const std::string& type, TaskCreator creator, TaskLoader load,
+                           TypeDescription description)
 {
     std::lock_guard<std::mutex> lock(registry_->mutex);
-    registry_->tasks[type] = {std::move(creator), std::move(load)};
+    registry_->tasks[type] = {std::move(creator), std::move(load), std::move(description)};
 }
 
-void Factory::registerConstraint(const std::string& type, ConstraintCreator creator, ConstraintLoader load)
+void Factory::registerConstraint(const std::string& type, ConstraintCreator creator, ConstraintLoader load,
+                                 TypeDescription description)
 {
     std::lock_guard<std::mutex> lock(registry_->mutex);
-    registry_->constraints[type] = {std::move(creator), std::move(load)};
+    registry_->constraints[type] = {std::move(creator), std::move(load), std::move(description)};
 }
 
 std::shared_ptr<task::GenericTask> Factory::createTask(const std::string& type, const std::string& name,
@@ -164,5 +175,20 @@ std::vector<std::string> Factory::getConstraintTypes() const
 {
     return keysOf(registry_->constraints, registry_->mutex);
 }
+
+TypeDescription Factory::getTaskDescription(const std::string& type) const
+{
+    const auto entry = lookUp(registry_->tasks, registry_->mutex, type);
+    return entry ? entry->description : TypeDescription{};
+}
+
+TypeDescription Factory::getConstraintDescription(const std::string& type) const
+{
+    const auto entry = lookUp(registry_->constraints, registry_->mutex, type);
+    return entry ? entry->description : TypeDescription{};
+}
+
+std::vector<TypeDescription::Key> Factory::getCommonTaskKeys() { return commonTaskKeys(); }
+std::vector<TypeDescription::Key> Factory::getCommonConstraintKeys() { return commonConstraintKeys(); }
 
 } // namespace orca::common

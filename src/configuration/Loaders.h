@@ -4,8 +4,10 @@
 // are read by loadTaskKeys / loadConstraintKeys, before it. Problems are
 // recorded in the node's document (see ConfigurationNode).
 #include <orca/configuration/ConfigurationNode.h>
+#include <orca/configuration/TypeDescription.h>
 
 #include <string>
+#include <vector>
 
 namespace orca::task {
 class GenericTask;
@@ -54,13 +56,28 @@ class PIDController;
 
 // Servos (ServoLoaders.cc).
 
+/// The keys loadPIDController reads, each under `prefix` ("" or "servo."),
+/// for a servo of `axes` ("the three axes", "each joint").
+std::vector<TypeDescription::Key> pidControllerKeys(const std::string& prefix, const std::string& axes);
+/// The keys loadCartesianAccelerationPID reads, under "servo.".
+std::vector<TypeDescription::Key> cartesianAccelerationPIDKeys();
+
 /// kp, kd, ki, windup_limit: a number for every axis or one per axis.
 void loadPIDController(PIDController& pid, const ConfigurationNode& node);
 /// control_frame (required), base_frame, the PID gains and desired_pose
 /// {position, orientation [qw, qx, qy, qz]}.
 void loadCartesianAccelerationPID(CartesianAccelerationPID& servo, const ConfigurationNode& node);
 
-// Tasks (TaskLoaders.cc).
+// Tasks (TaskLoaders.cc), each type's description beside its loader.
+
+std::vector<TypeDescription::Key> commonTaskKeys();
+TypeDescription angularMomentumTaskDescription();
+TypeDescription cartesianTaskDescription();
+TypeDescription coMTaskDescription();
+TypeDescription jointAccelerationTaskDescription();
+TypeDescription jointTorqueTaskDescription();
+TypeDescription regularisationTaskDescription();
+TypeDescription wrenchTaskDescription();
 
 /// ramp_duration, weight, priority_level, norm_weights.
 void loadTaskKeys(task::GenericTask& task, const ConfigurationNode& node);
@@ -77,7 +94,17 @@ void loadJointTorqueTask(task::JointTorqueTask& task, const ConfigurationNode& n
 /// The PID gains, frame (required) and desired_wrench.
 void loadWrenchTask(task::WrenchTask& task, const ConfigurationNode& node);
 
-// Constraints (ConstraintLoaders.cc).
+// Constraints (ConstraintLoaders.cc), each type's description beside its loader.
+
+std::vector<TypeDescription::Key> commonConstraintKeys();
+TypeDescription contactDescription();
+TypeDescription pointContactDescription();
+TypeDescription contactExistenceConditionConstraintDescription();
+TypeDescription linearizedCoulombConstraintDescription();
+TypeDescription jointTorqueLimitConstraintDescription();
+TypeDescription jointAccelerationLimitConstraintDescription();
+TypeDescription jointPositionLimitConstraintDescription();
+TypeDescription jointVelocityLimitConstraintDescription();
 
 /// soft_weight (> 0: soft with that weight, 0: hard), ramp_duration.
 void loadConstraintKeys(constraint::GenericConstraint& constraint, const ConfigurationNode& node);

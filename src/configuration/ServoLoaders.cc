@@ -45,4 +45,30 @@ void loadCartesianAccelerationPID(CartesianAccelerationPID& servo, const Configu
         servo.setDesiredPose(node.getPose("desired_pose"));
 }
 
+std::vector<TypeDescription::Key> pidControllerKeys(const std::string& prefix, const std::string& axes)
+{
+    const std::string per_axis = "one number for " + axes + " or one per axis";
+    return {
+        {prefix + "kp", "100.0", "0", "proportional gain (" + per_axis + ")"},
+        {prefix + "kd", "20.0", "0", "derivative gain (" + per_axis + ")"},
+        {prefix + "ki", "0.0", "0", "integral gain (" + per_axis + ")"},
+        {prefix + "windup_limit", "1.0", "none", "bound on the integral term's magnitude (" + per_axis + ")"},
+    };
+}
+
+std::vector<TypeDescription::Key> cartesianAccelerationPIDKeys()
+{
+    std::vector<TypeDescription::Key> keys{
+        {"servo.control_frame", "arm_left_7_link", "required", "the frame whose pose is servoed"},
+        {"servo.base_frame", "torso_2_link", "the world",
+         "the frame the desired pose is given in (a moving base frame moves the target with it)"},
+        {"servo.desired_pose", "{position: [0.4, 0.3, 0.9], orientation: [1.0, 0.0, 0.0, 0.0]}",
+         "the pose at activation",
+         "the target pose in the base frame: position [x, y, z] (m), orientation [qw, qx, qy, qz]"},
+    };
+    for (auto& key : pidControllerKeys("servo.", "the six axes [x y z rx ry rz]"))
+        keys.push_back(std::move(key));
+    return keys;
+}
+
 } // namespace orca::common

@@ -20,7 +20,7 @@ namespace orca::common {
 /// size records a problem (path, what was found, what was expected) in the
 /// document's list and returns a neutral value, so that one pass reports
 /// every problem at once. Every key that is read (or asked for with has()) is
-/// marked as known; ConfigurationDocument::unknownKeys() reports the rest.
+/// marked as known; ConfigurationDocument::checkUnknownKeys() reports the rest.
 class ConfigurationNode {
 public:
     struct Document;
@@ -86,6 +86,9 @@ public:
 
     /// Adds a problem for every key of the document that nobody read.
     void checkUnknownKeys();
+    /// The keys the readers of the map at `path` ("controller.tasks[2]", ""
+    /// for the top) asked for, present in the document or not.
+    std::vector<std::string> knownKeys(const std::string& path) const;
     const std::vector<std::string>& problems() const;
     /// Throws orca::Error listing every problem, if there is any.
     void throwIfProblems() const;

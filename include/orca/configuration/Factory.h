@@ -1,6 +1,7 @@
 #pragma once
 
 #include <orca/common/Error.h>
+#include <orca/configuration/TypeDescription.h>
 
 #include <functional>
 #include <memory>
@@ -31,6 +32,8 @@ class ConfigurationNode;
 /// ramp_duration, weight, priority_level and norm_weights for a task,
 /// soft_weight and ramp_duration for a constraint. The object is then
 /// already attached to its controller, so a loader can check sizes and frames.
+/// A type's description (its keys, their meaning and default) is what the
+/// YAML reference prints for it.
 class Factory {
 public:
     /// A creator gets the object's name and its configuration node (most
@@ -47,23 +50,27 @@ public:
 
     static Factory& instance();
 
-    void registerTask(const std::string& type, TaskCreator creator, TaskLoader load = {});
-    void registerConstraint(const std::string& type, ConstraintCreator creator, ConstraintLoader load = {});
+    void registerTask(const std::string& type, TaskCreator creator, TaskLoader load = {},
+                      TypeDescription description = {});
+    void registerConstraint(const std::string& type, ConstraintCreator creator, ConstraintLoader load = {},
+                            TypeDescription description = {});
     /// Registers a type built from its name alone.
     template <class Task>
-    void registerTask(const std::string& type, std::function<void(Task&, const ConfigurationNode&)> load = {})
+    void registerTask(const std::string& type, std::function<void(Task&, const ConfigurationNode&)> load = {},
+                      TypeDescription description = {})
     {
         registerTask(
             type, [](const std::string& name, const ConfigurationNode&) { return std::make_shared<Task>(name); },
-            downcast<task::GenericTask, Task>(std::move(load)));
+            downcast<task::GenericTask, Task>(std::move(load)), std::move(description));
     }
     template <class Constraint>
     void registerConstraint(const std::string& type,
-                            std::function<void(Constraint&, const ConfigurationNode&)> load = {})
+                            std::function<void(Constraint&, const ConfigurationNode&)> load = {},
+                            TypeDescription description = {})
     {
         registerConstraint(
             type, [](const std::string& name, const ConfigurationNode&) { return std::make_shared<Constraint>(name); },
-            downcast<constraint::GenericConstraint, Constraint>(std::move(load)));
+            downcast<constraint::GenericConstraint, Constraint>(std::move(load)), std::move(description));
     }
 
     /// nullptr for an unknown type.
@@ -79,6 +86,13 @@ public:
                         const ConfigurationNode& node) const;
     std::vector<std::string> getTaskTypes() const;
     std::vector<std::string> getConstraintTypes() const;
+    /// The description registered with a type (empty for an unknown type).
+    TypeDescription getTaskDescription(const std::string& type) const;
+    TypeDescription getConstraintDescription(const std::string& type) const;
+    /// The keys every task has, read before its type's keys.
+    static std::vector<TypeDescription::Key> getCommonTaskKeys();
+    /// The keys every constraint has, read before its type's keys.
+    static std::vector<TypeDescription::Key> getCommonConstraintKeys();
 
 private:
     Factory();
