@@ -9,7 +9,7 @@ PREFIX_PATH = $$($(PYTHON) -m orca --cmake-prefix-path)
 # use the orca (and dependencies) of the current Python environment.
 CONFIGURE = cmake -U "*_DIR" -DCMAKE_PREFIX_PATH="$(PREFIX_PATH)"
 
-.PHONY: system-packages install install-test wheel demo demo-cpp test test-cpp test-python test-sanitizers fuzz bench bench-build bench-python check-modules clean
+.PHONY: system-packages install install-test wheel demo demo-cpp test test-cpp test-python test-sanitizers fuzz bench bench-build bench-python check-modules docs docs-tools docs-build clean
 
 system-packages:
 	bash scripts/install-system-packages.sh
@@ -18,7 +18,7 @@ install: system-packages
 	$(PYTHON) -m pip install .
 
 install-test: system-packages
-	$(PYTHON) -m pip install ".[test]"
+	$(PYTHON) -m pip install ".[test,docs]"
 
 # A wheel to keep: another environment installs it in seconds with
 #   python -m pip install dist/orca_wbc-*.whl
@@ -35,7 +35,7 @@ demo-cpp: install
 	cmake --build $(BUILD)/examples -j $(JOBS)
 	$(BUILD)/examples/panda_reach --duration 3
 
-test: check-modules install-test test-cpp test-python
+test: check-modules install-test test-cpp test-python docs-build
 
 # The C++ tests (tests/cpp) and the unit tests of the private pieces
 # (tests/unit), all built against the installed package.
@@ -79,6 +79,19 @@ bench-python: bench-build
 	if [ ! -x "$(PLACO_VENV)/bin/python" ]; then bash bench/python/setup-placo.sh "$(PLACO_VENV)"; fi
 	OMP_NUM_THREADS=1 $(PYTHON) bench/python/peers.py --placo-python "$(PLACO_VENV)/bin/python" \
 	  --bench-controller $(BUILD)/bench/bench_controller
+
+# The documentation site, into $(BUILD)/site (open its index.html): MkDocs
+# with the pages of docs/ and the references generated from the registry,
+# the bindings and the headers (scripts/docs/). --strict: a warning (a broken
+# link or anchor, a page left out of the navigation) fails the build.
+docs: system-packages
+	$(PYTHON) -m pip install ".[docs]"
+	$(MAKE) docs-build
+docs-tools:
+	command -v npm >/dev/null || bash scripts/install-system-packages.sh nodejs npm
+	npm ci --prefix scripts/docs --no-audit --no-fund --silent
+docs-build: docs-tools
+	NO_MKDOCS_2_WARNING=1 $(PYTHON) -m mkdocs build --strict --site-dir $(CURDIR)/$(BUILD)/site
 
 # Each module includes only the modules before it (the order is in the script).
 # Not part of `make test` until the tree follows it.

@@ -101,3 +101,22 @@ def test_a_description_left_out_is_caught(talos):
                           Factory.getCommonConstraintKeys())
     assert "margin" in set(document.knownKeys("")) - described_names(keys)
 
+
+def test_a_users_type_joins_the_reference_with_its_description():
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts" / "docs"))
+    import reference
+
+    class Bound(GenericConstraint):
+        def __init__(self, name):
+            super().__init__(name, ControlVariable.JointTorque)
+
+    FACTORY.registerConstraint(
+        "DocumentedBound", lambda name, node: Bound(name), None,
+        TypeDescription("A bound of the user's.", [TypeDescription.Key("limit", "3.0", "1", "the bound, N.m")]))
+    page = reference.yaml_reference()
+    assert "### DocumentedBound" in page and "the bound, N.m" in page
+    for type_name in FACTORY.getTaskTypes() + FACTORY.getConstraintTypes():
+        assert f"### {type_name}" in page
