@@ -97,6 +97,7 @@ set(ORCA_SOURCES
   src/robot/RobotModel.cc
   src/robot/UrdfTree.cc
   src/robot/WorldFrameDynamics.cc
+  src/runtime/CycleRecorder.cc
   src/runtime/RealTimeLoop.cc
   src/runtime/SimulatedRobot.cc
   src/servo/CartesianAccelerationPID.cc
@@ -193,6 +194,9 @@ else()
 endif()
 add_library(orca::orca ALIAS orca)
 orca_library_settings(orca)
+# The cycle recorder's writer thread.
+find_package(Threads REQUIRED)
+target_link_libraries(orca PRIVATE Threads::Threads)
 set_target_properties(orca PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # Inside a wheel the library lands in site-packages/orca/lib, next to

@@ -93,6 +93,7 @@ nav:
           - orca.runtime: reference/python/runtime.md
           - orca.scenario: reference/python/scenario.md
           - orca.mujoco_bridge: reference/python/mujoco_bridge.md
+          - orca.log: reference/python/log.md
       - C++ API:
           - reference/cpp/index.md
           - common: reference/cpp/common.md

@@ -7,7 +7,7 @@
 //
 //   bench_controller [--cycles N] [--warmup N]
 //                    [--scenario panda_reach|panda_reach_mimic|talos_balance|talos_balance_levels|
-//                                talos_balance_generalized]
+//                                talos_balance_generalized|talos_balance_recorded]
 //                    [--backend proxqp|eiquadprog|qpOASES|daqp|tsid]
 #include "HeapAllocationCounter.h"
 #include "PandaReachScenario.h"
@@ -318,6 +318,35 @@ int main(int argc, char** argv)
                                        timings[0].median / timings[1].median);
         }
     }
+    // The per-cycle log: the cycle followed by CycleRecorder::record (its
+    // writer thread running beside the loop), in turns with the cycle alone.
+    std::vector<std::pair<Timing, Timing>> recorder_costs;
+    if (wanted("talos_balance_recorded", optim::QPSolverImplType::eiquadprog)) {
+        TalosBalance recorded(optim::QPSolverImplType::eiquadprog), plain(optim::QPSolverImplType::eiquadprog);
+        const auto path = std::filesystem::temp_directory_path() / "orca_bench_cycle_log.csv";
+        {
+            runtime::CycleRecorder recorder(*recorded.scenario.controller, path.string());
+            Contestant with_log = orcaContestant(recorded, *recorded.scenario.controller);
+            with_log.cycle = [cycle = with_log.cycle, &recorder](double t) {
+                const bool ok = cycle(t);
+                recorder.record(t);
+                return ok;
+            };
+            std::vector<Contestant> contestants{with_log, orcaContestant(plain, *plain.scenario.controller)};
+            const auto timings = timeInTurns(contestants, cycles, warmup);
+            printOrcaRow("talos_balance_recorded", *recorded.scenario.controller, timings[0]);
+            recorder_costs.emplace_back(timings[0], timings[1]);
+            recorder.close();
+            std::printf("\n(the log: %llu cycles written, %llu dropped)\n",
+                        static_cast<unsigned long long>(recorder.getWrittenCycles()),
+                        static_cast<unsigned long long>(recorder.getDroppedCycles()));
+        }
+        std::filesystem::remove(path);
+    }
+    for (const auto& [with_log, without] : recorder_costs)
+        std::printf("\nthe recorder's cost per cycle (talos_balance, eiquadprog, timed in turns): median %.1f -> "
+                    "%.1f us (+%.1f), p99 %.1f -> %.1f us\n",
+                    without.median, with_log.median, with_log.median - without.median, without.p99, with_log.p99);
     if (!mimic_ratios.empty()) {
         std::printf("\nmedian time, the Panda's fingers coupled (8 dofs) over independent (9 dofs), timed in "
                     "turns:\n");

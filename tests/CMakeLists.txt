@@ -29,6 +29,7 @@ include(GoogleTest)
 add_executable(orca_unit_tests
   cpp/test_configuration.cc
   cpp/test_contacts.cc
+  cpp/test_cycle_recorder.cc
   cpp/test_control_variable_mapping.cc
   cpp/test_description_limits.cc
   cpp/test_errors.cc

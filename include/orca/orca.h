@@ -41,6 +41,7 @@
 #include <orca/robot/BaseType.h>
 #include <orca/robot/PackagePaths.h>
 #include <orca/robot/RobotModel.h>
+#include <orca/runtime/CycleRecorder.h>
 #include <orca/runtime/RealTimeLoop.h>
 #include <orca/runtime/RobotInterface.h>
 #include <orca/runtime/SimulatedRobot.h>

@@ -1,7 +1,9 @@
 """The ``orca`` command line (also ``python -m orca``).
 
-    orca sim SCENARIO.yaml [--out DIR] [--video FILE]   run a scenario in MuJoCo
+    orca sim SCENARIO.yaml [--out DIR] [--video FILE] [--log FILE]   run a scenario in MuJoCo
     orca check CONFIG.yaml                              report every problem of a file
+    orca run CONFIG.yaml                                the real-time loop against a simulated robot
+    orca log summary FILE | plot FILE [TASK...]         read a per-cycle log
     orca --cmake-prefix-path                            what CMake needs to find_package(orca)
 """
 
@@ -70,9 +72,12 @@ def _sim(args):
         from .video import VideoRecorder
 
         recorder = VideoRecorder(args.video)
-    result = scenario.run(progress=not args.no_progress, record_frames=recorder)
+    result = scenario.run(progress=not args.no_progress, record_frames=recorder, log=args.log)
     metrics = result.metrics()
     print(_summary(metrics, scenario.robot.getJointNames()))
+    if args.log:
+        dropped = f", {result.log_dropped_cycles} cycles dropped" if result.log_dropped_cycles else ""
+        print(f"wrote {args.log} (every cycle{dropped}; orca log summary {args.log})")
     if args.out:
         from .plots import write_plots
 
@@ -137,6 +142,21 @@ def _run(args):
     return 0
 
 
+def _log_summary(args):
+    from .log import Log, summary
+
+    print("\n".join(summary(Log.read(args.file))))
+    return 0
+
+
+def _log_plot(args):
+    from .log import Log, plot
+
+    out = args.out or str(Path(args.file).with_suffix(".png"))
+    print(f"wrote {plot(Log.read(args.file), args.tasks, out)}")
+    return 0
+
+
 def _loop_summary(report):
     lines = [f"scheduling: {report.scheduling}; memory {'locked' if report.memory_locked else 'not locked'}",
              f"cycles: {report.cycles}, failed: {report.failed_cycles}, overruns: {report.overruns} "
@@ -159,6 +179,7 @@ def main(argv=None):
     sim.add_argument("--out", help="directory for metrics.json and the plots")
     sim.add_argument("--video", help="render the run offscreen to FILE (.gif or .mp4)")
     sim.add_argument("--no-progress", action="store_true", help="no progress bar")
+    sim.add_argument("--log", help="record every cycle to FILE (CSV: orca log summary|plot FILE)")
     sim.set_defaults(run=_sim)
     check = commands.add_parser("check", help="validate a configuration or scenario file, reporting every problem")
     check.add_argument("config", help="YAML file")
@@ -172,6 +193,16 @@ def main(argv=None):
     run.add_argument("--priority", type=int, default=80, help="SCHED_FIFO priority asked for (80)")
     run.add_argument("--no-realtime", action="store_true", help="do not ask for SCHED_FIFO and locked memory")
     run.set_defaults(run=_run)
+    log = commands.add_parser("log", help="read a per-cycle log (orca sim --log, or any program's, in its columns)")
+    log_commands = log.add_subparsers(dest="log_command", required=True)
+    log_summary = log_commands.add_parser("summary", help="failures, solver figures, residuals, wrenches, torques")
+    log_summary.add_argument("file", help="CSV log")
+    log_summary.set_defaults(run=_log_summary)
+    log_plot = log_commands.add_parser("plot", help="the tasks' residuals, the torques and the solver over time")
+    log_plot.add_argument("file", help="CSV log")
+    log_plot.add_argument("tasks", nargs="*", help="the tasks to plot (every task if none)")
+    log_plot.add_argument("--out", help="the PNG to write (FILE with .png by default)")
+    log_plot.set_defaults(run=_log_plot)
     args = parser.parse_args(argv)
     if args.cmake_prefix_path:
         from . import _paths

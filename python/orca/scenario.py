@@ -274,8 +274,9 @@ class Scenario:
 
     # ------------------------------------------------------------------ run
 
-    def run(self, progress=False, record_frames=None):
-        """Runs the scenario; returns a Result. record_frames(sim) is called at its .fps (30 Hz by default)."""
+    def run(self, progress=False, record_frames=None, log=None):
+        """Runs the scenario; returns a Result. record_frames(sim) is called at its .fps (30 Hz by default);
+        with `log` (a path), every cycle is recorded there (orca.runtime.CycleRecorder, CSV)."""
         robot, controller = self.robot, self.controller
         ndof = robot.getNrOfDegreesOfFreedom()
         sim = MujocoSimulation(robot.getUrdfUrl(), robot.getJointNames(), robot.isFloatingBase(),
@@ -299,6 +300,7 @@ class Scenario:
                 obj.setRampDuration(0.0)
                 obj.activate()
                 obj.setRampDuration(ramp)
+        recorder = _orca.runtime.CycleRecorder(controller, str(log)) if log is not None else None
         references = [_Reference(self, t) for t in self.trajectories]
         cartesian_tasks = [t for t in controller.getTasks() if isinstance(t, _orca.task.CartesianTask)]
         com_tasks = [t for t in controller.getTasks() if isinstance(t, _orca.task.CoMTask)]
@@ -345,6 +347,8 @@ class Scenario:
             ok = controller.update(t, self.controller_period)
             torque = controller.getJointTorqueCommand()
             result.controller_time[k] = _time.perf_counter() - begin
+            if recorder is not None:
+                recorder.record(t)
 
             result.time[k] = t
             result.failures[k] = not ok
@@ -378,6 +382,9 @@ class Scenario:
                 _progress_bar(k + 1, steps)
         if progress:
             sys.stderr.write("\n")
+        if recorder is not None:
+            recorder.close()
+            result.log_dropped_cycles = recorder.getDroppedCycles()
         result.torque_limit = np.asarray(tau_max)
         result.position_min = np.asarray(robot.getJointPosMin())
         result.position_max = np.asarray(robot.getJointPosMax())
@@ -514,6 +521,7 @@ class Result:
     torque_limit: np.ndarray | None = None
     position_min: np.ndarray | None = None
     position_max: np.ndarray | None = None
+    log_dropped_cycles: int = 0  # cycles the log (run(log=...)) dropped, its buffer full
 
     # After a push ends, the time given to the robot to recover before its
     # tracking counts again.

@@ -1,4 +1,4 @@
-// orca.runtime: the real-time loop, the robot interface and the simulated robot.
+// orca.runtime: the real-time loop, the robot interface, the simulated robot and the cycle recorder.
 #include "bindings.h"
 
 namespace orca::python {
@@ -85,6 +85,25 @@ void bindRuntime(nb::module_& m)
         .def("run", &RealTimeLoop::run, "cycles"_a, nb::call_guard<nb::gil_scoped_release>(),
              "Runs `cycles` cycles (blocking; the GIL is released) and returns a LoopReport.")
         .def("stop", &RealTimeLoop::stop);
+
+    nb::class_<CycleRecorder>(
+        m, "CycleRecorder",
+        "A per-cycle log of a controller in a CSV file (time, return code, the QP's size, iterations and solve "
+        "time, each task's weight and residual, each wrench, the torque command; getColumns() names them). "
+        "record(t) after each update copies the cycle into a buffer and returns at once; a writer thread writes "
+        "the lines; a full buffer drops cycles and counts them. Keeps the controller alive while it lives.")
+        .def(nb::init<const optim::Controller&, const std::string&, int>(), "controller"_a, "path"_a,
+             "capacity"_a = 4096, nb::keep_alive<1, 2>())
+        .def("record", &CycleRecorder::record, "time"_a, "The cycle the controller just computed, at time (s).")
+        .def("close", &CycleRecorder::close, nb::call_guard<nb::gil_scoped_release>(),
+             "Writes what is buffered and closes the file.")
+        .def("getColumns", &CycleRecorder::getColumns)
+        .def("getRecordedCycles", &CycleRecorder::getRecordedCycles)
+        .def("getDroppedCycles", &CycleRecorder::getDroppedCycles, "Cycles dropped because the buffer was full.")
+        .def("getWrittenCycles", &CycleRecorder::getWrittenCycles)
+        .def("__enter__", [](CycleRecorder& recorder) -> CycleRecorder& { return recorder; },
+             nb::rv_policy::reference)
+        .def("__exit__", [](CycleRecorder& recorder, nb::args) { recorder.close(); });
 }
 
 } // namespace orca::python

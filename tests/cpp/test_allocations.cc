@@ -10,7 +10,11 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
+#include <thread>
+
+#include <unistd.h>
 
 using namespace orca;
 
@@ -27,6 +31,23 @@ int threadCount()
     for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator("/proc/self/task"))
         ++count;
     return count;
+}
+/// The base 1 m up, level.
+Eigen::Matrix4d standingBase()
+{
+    Eigen::Matrix4d base = Eigen::Matrix4d::Identity();
+    base(2, 3) = 1.0;
+    return base;
+}
+
+/// Talos at standingBase(), at rest, every joint at zero.
+std::shared_ptr<robot::RobotModel> standingTalos()
+{
+    auto robot = test::loadRobot(test::kTalosUrdf, robot::BaseType::Floating);
+    const int n = robot->getNrOfDegreesOfFreedom();
+    robot->setRobotState(standingBase(), Eigen::VectorXd::Zero(n), math::Vector6d::Zero(), Eigen::VectorXd::Zero(n),
+                         Eigen::Vector3d(0, 0, -9.81));
+    return robot;
 }
 } // namespace
 
@@ -151,12 +172,10 @@ TEST(AllocationsByPriority, NonePerCycleAfterTheFirstWithThreeLevels)
 
 TEST(AllocationsByPriority, NonePerCycleAfterTheFirstWithGeneralizedPriorities)
 {
-    auto robot = test::loadRobot(test::kTalosUrdf, robot::BaseType::Floating);
+    const auto robot = standingTalos();
     const int n = robot->getNrOfDegreesOfFreedom();
-    Eigen::Matrix4d base = Eigen::Matrix4d::Identity();
-    base(2, 3) = 1.0;
+    const Eigen::Matrix4d base = standingBase();
     const Eigen::Vector3d gravity(0, 0, -9.81);
-    robot->setRobotState(base, Eigen::VectorXd::Zero(n), math::Vector6d::Zero(), Eigen::VectorXd::Zero(n), gravity);
     auto controller = test::talosBalanceController(robot, optim::QPSolverImplType::eiquadprog, true,
                                                    optim::ResolutionStrategy::Generalized);
     controller->setTaskPriority("com", "posture", 1.0);
@@ -177,6 +196,39 @@ TEST(AllocationsByPriority, NonePerCycleAfterTheFirstWithGeneralizedPriorities)
     EXPECT_TRUE(controller->priorityTransitionInProgress());
     EXPECT_EQ(successes, 200);
     EXPECT_EQ(allocations, 0) << "heap allocations in 200 cycles with generalized priorities";
+}
+
+TEST(AllocationsWithTheRecorder, NonePerCycleWithTheRecorderOnNorInItsWriter)
+{
+    const auto robot = standingTalos();
+    const int n = robot->getNrOfDegreesOfFreedom();
+    const Eigen::Matrix4d base = standingBase();
+    const Eigen::Vector3d gravity(0, 0, -9.81);
+    auto controller = test::talosBalanceController(robot, optim::QPSolverImplType::eiquadprog);
+    const auto path = std::filesystem::temp_directory_path() / ("orca_allocations_" + std::to_string(::getpid()) + ".csv");
+    runtime::CycleRecorder recorder(*controller, path.string(), 256);
+    ASSERT_TRUE(controller->update(0.0, 0.001));
+    recorder.record(0.0);
+    // Counted over the cycles and whatever the writer thread does meanwhile.
+    Eigen::VectorXd q(n), qd(n);
+    const long before = test::heap_allocations.load();
+    int successes = 0;
+    for (int k = 1; k <= 1000; ++k) {
+        q.setConstant(0.05 * std::sin(0.01 * k));
+        qd.setConstant(0.5 * std::cos(0.01 * k));
+        robot->setRobotState(base, q, math::Vector6d::Zero(), qd, gravity);
+        successes += controller->update(k * 0.001, 0.001) ? 1 : 0;
+        recorder.record(k * 0.001);
+    }
+    while (recorder.getWrittenCycles() < recorder.getRecordedCycles())
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    const long allocations = test::heap_allocations.load() - before;
+    recorder.close();
+    EXPECT_EQ(successes, 1000);
+    EXPECT_EQ(recorder.getDroppedCycles(), 0u);
+    EXPECT_EQ(recorder.getWrittenCycles(), 1001u);
+    EXPECT_EQ(allocations, 0) << "heap allocations in 1000 recorded cycles";
+    std::filesystem::remove(path);
 }
 
 // The other paths of the robot model: a planar joint (Pinocchio's
