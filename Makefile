@@ -17,8 +17,10 @@ system-packages:
 install: system-packages
 	$(PYTHON) -m pip install .
 
-install-test: system-packages
-	$(PYTHON) -m pip install ".[test,docs]"
+# The tests also need Debian's chromium (the web view's browser test).
+install-test:
+	bash scripts/install-system-packages.sh chromium
+	$(PYTHON) -m pip install ".[test,docs,viewer]"
 
 # A wheel to keep: another environment installs it in seconds with
 #   python -m pip install dist/orca_wbc-*.whl

@@ -77,6 +77,7 @@ nav:
   - Guides:
       - What the library offers: library.md
       - Writing a task or a constraint: extending.md
+      - The live view and the log: viewer.md
       - Configuration (YAML): configuration.md
       - The robots: robots.md
   - Reference:
@@ -94,6 +95,7 @@ nav:
           - orca.scenario: reference/python/scenario.md
           - orca.mujoco_bridge: reference/python/mujoco_bridge.md
           - orca.log: reference/python/log.md
+          - orca.viewer: reference/python/viewer.md
       - C++ API:
           - reference/cpp/index.md
           - common: reference/cpp/common.md

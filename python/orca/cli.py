@@ -1,6 +1,6 @@
 """The ``orca`` command line (also ``python -m orca``).
 
-    orca sim SCENARIO.yaml [--out DIR] [--video FILE] [--log FILE]   run a scenario in MuJoCo
+    orca sim SCENARIO.yaml [--out DIR] [--video FILE] [--log FILE] [--viewer]   run a scenario in MuJoCo
     orca check CONFIG.yaml                              report every problem of a file
     orca run CONFIG.yaml                                the real-time loop against a simulated robot
     orca log summary FILE | plot FILE [TASK...]         read a per-cycle log
@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import time
 from pathlib import Path
 
 
@@ -67,6 +68,8 @@ def _sim(args):
     for warning in scenario.load_warnings():
         print(f"warning: {warning}")
     print("\n".join(_joints(scenario.robot)))
+    if args.viewer:
+        return _sim_with_viewer(args, scenario)
     recorder = None
     if args.video:
         from .video import VideoRecorder
@@ -90,6 +93,31 @@ def _sim(args):
     if recorder is not None:
         print(f"wrote {recorder.finish()}")
     return 0 if metrics["solve_failures"] == 0 else 1
+
+
+def _sim_with_viewer(args, scenario):
+    """The scenario under the live view, again from its start at each restart;
+    at its end the view stays, paused, until a restart or Ctrl+C."""
+    from .scenario import Scenario
+    from .viewer import Viewer
+
+    port = args.port
+    while True:
+        viewer = Viewer(scenario.controller, port=port, speed=args.speed, restartable=True)
+        port = viewer.port
+        print(f"the view: {viewer.url} (Ctrl+C ends)")
+        try:
+            result = scenario.run(progress=False, log=args.log, viewer=viewer)
+            if not result.restarted:
+                print(_summary(result.metrics(), scenario.robot.getJointNames()))
+                viewer.pause()
+                while not viewer.restart_requested:
+                    time.sleep(0.1)
+        except KeyboardInterrupt:
+            viewer.close()
+            return 0
+        viewer.close()
+        scenario = Scenario.from_file(args.scenario)
 
 
 def _joints(robot):
@@ -180,6 +208,11 @@ def main(argv=None):
     sim.add_argument("--video", help="render the run offscreen to FILE (.gif or .mp4)")
     sim.add_argument("--no-progress", action="store_true", help="no progress bar")
     sim.add_argument("--log", help="record every cycle to FILE (CSV: orca log summary|plot FILE)")
+    sim.add_argument("--viewer", action="store_true",
+                     help="show the run live in a web page on 127.0.0.1 (drag targets, pause, step, push)")
+    sim.add_argument("--port", type=int, default=8080, help="the web view's port (8080, or the next free one)")
+    sim.add_argument("--speed", type=float, default=1.0,
+                     help="the web view's pace, times real time (1; 0 for as fast as it computes)")
     sim.set_defaults(run=_sim)
     check = commands.add_parser("check", help="validate a configuration or scenario file, reporting every problem")
     check.add_argument("config", help="YAML file")

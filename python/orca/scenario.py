@@ -274,15 +274,20 @@ class Scenario:
 
     # ------------------------------------------------------------------ run
 
-    def run(self, progress=False, record_frames=None, log=None):
+    def run(self, progress=False, record_frames=None, log=None, viewer=None):
         """Runs the scenario; returns a Result. record_frames(sim) is called at its .fps (30 Hz by default);
-        with `log` (a path), every cycle is recorded there (orca.runtime.CycleRecorder, CSV)."""
+        with `log` (a path), every cycle is recorded there (orca.runtime.CycleRecorder, CSV); with `viewer`
+        (an orca.viewer.Viewer of this controller), the run is shown live, paced, paused and pushed by it,
+        its dragged targets replace their trajectories, and it ends early if the viewer asks for a restart
+        (Result.restarted)."""
         robot, controller = self.robot, self.controller
         ndof = robot.getNrOfDegreesOfFreedom()
         sim = MujocoSimulation(robot.getUrdfUrl(), robot.getJointNames(), robot.isFloatingBase(),
                                self.simulation_timestep, floor=self.floor)
         sim.set_state(self.initial_posture, world_H_base=self.initial_base_pose)
         sim.send_state_to(robot)
+        if viewer is not None:
+            viewer.simulation = sim
         # Everything starts active but what an event activates before anything
         # deactivates it.
         first_event = {}
@@ -330,17 +335,13 @@ class Scenario:
                 if event.push_body:
                     sim.apply_external_force(event.push_body, event.push_force)
                     push_until = t + event.push_duration
-                    impulse = float(np.linalg.norm(event.push_force)) * event.push_duration
-                    result.pushes.append({"time": t, "body": event.push_body,
-                                          "force": [float(f) for f in event.push_force],
-                                          "duration": event.push_duration, "impulse": impulse,
-                                          # what it would change the whole robot's velocity by
-                                          "velocity_change": impulse / robot.getTotalMass()})
+                    result.pushes.append(_push(t, event.push_body, event.push_force, event.push_duration, robot))
             if push_until >= 0 and t >= push_until:
                 sim.clear_external_forces()
                 push_until = -1.0
             for reference in references:
-                reference.update(t)
+                if viewer is None or reference.task.getName() not in viewer.held_tasks:
+                    reference.update(t)
 
             begin = _time.perf_counter()
             sim.send_state_to(robot)
@@ -349,6 +350,14 @@ class Scenario:
             result.controller_time[k] = _time.perf_counter() - begin
             if recorder is not None:
                 recorder.record(t)
+            if viewer is not None:
+                for body, force, duration in viewer.take_pushes():
+                    sim.apply_external_force(body, force)
+                    push_until = t + duration
+                    result.pushes.append(_push(t, body, force, duration, robot))
+                if not viewer.update(t):
+                    result.restarted = True
+                    break
 
             result.time[k] = t
             result.failures[k] = not ok
@@ -404,6 +413,14 @@ def _quaternion_matrix(q):
         [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
         [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
     ])
+
+
+def _push(t, body, force, duration, robot):
+    """What Result.pushes says of a push."""
+    impulse = float(np.linalg.norm(force)) * duration
+    return {"time": t, "body": body, "force": [float(f) for f in force], "duration": duration, "impulse": impulse,
+            # what it would change the whole robot's velocity by
+            "velocity_change": impulse / robot.getTotalMass()}
 
 
 class _Reference:
@@ -522,6 +539,7 @@ class Result:
     position_min: np.ndarray | None = None
     position_max: np.ndarray | None = None
     log_dropped_cycles: int = 0  # cycles the log (run(log=...)) dropped, its buffer full
+    restarted: bool = False  # the viewer asked for a restart: the run ended early
 
     # After a push ends, the time given to the robot to recover before its
     # tracking counts again.

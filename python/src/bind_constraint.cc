@@ -198,7 +198,9 @@ void bindConstraint(nb::module_& m)
         "pyramid and the centre of pressure in the sole rectangle.")
         .def(nb::init<std::string>(), "name"_a)
         .def("setContactRectangle", &constraint::Contact::setContactRectangle, "x_min"_a, "x_max"_a, "y_min"_a,
-             "y_max"_a);
+             "y_max"_a)
+        .def("getContactRectangle", &constraint::Contact::getContactRectangle,
+             "[x_min, x_max, y_min, y_max] in the contact frame (infinite sides: no rectangle set).");
 
     nb::class_<constraint::PointContact, FrictionContact>(
         m, "PointContact",

@@ -13,7 +13,7 @@ from cpp_headers import parse_header, public_headers
 
 # The Python modules of the reference, in the order of the C++ modules.
 PYTHON_MODULES = ("math", "robot", "common", "trajectory", "task", "constraint", "optim", "runtime",
-                  "scenario", "mujoco_bridge", "log")
+                  "scenario", "mujoco_bridge", "log", "viewer")
 
 
 def cell(text):
@@ -138,8 +138,8 @@ def python_reference():
 
     pages = {}
     index = ["# Python API", "", "The `orca` package: the bound submodules mirror the C++ namespaces "
-             "(`orca.task.CartesianTask` is `orca::task::CartesianTask`); `scenario`, `mujoco_bridge` and `log` "
-             "are Python. Generated from the docstrings.", ""]
+             "(`orca.task.CartesianTask` is `orca::task::CartesianTask`); `scenario`, `mujoco_bridge`, `log` and "
+             "`viewer` are Python. Generated from the docstrings.", ""]
     for module_name in PYTHON_MODULES:
         module = importlib.import_module(f"orca.{module_name}")
         out = [f"# orca.{module_name}", ""]
@@ -149,7 +149,7 @@ def python_reference():
         for name in public_names(module):
             value = getattr(module, name)
             if isinstance(value, type):
-                if module_name in ("scenario", "mujoco_bridge", "log") and value.__module__ != module.__name__:
+                if module_name in ("scenario", "mujoco_bridge", "log", "viewer") and value.__module__ != module.__name__:
                     continue
                 classes.append((name, value))
             elif callable(value) and (getattr(value, "__module__", "") or "").startswith(("orca", "_orca")):

@@ -17,6 +17,8 @@ public:
     explicit Contact(std::string name);
 
     void setContactRectangle(double x_min, double x_max, double y_min, double y_max);
+    /// [x_min, x_max, y_min, y_max] in the contact frame (infinite sides: no rectangle set).
+    Eigen::Vector4d getContactRectangle() const { return {x_min_, x_max_, y_min_, y_max_}; }
 
 protected:
     void updateKindRows() override;

@@ -1,0 +1,135 @@
+"""The live web view in a real browser: Debian's Chromium, headless, driven
+by Playwright (no browser is downloaded), opens the page while a Panda runs
+in MuJoCo under the controller. The robot must be drawn (the pixels the
+robot's meshes cover change when they are hidden), a target moved through
+the page's own number field must move the task's reference and the hand must
+follow, and the page's push button must hand over the push asked for."""
+
+import io
+import shutil
+import sys
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "examples" / "python"))
+from panda_controller import HOME, build_panda_controller  # noqa: E402
+
+CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+# Software WebGL in a headless browser.
+BROWSER_FLAGS = ["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist",
+                 "--no-sandbox", "--disable-dev-shm-usage"]
+
+
+class PandaUnderTheView:
+    """The Panda controller against MuJoCo at real time, its view served, in a thread."""
+
+    def __init__(self):
+        from orca.mujoco_bridge import MujocoSimulation
+        from orca.viewer import Viewer
+
+        self.robot, self.controller = build_panda_controller()
+        self.controller.activateTasksAndConstraints()
+        self.sim = MujocoSimulation(self.robot.getUrdfUrl(), self.robot.getJointNames(), timestep=0.001)
+        self.sim.set_state(HOME)
+        self.sim.send_state_to(self.robot)
+        assert self.controller.update(0.0, 0.001)
+        self.viewer = Viewer(self.controller, port=8123, speed=1.0, simulation=self.sim)
+        self.failures = 0
+        self.pushes = []  # (body, force) the loop received from the view
+        self._stop = False
+        self._thread = threading.Thread(target=self._loop, daemon=True)
+        self._thread.start()
+
+    def _loop(self):
+        k = 0
+        while not self._stop:
+            t = k * 0.001
+            self.sim.send_state_to(self.robot)
+            self.failures += 0 if self.controller.update(t, 0.001) else 1
+            for body, force, _ in self.viewer.take_pushes():
+                self.pushes.append((body, force))
+            self.sim.step(self.controller.getJointTorqueCommand(), 0.001)
+            self.viewer.update(t)
+            k += 1
+
+    def close(self):
+        self._stop = True
+        self.viewer.resume()
+        self._thread.join(timeout=10)
+        self.viewer.close()
+
+
+def screenshot(page, viewer):
+    """The page, the run paused so that the software renderer keeps up."""
+    viewer.pause()
+    time.sleep(1.0)
+    image = np.asarray(Image.open(io.BytesIO(page.screenshot(timeout=120000))).convert("RGB"), dtype=int)
+    viewer.resume()
+    return image
+
+
+def test_the_page_draws_the_robot_and_moves_a_target():
+    from playwright.sync_api import sync_playwright
+
+    assert Path(CHROMIUM).exists(), "Debian's chromium is needed (scripts/install-system-packages.sh chromium)"
+    run = PandaUnderTheView()
+    viewer, servo = run.viewer, run.controller.getTask("hand").servoController()
+    try:
+        with sync_playwright() as playwright:
+            browser = playwright.chromium.launch(executable_path=CHROMIUM, headless=True, args=BROWSER_FLAGS)
+            page = browser.new_page(viewport={"width": 800, "height": 600})
+            page.goto(viewer.url)
+            page.wait_for_selector("canvas", timeout=60000)
+            start = time.time()
+            while not viewer.server.get_clients() and time.time() - start < 60:
+                time.sleep(0.1)
+            assert viewer.server.get_clients(), "the page never connected"
+            time.sleep(3.0)
+
+            # The robot is drawn: hiding its meshes changes the pixels it covers.
+            shown = screenshot(page, viewer)
+            viewer.meshes.set_visible(False)
+            time.sleep(1.0)
+            hidden = screenshot(page, viewer)
+            viewer.meshes.set_visible(True)
+            scene = (slice(150, 600), slice(0, 460))  # the 3-D view, left of the control panel
+            robot_pixels = (np.abs(shown - hidden).sum(axis=2) > 60)[scene].sum()
+            assert robot_pixels > 2000, f"only {robot_pixels} pixels of robot"
+            colours = len(np.unique(shown[scene].reshape(-1, 3), axis=0))  # the grid, the robot, the gizmo
+            assert colours > 50, f"a blank canvas ({colours} colours)"
+
+            # The target moved through the page's own control: its x field.
+            before = np.asarray(servo.getDesiredPoseInWorld())[:3, 3].copy()
+            x_field = page.locator(f'[id="{viewer.targets["hand"].field._impl.uuid}"]')
+            x_field.fill(f"{before[0] + 0.1:.4f}")
+            x_field.press("Enter")
+            deadline = time.time() + 20
+            while time.time() < deadline:
+                after = np.asarray(servo.getDesiredPoseInWorld())[:3, 3]
+                if abs(after[0] - before[0] - 0.1) < 1e-3:
+                    break
+                time.sleep(0.1)
+            assert after == pytest.approx(before + [0.1, 0.0, 0.0], abs=1e-3)
+            time.sleep(3.0)  # the hand follows (3 s of real time, at 1 kHz)
+            hand = run.robot.getTransform("panda_hand")[:3, 3]
+            assert np.linalg.norm(hand - after) < 0.01, f"the hand is {np.linalg.norm(hand - after):.4f} m away"
+
+            # The page's push button: 5 N.s along +y on the chosen body.
+            page.locator(f'[id="{viewer.push_button._impl.uuid}"]').click()
+            deadline = time.time() + 20
+            while not run.pushes and time.time() < deadline:
+                time.sleep(0.1)
+            assert run.pushes, "the push never reached the loop"
+            body, force = run.pushes[0]
+            assert body == viewer.push_body.value
+            assert np.asarray(force) * 0.1 == pytest.approx([0.0, 5.0, 0.0])
+            browser.close()
+        assert run.failures == 0
+    finally:
+        run.close()
