@@ -12,7 +12,7 @@ From one's own loop:
     while True:
         ...                                      # the state in
         controller.update(t, dt)
-        viewer.update(t)                         # draws at 30 Hz; blocks while paused
+        viewer.update(t)                         # draws at 30 Hz; blocks while paused (t may be omitted)
 
 `orca sim SCENARIO.yaml --viewer` runs a scenario under it (pushes and
 restart then act on the simulation). The server listens on 127.0.0.1 unless
@@ -215,6 +215,7 @@ class Viewer:
         self._pushes = []
         self._last_draw = -1.0
         self._wall_start = None
+        self._clock_start = None
         self.server = viser.ViserServer(host=host, port=port, verbose=False)
         self.port = self.server.get_port()
         self.url = f"http://{host}:{self.port}"
@@ -314,10 +315,19 @@ class Viewer:
         return pushes
 
     # -- each cycle ---------------------------------------------------------
-    def update(self, t):
-        """After the controller's update at time t: waits while paused (a step
-        lets one cycle through), keeps to `speed` times real time, and
-        redraws at FRAME_RATE. Returns False once a restart is asked for."""
+    def update(self, t=None):
+        """After the controller's update at time t (s; None: the time since
+        the first update, by the wall clock, and no pacing): waits while
+        paused (a step lets one cycle through), keeps to `speed` times real
+        time, and redraws at FRAME_RATE. Returns False once a restart is
+        asked for."""
+        if t is None:
+            if self._clock_start is None:
+                self._clock_start = _time.perf_counter()
+            return self._update(_time.perf_counter() - self._clock_start, pace=False)
+        return self._update(t, pace=True)
+
+    def _update(self, t, pace):
         if self.paused:
             self.draw(t)
             while self.paused and self._steps == 0 and not self.restart_requested:
@@ -327,7 +337,7 @@ class Viewer:
         if self.restart_requested:
             return False
         now = _time.perf_counter()
-        if self.speed > 0:
+        if pace and self.speed > 0:
             if self._wall_start is None:
                 self._wall_start = (now, t)
             wall0, t0 = self._wall_start
