@@ -206,7 +206,8 @@ TEST(AllocationsWithTheRecorder, NonePerCycleWithTheRecorderOnNorInItsWriter)
     const Eigen::Vector3d gravity(0, 0, -9.81);
     auto controller = test::talosBalanceController(robot, optim::QPSolverImplType::eiquadprog);
     const auto path = std::filesystem::temp_directory_path() / ("orca_allocations_" + std::to_string(::getpid()) + ".csv");
-    runtime::CycleRecorder recorder(*controller, path.string(), 256);
+    // Room for every cycle: the writer may lag behind a loop that is not paced.
+    runtime::CycleRecorder recorder(*controller, path.string(), 2048);
     ASSERT_TRUE(controller->update(0.0, 0.001));
     recorder.record(0.0);
     // Counted over the cycles and whatever the writer thread does meanwhile.

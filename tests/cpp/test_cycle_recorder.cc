@@ -98,8 +98,10 @@ TEST(CycleRecorder, TheFileHoldsEveryCycleInOrderWithTheControllersValues)
         com_weights.push_back(com.getEffectiveWeight());
         left_fz.push_back(static_cast<const constraint::Contact&>(*controller.getConstraint("left_sole_link"))
                               .getWrench()[2]);
-        if (k % 50 == 0) // give the writer time, so that the buffer of 64 never fills
-            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        // Let the writer catch up every 50 cycles, so that the buffer of 64
+        // (wrapped round four times) never fills.
+        while (k % 50 == 49 && recorder.getWrittenCycles() < recorder.getRecordedCycles())
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     recorder.close();
     EXPECT_EQ(recorder.getRecordedCycles(), static_cast<std::uint64_t>(cycles));
