@@ -141,7 +141,7 @@ class _Target:
             f"/targets/{name}", scale=0.15, position=position, wxyz=wxyz, disable_rotations=(kind == "com"))
         with server.gui.add_folder(f"Target {name}"):
             self.field = server.gui.add_vector3("position", tuple(position), step=0.001)
-        self._shown = position  # what the gizmo and the fields show
+        self._shown, self._shown_wxyz = position, wxyz  # what the gizmo and the fields show
         self.gizmo.on_update(self._dragged)
         self.field.on_update(self._typed)
 
@@ -152,10 +152,11 @@ class _Target:
         return pose[:3, 3].copy(), _quaternion_wxyz(pose[:3, :3])
 
     def _dragged(self, event):
-        position = np.array(self.gizmo.position)
-        if event.phase == "end" or np.allclose(position, self._shown, atol=1e-6):
-            return
-        self.move(position, np.array(self.gizmo.wxyz))
+        position, wxyz = np.array(self.gizmo.position), np.array(self.gizmo.wxyz)
+        if event.phase == "end" or (np.allclose(position, self._shown, atol=1e-6)
+                                    and np.allclose(wxyz, self._shown_wxyz, atol=1e-6)):
+            return  # nothing moved (or the view's own placing of the gizmo)
+        self.move(position, wxyz)
 
     def _typed(self, _event):
         position = np.array(self.field.value, dtype=float)
@@ -182,9 +183,9 @@ class _Target:
     def show(self):
         """The gizmo and the fields where the reference is (a trajectory moves it)."""
         position, wxyz = self.reference()
-        if np.allclose(position, self._shown, atol=1e-6) and np.allclose(wxyz, self.gizmo.wxyz, atol=1e-6):
+        if np.allclose(position, self._shown, atol=1e-6) and np.allclose(wxyz, self._shown_wxyz, atol=1e-6):
             return
-        self._shown = position
+        self._shown, self._shown_wxyz = position, wxyz
         self.gizmo.position, self.gizmo.wxyz = tuple(position), tuple(wxyz)
         self.field.value = tuple(float(p) for p in position)
 
