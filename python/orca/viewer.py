@@ -136,6 +136,7 @@ class _Target:
     def __init__(self, viewer, task, kind):
         self.viewer, self.task, self.kind = viewer, task, kind
         server, name = viewer.server, task.getName()
+        self._set = None  # the world pose the user gave, if any
         position, wxyz = self.reference()
         self.gizmo = server.scene.add_transform_controls(
             f"/targets/{name}", scale=0.15, position=position, wxyz=wxyz, disable_rotations=(kind == "com"))
@@ -146,6 +147,10 @@ class _Target:
         self.field.on_update(self._typed)
 
     def reference(self):
+        """The task's reference in the world: what the user set, once set (the
+        servo's world pose is only recomputed at the next update)."""
+        if self._set is not None:
+            return self._set
         if self.kind == "com":
             return np.asarray(self.task.getDesiredPosition(), dtype=float), np.array([1.0, 0.0, 0.0, 0.0])
         pose = np.asarray(self.task.servoController().getDesiredPoseInWorld())
@@ -178,6 +183,7 @@ class _Target:
                 if base:
                     world = np.linalg.solve(self.task.getRobotModel().getTransform(base), world)
                 servo.setDesiredPose(world)
+            self._set = (np.array(position, dtype=float), np.array(wxyz, dtype=float))
         self.show()
 
     def show(self):

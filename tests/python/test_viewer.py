@@ -133,3 +133,53 @@ def test_the_page_draws_the_robot_and_moves_a_target():
         assert run.failures == 0
     finally:
         run.close()
+
+
+def test_dragging_a_gizmo_moves_the_reference_position_and_orientation():
+    """The messages the page sends while its gizmo is dragged, sent as it
+    sends them (msgpack over the websocket, viser's subprotocol)."""
+    import asyncio
+
+    import msgspec
+    import viser
+    import websockets
+
+    from orca.viewer import Viewer
+
+    robot, controller = build_panda_controller()
+    controller.activateTasksAndConstraints()
+    assert controller.update(0.0, 0.001)
+    viewer = Viewer(controller, port=8124, speed=0)
+    servo = controller.getTask("hand").servoController()
+    target = servo.getDesiredPoseInWorld()[:3, 3] + [0.05, -0.05, 0.1]
+    turned = (0.0, 1.0, 0.0, 0.0)  # half a turn about x
+
+    async def drag():
+        async with websockets.connect(viewer.url.replace("http", "ws"), max_size=None,
+                                      subprotocols=[f"viser-v{viser.__version__}"]) as ws:
+            async def send(message):
+                await ws.send(msgspec.msgpack.encode(message))
+            # What the page sends first: its camera (the server then counts it as a client).
+            await send({"type": "ViewerCameraMessage", "wxyz": (1.0, 0.0, 0.0, 0.0), "position": (1.0, 1.0, 1.0),
+                        "fov": 1.0, "near": 0.01, "far": 100.0, "image_height": 480, "image_width": 640,
+                        "look_at": (0.0, 0.0, 0.0), "up_direction": (0.0, 0.0, 1.0)})
+            name = "/targets/hand"
+            await send({"type": "TransformControlsDragStartMessage", "name": name, "owner": ""})
+            await send({"type": "TransformControlsUpdateMessage", "name": name, "wxyz": turned,
+                        "position": tuple(float(p) for p in target), "owner": ""})
+            await send({"type": "TransformControlsDragEndMessage", "name": name, "owner": ""})
+            for _ in range(50):
+                if "hand" in viewer.held_tasks:
+                    break
+                await asyncio.sleep(0.1)
+            await asyncio.sleep(0.5)  # the callbacks of the three messages run on viser's threads
+
+    try:
+        asyncio.run(drag())
+        assert controller.update(0.001, 0.001)  # the servo's world pose is that of the last update
+        desired = servo.getDesiredPoseInWorld()
+        assert desired[:3, 3] == pytest.approx(target, abs=1e-9)
+        assert desired[:3, :3] == pytest.approx(np.diag([1.0, -1.0, -1.0]), abs=1e-9)
+        assert "hand" in viewer.held_tasks  # a scenario's trajectory no longer drives it
+    finally:
+        viewer.close()
