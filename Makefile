@@ -1,6 +1,6 @@
 # The two set-up commands of the README:
 #   make demo   installs orca and runs the Panda scenario in MuJoCo (orca sim examples/panda_reach.yaml)
-#   make test   installs orca with its test dependencies and runs every test
+#   make test   installs orca with its test dependencies, runs every test and builds the docs site
 PYTHON ?= python3
 BUILD ?= build
 JOBS ?= 2
