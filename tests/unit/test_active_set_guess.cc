@@ -127,11 +127,11 @@ TEST(ActiveSetGuess, ARememberedEqualityThatHasOpenedIsRefused)
     ASSERT_GT((qp.minimiser - pinned).norm(), 1e-6) << "the opened row must move the minimiser";
     Eigen::VectorXd u(n);
     const Eigen::VectorXd far = Eigen::VectorXd::Constant(n, 1e3);
-    if (guess.solve(qp.problem(), far, u)) // refused, or the new minimiser
+    if (guess.solve(qp.problem(), far, u)) { // refused, or the new minimiser
         EXPECT_LT((u - qp.minimiser).norm(), 1e-8 * (1.0 + qp.minimiser.norm()));
-    else
-        SUCCEED();
+    }
     // At the old minimiser, which is feasible here, the answer is the same.
-    if (guess.solve(qp.problem(), pinned, u))
+    if (guess.solve(qp.problem(), pinned, u)) {
         EXPECT_LT((u - qp.minimiser).norm(), 1e-8 * (1.0 + qp.minimiser.norm()));
+    }
 }
