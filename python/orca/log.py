@@ -144,8 +144,11 @@ def plot(log, tasks=(), out=None):
     for ax, panel in zip(axes[:, 0], panels):
         if panel == "tasks":
             for task in tasks:
-                ax.semilogy(time, np.maximum(log[f"task.{task}.residual"], 1e-16), label=task)
-            ax.set_ylabel("residual ||E x + f||")
+                residual = np.maximum(log[f"task.{task}.residual"], 1e-16)
+                if f"task.{task}.weight" in log:  # drawn while the task is active only
+                    residual = np.where(log[f"task.{task}.weight"] > 0, residual, np.nan)
+                ax.semilogy(time, residual, label=task)
+            ax.set_ylabel("residual ||E x + f|| (while active)")
             ax.legend(fontsize="small", ncol=4)
         elif panel == "torques":
             for joint in log.joints():
