@@ -65,6 +65,17 @@ class PandaUnderTheView:
         self.viewer.close()
 
 
+def while_paused(viewer, action):
+    """Runs a page action with the run paused: the scene stops changing, and
+    the software renderer leaves the page free to take the input."""
+    viewer.pause()
+    time.sleep(1.0)
+    try:
+        return action()
+    finally:
+        viewer.resume()
+
+
 def screenshot(page, viewer):
     """The page, the run paused so that the software renderer keeps up."""
     viewer.pause()
@@ -107,8 +118,11 @@ def test_the_page_draws_the_robot_and_moves_a_target():
             # The target moved through the page's own control: its x field.
             before = np.asarray(servo.getDesiredPoseInWorld())[:3, 3].copy()
             x_field = page.locator(f'[id="{viewer.targets["hand"].field._impl.uuid}"]')
-            x_field.fill(f"{before[0] + 0.1:.4f}")
-            x_field.press("Enter")
+
+            def type_x():
+                x_field.fill(f"{before[0] + 0.1:.4f}", timeout=60000)
+                x_field.press("Enter", timeout=60000)
+            while_paused(viewer, type_x)
             deadline = time.time() + 20
             while time.time() < deadline:
                 after = np.asarray(servo.getDesiredPoseInWorld())[:3, 3]
@@ -121,7 +135,8 @@ def test_the_page_draws_the_robot_and_moves_a_target():
             assert np.linalg.norm(hand - after) < 0.01, f"the hand is {np.linalg.norm(hand - after):.4f} m away"
 
             # The page's push button: 5 N.s along +y on the chosen body.
-            page.locator(f'[id="{viewer.push_button._impl.uuid}"]').click()
+            push_button = page.locator(f'[id="{viewer.push_button._impl.uuid}"]')
+            while_paused(viewer, lambda: push_button.click(timeout=60000))
             deadline = time.time() + 20
             while not run.pushes and time.time() < deadline:
                 time.sleep(0.1)
