@@ -62,14 +62,6 @@ Keys frictionKeys(const std::string& cone_frame)
     };
 }
 
-Keys join(std::initializer_list<Keys> parts)
-{
-    Keys keys;
-    for (const auto& part : parts)
-        keys.insert(keys.end(), part.begin(), part.end());
-    return keys;
-}
-
 Keys limitKeys(const std::string& unit, const std::string& fallback)
 {
     return {{"min", "-1.0", fallback, "lower limit, one number for every joint or one per joint (" + unit + ")"},
@@ -78,7 +70,7 @@ Keys limitKeys(const std::string& unit, const std::string& fallback)
 
 Keys viableLimitKeys(const std::string& unit)
 {
-    return join({limitKeys(unit, "the URDF's"),
+    return joinKeys({limitKeys(unit, "the URDF's"),
                  {{"max_acceleration", "10.0", "10",
                    "the braking capacity (rad/s^2) the limit is kept viable with, one number or one per joint"}}});
 }
@@ -97,7 +89,7 @@ TypeDescription contactDescription()
 {
     return {"A surface contact: the frame does not accelerate and its wrench stays in the friction cone, "
             "its centre of pressure in the rectangle.",
-            join({contactFrameKeys(), existenceKeys(), frictionKeys("the contact frame"),
+            joinKeys({contactFrameKeys(), existenceKeys(), frictionKeys("the contact frame"),
                   {{"contact_rectangle", "[-0.1, 0.1, -0.05, 0.05]", "unbounded",
                     "[x_min, x_max, y_min, y_max] of the centre of pressure in the contact frame, m"}}})};
 }
@@ -106,21 +98,21 @@ TypeDescription pointContactDescription()
 {
     return {"A point contact (a ball foot): the point does not accelerate and its force stays in the "
             "friction cone; no moment.",
-            join({contactFrameKeys(), existenceKeys(), frictionKeys("the world (the ground's normal is its z)"),
+            joinKeys({contactFrameKeys(), existenceKeys(), frictionKeys("the world (the ground's normal is its z)"),
                   {{"foot_radius", "0.02", "0",
                     "a ball foot of this radius about the frame: the contact is at its lowest point, m"}}})};
 }
 
 TypeDescription contactExistenceConditionConstraintDescription()
 {
-    return {"The contact frame does not accelerate (linear rows): a_contact = -kd v_contact.",
-            join({contactFrameKeys(), existenceKeys()})};
+    return {"The contact frame does not accelerate (6 rows, world axes): a_contact = -kd v_contact.",
+            joinKeys({contactFrameKeys(), existenceKeys()})};
 }
 
 TypeDescription linearizedCoulombConstraintDescription()
 {
     return {"An external wrench's force in a linearised friction cone, its normal force within limits.",
-            join({contactFrameKeys(), frictionKeys("the contact frame")})};
+            joinKeys({contactFrameKeys(), frictionKeys("the contact frame")})};
 }
 
 TypeDescription jointTorqueLimitConstraintDescription()

@@ -6,6 +6,7 @@
 #include <orca/configuration/ConfigurationNode.h>
 #include <orca/configuration/TypeDescription.h>
 
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,15 @@ void setIfPresent(const ConfigurationNode& node, const std::string& key, int cur
 
 class CartesianAccelerationPID;
 class PIDController;
+
+/// The keys of several parts of a description, in order.
+inline std::vector<TypeDescription::Key> joinKeys(std::initializer_list<std::vector<TypeDescription::Key>> parts)
+{
+    std::vector<TypeDescription::Key> keys;
+    for (const auto& part : parts)
+        keys.insert(keys.end(), part.begin(), part.end());
+    return keys;
+}
 
 // Servos (ServoLoaders.cc).
 

@@ -58,7 +58,7 @@ std::vector<TypeDescription::Key> pidControllerKeys(const std::string& prefix, c
 
 std::vector<TypeDescription::Key> cartesianAccelerationPIDKeys()
 {
-    std::vector<TypeDescription::Key> keys{
+    const std::vector<TypeDescription::Key> frames_and_pose{
         {"servo.control_frame", "arm_left_7_link", "required", "the frame whose pose is servoed"},
         {"servo.base_frame", "torso_2_link", "the world",
          "the frame the desired pose is given in (a moving base frame moves the target with it)"},
@@ -66,9 +66,7 @@ std::vector<TypeDescription::Key> cartesianAccelerationPIDKeys()
          "the pose at activation",
          "the target pose in the base frame: position [x, y, z] (m), orientation [qw, qx, qy, qz]"},
     };
-    for (auto& key : pidControllerKeys("servo.", "the six axes [x y z rx ry rz]"))
-        keys.push_back(std::move(key));
-    return keys;
+    return joinKeys({frames_and_pose, pidControllerKeys("servo.", "the six axes [x y z rx ry rz]")});
 }
 
 } // namespace orca::common

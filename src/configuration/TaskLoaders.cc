@@ -17,11 +17,10 @@ namespace orca::common {
 
 namespace {
 /// A description from its summary, its own keys and its PID's keys.
-TypeDescription withPID(std::string summary, std::vector<TypeDescription::Key> keys, const std::string& axes)
+TypeDescription withPID(std::string summary, const std::vector<TypeDescription::Key>& keys,
+                        const std::string& axes)
 {
-    for (auto& key : pidControllerKeys("", axes))
-        keys.push_back(std::move(key));
-    return {std::move(summary), std::move(keys)};
+    return {std::move(summary), joinKeys({keys, pidControllerKeys("", axes)})};
 }
 } // namespace
 
@@ -69,14 +68,12 @@ void loadAngularMomentumTask(task::AngularMomentumTask& task, const Configuratio
 
 TypeDescription cartesianTaskDescription()
 {
-    TypeDescription description{
-        "A frame's pose tracked by a Cartesian servo (SE3 error, per-axis PID, feed-forward): "
-        "min ||J dnu + dJ nu - a_des||^2.",
-        {{"selection", "[0, 0, 0, 1, 1, 1]", "[1, 1, 1, 1, 1, 1]",
-          "the world-aligned axes [x y z rx ry rz] tracked (1) or left free (0)"}}};
-    for (auto& key : cartesianAccelerationPIDKeys())
-        description.keys.push_back(std::move(key));
-    return description;
+    const std::vector<TypeDescription::Key> selection{
+        {"selection", "[0, 0, 0, 1, 1, 1]", "[1, 1, 1, 1, 1, 1]",
+         "the world-aligned axes [x y z rx ry rz] tracked (1) or left free (0)"}};
+    return {"A frame's pose tracked by a Cartesian servo (SE3 error, per-axis PID, feed-forward): "
+            "min ||J dnu + dJ nu - a_des||^2.",
+            joinKeys({selection, cartesianAccelerationPIDKeys()})};
 }
 
 void loadCartesianTask(task::CartesianTask& task, const ConfigurationNode& node)
