@@ -41,6 +41,7 @@ import time as _time
 import numpy as np
 
 from . import _orca
+from .math import quaternion_matrix
 from .mujoco_bridge import MujocoSimulation
 
 common = _orca.common
@@ -150,7 +151,7 @@ class Scenario:
             if not np.linalg.norm(orientation) > 0.0:
                 pose.reportError("orientation", "expected a non-zero quaternion [w, x, y, z]")
             else:
-                self.initial_base_pose[:3, :3] = _quaternion_matrix(orientation)
+                self.initial_base_pose[:3, :3] = quaternion_matrix(orientation)
         self.trajectories = []
         self.events = []
         if node is None or self.controller is None:
@@ -229,7 +230,7 @@ class Scenario:
             target[:3, 3] = translation
             if wp.has("orientation"):
                 q = wp.getVector("orientation", 4, False, np.array([1.0, 0, 0, 0]))
-                target[:3, :3] = _quaternion_matrix(q)
+                target[:3, :3] = quaternion_matrix(q)
             else:
                 target[:3, :3] = np.full((3, 3), np.nan)  # keep the orientation it has
             waypoints.append(Waypoint(target, duration, hold, relative))
@@ -404,15 +405,6 @@ class Scenario:
             return self.controller.getTask(name)
         except RuntimeError:
             return self.controller.getConstraint(name)
-
-
-def _quaternion_matrix(q):
-    w, x, y, z = np.asarray(q, dtype=float) / np.linalg.norm(q)
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-    ])
 
 
 def _push(t, body, force, duration, robot):

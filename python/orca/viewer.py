@@ -25,6 +25,7 @@ import time as _time
 import numpy as np
 
 from . import _orca
+from .math import quaternion_matrix
 
 FRAME_RATE = 30.0  # Hz at which the view is redrawn
 PLOT_SECONDS = 5.0  # how much history the plots show
@@ -38,13 +39,6 @@ def _quaternion_wxyz(rotation):
 
     q = pin.Quaternion(np.asarray(rotation, dtype=float))
     return np.array([q.w, q.x, q.y, q.z])
-
-
-def _rotation(wxyz):
-    import pinocchio as pin
-
-    w, x, y, z = wxyz
-    return pin.Quaternion(w, x, y, z).normalized().toRotationMatrix()
 
 
 def _convex_hull(points):
@@ -178,7 +172,7 @@ class _Target:
             else:
                 servo = self.task.servoController()
                 world = np.eye(4)
-                world[:3, :3], world[:3, 3] = _rotation(wxyz), position
+                world[:3, :3], world[:3, 3] = quaternion_matrix(wxyz), position
                 base = servo.getBaseFrame()
                 if base:
                     world = np.linalg.solve(self.task.getRobotModel().getTransform(base), world)
@@ -248,7 +242,7 @@ class Viewer:
         distance = max(1.0, 2.5 * abs(com[2]))  # a humanoid is seen whole, an arm close
         self.server.initial_camera.look_at = tuple(com)
         self.server.initial_camera.position = tuple(com + distance * np.array([1.4, 1.1, 0.5]))
-        self._errors = [t for t in tasks if isinstance(t, (_orca.task.CartesianTask, _orca.task.CoMTask))]
+        self._errors = [target.task for target in self.targets.values()]  # the plotted tasks: those with a target
         self._history = {"t": [], "errors": [], "torque": []}
         x = np.zeros(1)
         no_time = {"x": viser.uplot.Scale(time=False)}
