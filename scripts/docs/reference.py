@@ -11,9 +11,11 @@ import re
 
 from cpp_headers import parse_header, public_headers
 
-# The Python modules of the reference, in the order of the C++ modules.
-PYTHON_MODULES = ("math", "robot", "common", "trajectory", "task", "constraint", "optim", "runtime",
-                  "scenario", "mujoco_bridge", "log", "viewer")
+# The Python modules of the reference: those mirroring the C++ modules, in
+# their order, then those written in Python.
+BOUND_MODULES = ("math", "robot", "common", "trajectory", "task", "constraint", "optim", "runtime")
+PYTHON_ONLY_MODULES = ("scenario", "mujoco_bridge", "log", "viewer")
+PYTHON_MODULES = BOUND_MODULES + PYTHON_ONLY_MODULES
 
 
 def cell(text):
@@ -137,9 +139,10 @@ def python_reference():
     import importlib
 
     pages = {}
+    python_only = ", ".join(f"`{name}`" for name in PYTHON_ONLY_MODULES)
     index = ["# Python API", "", "The `orca` package: the bound submodules mirror the C++ namespaces "
-             "(`orca.task.CartesianTask` is `orca::task::CartesianTask`); `scenario`, `mujoco_bridge`, `log` and "
-             "`viewer` are Python. Generated from the docstrings.", ""]
+             f"(`orca.task.CartesianTask` is `orca::task::CartesianTask`); {python_only} are Python. "
+             "Generated from the docstrings.", ""]
     for module_name in PYTHON_MODULES:
         module = importlib.import_module(f"orca.{module_name}")
         out = [f"# orca.{module_name}", ""]
@@ -149,7 +152,7 @@ def python_reference():
         for name in public_names(module):
             value = getattr(module, name)
             if isinstance(value, type):
-                if module_name in ("scenario", "mujoco_bridge", "log", "viewer") and value.__module__ != module.__name__:
+                if module_name in PYTHON_ONLY_MODULES and value.__module__ != module.__name__:
                     continue
                 classes.append((name, value))
             elif callable(value) and (getattr(value, "__module__", "") or "").startswith(("orca", "_orca")):

@@ -117,7 +117,7 @@ def test_every_public_python_class_is_in_the_python_reference():
     import importlib
 
     pages = reference.python_reference()
-    for module_name in ("math", "robot", "common", "trajectory", "task", "constraint", "optim", "runtime"):
+    for module_name in reference.BOUND_MODULES:
         module = importlib.import_module(f"orca.{module_name}")
         page = pages[f"reference/python/{module_name}.md"]
         for name in dir(module):
