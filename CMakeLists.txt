@@ -45,12 +45,18 @@ if(NOT TARGET qpOASES::qpOASES)
 endif()
 
 set(ORCA_SOURCES
+  src/collision/CollisionBody.cc
+  src/collision/CollisionScene.cc
+  src/collision/ConvexShapes.cc
+  src/collision/PairDistance.cc
+  src/collision/RobotGeometry.cc
   src/configuration/ConfigurationNode.cc
   src/configuration/ConstraintLoaders.cc
   src/configuration/ControllerConfiguration.cc
   src/configuration/Factory.cc
   src/configuration/ServoLoaders.cc
   src/configuration/TaskLoaders.cc
+  src/constraint/CollisionAvoidanceConstraint.cc
   src/constraint/Contact.cc
   src/constraint/ContactExistenceConditionConstraint.cc
   src/constraint/DynamicsEquationConstraint.cc
@@ -64,7 +70,9 @@ set(ORCA_SOURCES
   src/constraint/JointTorqueRateConstraint.cc
   src/constraint/JointVelocityLimitConstraint.cc
   src/constraint/LinearizedCoulombConstraint.cc
+  src/constraint/ObstacleAvoidanceConstraint.cc
   src/constraint/PointContact.cc
+  src/constraint/SelfCollisionConstraint.cc
   src/constraint/ViableJointLimitConstraint.cc
   src/controller/Controller.cc
   src/controller/DriveCommand.cc
@@ -164,7 +172,7 @@ function(orca_library_settings target)
   # solvers are private so that a user's build never sees their headers.
   target_link_libraries(${target}
     PUBLIC Eigen3::Eigen
-    PRIVATE pinocchio::pinocchio_default pinocchio::pinocchio_parsers eiquadprog::eiquadprog proxsuite::proxsuite
+    PRIVATE pinocchio::pinocchio_default pinocchio::pinocchio_parsers pinocchio::pinocchio_collision eiquadprog::eiquadprog proxsuite::proxsuite
             qpOASES::qpOASES orca_daqp yaml-cpp::yaml-cpp ${CMAKE_DL_LIBS})
   target_precompile_headers(${target} PRIVATE ${ORCA_PRECOMPILED_HEADERS})
   if(ORCA_SANITIZE)

@@ -60,10 +60,10 @@ target_compile_options(orca_unit_tests PRIVATE -Wall -Wextra)
 target_precompile_headers(orca_unit_tests PRIVATE <gtest/gtest.h> <orca/orca.h>)
 gtest_discover_tests(orca_unit_tests DISCOVERY_TIMEOUT 60)
 
-# The only test file that includes Pinocchio.
-add_executable(orca_pinocchio_tests cpp/test_against_pinocchio.cc)
+# The test files that include Pinocchio (and Coal): references from its own algorithms.
+add_executable(orca_pinocchio_tests cpp/test_against_pinocchio.cc cpp/test_collision_avoidance.cc)
 target_link_libraries(orca_pinocchio_tests PRIVATE orca::orca pinocchio::pinocchio_default
-  pinocchio::pinocchio_parsers GTest::gtest_main)
+  pinocchio::pinocchio_parsers pinocchio::pinocchio_collision GTest::gtest_main)
 target_compile_definitions(orca_pinocchio_tests PRIVATE ORCA_TEST_ROBOTS_DIR="${ORCA_TEST_ROBOTS_DIR}")
 gtest_discover_tests(orca_pinocchio_tests DISCOVERY_TIMEOUT 60)
 

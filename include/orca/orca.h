@@ -7,6 +7,7 @@
 #include <orca/configuration/ControllerConfiguration.h>
 #include <orca/configuration/Factory.h>
 #include <orca/configuration/TypeDescription.h>
+#include <orca/constraint/CollisionAvoidanceConstraint.h>
 #include <orca/constraint/Contact.h>
 #include <orca/constraint/ContactExistenceConditionConstraint.h>
 #include <orca/constraint/DynamicsEquationConstraint.h>
@@ -20,7 +21,9 @@
 #include <orca/constraint/JointTorqueRateConstraint.h>
 #include <orca/constraint/JointVelocityLimitConstraint.h>
 #include <orca/constraint/LinearizedCoulombConstraint.h>
+#include <orca/constraint/ObstacleAvoidanceConstraint.h>
 #include <orca/constraint/PointContact.h>
+#include <orca/constraint/SelfCollisionConstraint.h>
 #include <orca/constraint/ViableJointLimitConstraint.h>
 #include <orca/controller/CommandMode.h>
 #include <orca/controller/Controller.h>

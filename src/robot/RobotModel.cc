@@ -5,6 +5,7 @@
 #include <orca/math/SE3Error.h>
 #include <orca/robot/RobotModel.h>
 
+#include "math/RigidTransform.h"
 #include "robot/MimicReduction.h"
 #include "robot/PinocchioDynamics.h"
 #include "robot/UrdfTree.h"
@@ -82,6 +83,7 @@ struct RobotModel::Impl {
     pinocchio::Model model;
     BaseType base = BaseType::Fixed;
     std::string urdf_url;
+    std::string urdf_xml;
     std::string base_frame;
     std::size_t root_link_frame = 0;
     pinocchio::SE3 root_H_base = pinocchio::SE3::Identity();
@@ -425,6 +427,7 @@ void RobotModel::load(const std::string& urdf_xml, const std::string& url, BaseT
     auto& model = impl->model;
     impl->base = base;
     impl->urdf_url = url;
+    impl->urdf_xml = urdf_xml;
     impl->nfb = base == BaseType::Floating ? 6 : 0;
     if (name_.empty())
         name_ = model.name;
@@ -515,6 +518,7 @@ const RobotModel::Impl& RobotModel::computed() const
 
 BaseType RobotModel::getBaseType() const { return loaded("getBaseType").base; }
 const std::string& RobotModel::getUrdfUrl() const { return loaded("getUrdfUrl").urdf_url; }
+const std::string& RobotModel::getUrdfXml() const { return loaded("getUrdfXml").urdf_xml; }
 const std::string& RobotModel::getBaseFrame() const { return loaded("getBaseFrame").base_frame; }
 
 void RobotModel::setBaseFrame(const std::string& frame)
@@ -578,7 +582,7 @@ void RobotModel::setRobotState(const Eigen::Matrix4d& world_H_base, const Eigen:
     if (!world_H_base.allFinite() || !base_vel.allFinite() || !gravity.allFinite())
         return refuseState(impl, "the base pose, the base velocity or the gravity is not finite (NaN or infinity)");
     const Eigen::Matrix3d R = world_H_base.topLeftCorner<3, 3>();
-    if (!((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-6 && R.determinant() > 0.0))
+    if (!math::isRotation(R))
         return refuseState(impl, "the base pose's rotation is not a rotation (R'R = I and det R = 1 within 1e-6)");
     if (!world_H_base.bottomRows<1>().isApprox(Eigen::RowVector4d(0, 0, 0, 1), 1e-12))
         return refuseState(impl, "the base pose's last row is not [0 0 0 1]");

@@ -62,6 +62,8 @@ public:
     BaseType getBaseType() const;
     bool isFloatingBase() const { return getBaseType() == BaseType::Floating; }
     const std::string& getUrdfUrl() const;
+    /// The description's text, as loaded.
+    const std::string& getUrdfXml() const;
 
     /// Frame whose pose and velocity the floating-base setRobotState gives;
     /// it must be rigidly attached to the root link (default: the root link).

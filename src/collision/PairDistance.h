@@ -1,0 +1,52 @@
+#pragma once
+
+#include "collision/CollisionBody.h"
+
+#include <coal/collision_data.h>
+#include <coal/distance.h>
+
+#include <Eigen/Core>
+
+#include <limits>
+
+namespace orca::collision {
+
+/// The distance between two bodies by Coal (GJK on their convex shapes, EPA
+/// when they overlap), with its solver and its warm start kept from one
+/// query to the next: no allocation per query.
+class PairDistance {
+public:
+    PairDistance(int first, int second, const CollisionBody& a, const CollisionBody& b);
+
+    int first() const { return first_; }
+    int second() const { return second_; }
+    /// False when the bodies are surely farther apart than `reach` at their
+    /// current placement (their boxes grown by reach / 2 each): their
+    /// distance needs no query then. True when they may not be, and then
+    /// compute() is due. Cheap first: the last distance known, less how far
+    /// either body may have moved since (CollisionBody::travelled); then
+    /// their bounding spheres; then their boxes.
+    bool mayComeWithin(const CollisionBody& a, const CollisionBody& b, double reach);
+    /// The distance at the bodies' current poses (negative: the depth of
+    /// their overlap), its witness points on each body (world coordinates)
+    /// and the unit normal from the first to the second.
+    void compute(const CollisionBody& a, const CollisionBody& b);
+    double distance() const { return distance_; }
+    const Eigen::Vector3d& firstPoint() const { return first_point_; }
+    const Eigen::Vector3d& secondPoint() const { return second_point_; }
+    const Eigen::Vector3d& normal() const { return normal_; }
+
+private:
+    int first_, second_;
+    // A lower bound of the distance when the bodies had travelled so far.
+    double lower_bound_ = -std::numeric_limits<double>::infinity();
+    double first_travelled_ = 0.0, second_travelled_ = 0.0;
+    coal::ComputeDistance query_;
+    coal::DistanceRequest request_;
+    coal::DistanceResult result_;
+    double distance_ = 0.0;
+    Eigen::Vector3d first_point_ = Eigen::Vector3d::Zero(), second_point_ = Eigen::Vector3d::Zero();
+    Eigen::Vector3d normal_ = Eigen::Vector3d::UnitZ();
+};
+
+} // namespace orca::collision

@@ -1,0 +1,61 @@
+#include <orca/common/Error.h>
+#include <orca/constraint/SelfCollisionConstraint.h>
+#include <orca/robot/RobotModel.h>
+
+#include "collision/CollisionScene.h"
+#include "collision/RobotGeometry.h"
+
+namespace orca::constraint {
+
+SelfCollisionConstraint::SelfCollisionConstraint(std::string name) : CollisionAvoidanceConstraint(std::move(name)) {}
+
+void SelfCollisionConstraint::setSrdf(const std::string& srdf)
+{
+    const std::string previous = srdf_;
+    srdf_ = srdf;
+    try {
+        rebuildScene();
+    } catch (...) {
+        srdf_ = previous;
+        throw;
+    }
+}
+
+void SelfCollisionConstraint::removePair(const std::string& link_a, const std::string& link_b)
+{
+    removed_.emplace_back(link_a, link_b);
+    try {
+        rebuildScene();
+    } catch (...) {
+        removed_.pop_back();
+        throw;
+    }
+}
+
+std::vector<std::pair<std::string, std::string>> SelfCollisionConstraint::getLinkPairs() const
+{
+    std::vector<std::pair<std::string, std::string>> links;
+    for (int k = 0; k < getNumberOfPairs(); ++k)
+        links.emplace_back(getShapeFrame(scene().pair(k).first()), getShapeFrame(scene().pair(k).second()));
+    return links;
+}
+
+void SelfCollisionConstraint::buildScene(collision::CollisionScene& scene)
+{
+    auto& geometry = robotGeometry();
+    if (!srdf_.empty())
+        geometry.removeSrdfPairs(srdf_);
+    for (const auto& [a, b] : removed_) {
+        for (const auto& link : {a, b})
+            if (!robot().hasFrame(link))
+                throw Error("'" + getName() + "': cannot remove the pair (" + a + ", " + b + "): robot '" +
+                            robot().getName() + "' has no link '" + link + "'");
+        geometry.removeLinkPair(a, b);
+    }
+    for (const auto& body : geometry.bodies())
+        scene.addBody(body);
+    for (const auto& [a, b] : geometry.pairs())
+        scene.addPair(a, b);
+}
+
+} // namespace orca::constraint
