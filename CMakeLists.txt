@@ -50,6 +50,7 @@ set(ORCA_SOURCES
   src/collision/ConvexShapes.cc
   src/collision/PairDistance.cc
   src/collision/RobotGeometry.cc
+  src/configuration/CollisionLoaders.cc
   src/configuration/ConfigurationNode.cc
   src/configuration/ConstraintLoaders.cc
   src/configuration/ControllerConfiguration.cc

@@ -1,6 +1,8 @@
 // orca.constraint: GenericConstraint (subclassable from Python) and the concrete constraints.
 #include "bindings.h"
 
+#include <nanobind/stl/pair.h>
+
 namespace orca::python {
 
 using constraint::DynamicsEquationConstraint;
@@ -61,6 +63,98 @@ struct GenericConstraintPublicist : GenericConstraint {
     using GenericConstraint::onResize;
     using GenericConstraint::onUpdateConstraintFunction;
 };
+
+void bindCollisionConstraints(nb::module_& m)
+{
+    using constraint::CollisionAvoidanceConstraint;
+    using constraint::Obstacle;
+    using constraint::ObstacleAvoidanceConstraint;
+    using constraint::SelfCollisionConstraint;
+    using Pair = CollisionAvoidanceConstraint::BoundedPair;
+    nb::class_<Pair>(m, "BoundedPair",
+                     "A pair bounded at the last update: its shapes' indices, distance (m, negative when they "
+                     "overlap), closest points and normal (world), rate d_dot (m/s) and bias of d_ddot.")
+        .def_ro("first", &Pair::first)
+        .def_ro("second", &Pair::second)
+        .def_ro("distance", &Pair::distance)
+        .def_ro("first_point", &Pair::first_point)
+        .def_ro("second_point", &Pair::second_point)
+        .def_ro("normal", &Pair::normal)
+        .def_ro("rate", &Pair::rate)
+        .def_ro("bias_acceleration", &Pair::bias_acceleration);
+
+    nb::class_<CollisionAvoidanceConstraint, GenericConstraint>(
+        m, "CollisionAvoidanceConstraint",
+        "Distances between pairs of convex shapes kept above a minimum d_s by a velocity damper, "
+        "d_dot >= -xi (d - d_s) / (d_i - d_s) below the influence distance d_i, held on the velocity at the end "
+        "of the period (rows on the generalised acceleration, a fixed budget of them).")
+        .def("setMinimumDistance", &CollisionAvoidanceConstraint::setMinimumDistance, "distance"_a)
+        .def("getMinimumDistance", &CollisionAvoidanceConstraint::getMinimumDistance)
+        .def("setInfluenceDistance", &CollisionAvoidanceConstraint::setInfluenceDistance, "distance"_a)
+        .def("getInfluenceDistance", &CollisionAvoidanceConstraint::getInfluenceDistance)
+        .def("setDamping", &CollisionAvoidanceConstraint::setDamping, "damping"_a)
+        .def("getDamping", &CollisionAvoidanceConstraint::getDamping)
+        .def("setMaximumRows", &CollisionAvoidanceConstraint::setMaximumRows, "rows"_a)
+        .def("getMaximumRows", &CollisionAvoidanceConstraint::getMaximumRows)
+        .def("getBoundedPairs", &CollisionAvoidanceConstraint::getBoundedPairs, nb::rv_policy::copy,
+             "The pairs bounded at the last update, closest first.")
+        .def("getSmallestDistance", &CollisionAvoidanceConstraint::getSmallestDistance,
+             "The smallest distance queried at the last update (inf when no pair came near).")
+        .def("getNumberOfPairs", &CollisionAvoidanceConstraint::getNumberOfPairs)
+        .def("getNumberOfShapes", &CollisionAvoidanceConstraint::getNumberOfShapes)
+        .def("getShapeName", &CollisionAvoidanceConstraint::getShapeName, "shape"_a)
+        .def("getShapeFrame", &CollisionAvoidanceConstraint::getShapeFrame, "shape"_a,
+             "The robot frame a shape is fixed to ('' for a world obstacle).")
+        .def("getPairNames", &CollisionAvoidanceConstraint::getPairNames);
+
+    nb::class_<SelfCollisionConstraint, CollisionAvoidanceConstraint>(
+        m, "SelfCollisionConstraint",
+        "The robot's links kept apart: every pair of its collision geometries on links neither adjacent nor "
+        "disabled by an SRDF or removePair.")
+        .def(nb::init<std::string>(), "name"_a)
+        .def("setSrdf", &SelfCollisionConstraint::setSrdf, "srdf"_a)
+        .def("getSrdf", &SelfCollisionConstraint::getSrdf)
+        .def("removePair", &SelfCollisionConstraint::removePair, "link_a"_a, "link_b"_a)
+        .def("getRemovedPairs", &SelfCollisionConstraint::getRemovedPairs)
+        .def("setLinks", &SelfCollisionConstraint::setLinks, "links"_a,
+             "Only the pairs with one of these links (names or wildcard patterns) are checked.")
+        .def("getLinks", &SelfCollisionConstraint::getLinks)
+        .def("getLinkPairs", &SelfCollisionConstraint::getLinkPairs,
+             "The links of the pairs checked, one entry per pair.");
+
+    nb::enum_<Obstacle::Shape>(m, "ObstacleShape")
+        .value("Sphere", Obstacle::Shape::Sphere)
+        .value("Box", Obstacle::Shape::Box)
+        .value("Capsule", Obstacle::Shape::Capsule)
+        .value("Cylinder", Obstacle::Shape::Cylinder)
+        .value("Mesh", Obstacle::Shape::Mesh);
+    nb::class_<Obstacle>(m, "Obstacle",
+                         "A shape in the world: name, shape, size (sphere [r], box [x, y, z] sides, capsule and "
+                         "cylinder [r, length] along z, mesh [sx, sy, sz] scale), mesh (a mesh's file), pose "
+                         "(world_H_obstacle, 4x4) and velocity ([linear; angular] of its origin).")
+        .def(nb::init<>())
+        .def_rw("name", &Obstacle::name)
+        .def_rw("shape", &Obstacle::shape)
+        .def_rw("size", &Obstacle::size)
+        .def_rw("mesh", &Obstacle::mesh)
+        .def_rw("pose", &Obstacle::pose)
+        .def_rw("velocity", &Obstacle::velocity);
+    m.def("obstacleShapeFromString", &constraint::obstacleShapeFromString, "shape"_a);
+
+    nb::class_<ObstacleAvoidanceConstraint, CollisionAvoidanceConstraint>(
+        m, "ObstacleAvoidanceConstraint",
+        "Chosen links (every link with a collision geometry by default) kept away from obstacles, whose poses "
+        "may change every cycle.")
+        .def(nb::init<std::string>(), "name"_a)
+        .def("setLinks", &ObstacleAvoidanceConstraint::setLinks, "links"_a)
+        .def("getLinks", &ObstacleAvoidanceConstraint::getLinks)
+        .def("addObstacle", &ObstacleAvoidanceConstraint::addObstacle, "obstacle"_a)
+        .def("getObstacles", &ObstacleAvoidanceConstraint::getObstacles, nb::rv_policy::copy)
+        .def("setObstaclePose", &ObstacleAvoidanceConstraint::setObstaclePose, "name"_a, "pose"_a,
+             "velocity"_a = math::Vector6d::Zero(),
+             "Moves an obstacle; False (nothing changed) for an unknown name, a pose that is not a rigid "
+             "transform or a velocity that is not finite.");
+}
 
 } // namespace
 
@@ -212,6 +306,8 @@ void bindConstraint(nb::module_& m)
              "The foot is a ball of this radius about the frame's origin: the contact is at its lowest point "
              "along the cone's normal, where the force acts, and the ball rolls without slipping.")
         .def("getFootRadius", &constraint::PointContact::getFootRadius);
+
+    bindCollisionConstraints(m);
 
     nb::class_<constraint::FloatingBaseNotActuatedConstraint, GenericConstraint>(
         m, "FloatingBaseNotActuatedConstraint",

@@ -5,12 +5,16 @@
 #include <orca/common/Error.h>
 #include <orca/robot/PackagePaths.h>
 #include <orca/robot/RobotModel.h>
+#include <orca/task/TaskBase.h>
 
 #include <pinocchio/geometry.hpp>
 #include <pinocchio/multibody/model.hpp>
 #include <pinocchio/parsers/srdf.hpp>
 #include <pinocchio/parsers/urdf.hpp>
 
+#include <fnmatch.h>
+
+#include <algorithm>
 #include <sstream>
 
 namespace orca::collision {
@@ -76,13 +80,27 @@ void RobotGeometry::readPairs()
         pairs_.emplace_back(static_cast<int>(pair.first), static_cast<int>(pair.second));
 }
 
-std::vector<int> RobotGeometry::bodiesOn(const std::string& link) const
+std::vector<int> RobotGeometry::bodiesOn(const std::string& pattern) const
 {
     std::vector<int> on;
     for (std::size_t i = 0; i < bodies_.size(); ++i)
-        if (bodies_[i].frame_name == link)
+        if (fnmatch(pattern.c_str(), bodies_[i].frame_name.c_str(), 0) == 0)
             on.push_back(static_cast<int>(i));
     return on;
+}
+
+void RobotGeometry::keepPairsWith(const std::vector<int>& bodies)
+{
+    const auto among = [&](std::size_t body) {
+        return std::find(bodies.begin(), bodies.end(), static_cast<int>(body)) != bodies.end();
+    };
+    auto& geometry = impl_->geometry;
+    for (std::size_t k = geometry.collisionPairs.size(); k-- > 0;) {
+        const auto pair = geometry.collisionPairs[k];
+        if (!among(pair.first) && !among(pair.second))
+            geometry.removeCollisionPair(pair);
+    }
+    readPairs();
 }
 
 void RobotGeometry::removeSrdfPairs(const std::string& srdf)
@@ -112,6 +130,17 @@ int RobotGeometry::removeLinkPair(const std::string& link_a, const std::string& 
     }
     readPairs();
     return removed;
+}
+
+std::vector<int> bodiesMatching(const RobotGeometry& geometry, const std::string& pattern,
+                                const common::TaskBase& constraint)
+{
+    auto on = geometry.bodiesOn(pattern);
+    if (on.empty())
+        throw Error("'" + constraint.getName() + "': no link of robot '" + constraint.robot().getName() +
+                    "' with a collision geometry matches '" + pattern +
+                    "': expected the name (or a wildcard pattern) of a link with a <collision> element");
+    return on;
 }
 
 } // namespace orca::collision

@@ -10,6 +10,9 @@
 namespace orca::robot {
 class RobotModel;
 }
+namespace orca::common {
+class TaskBase;
+}
 
 namespace orca::collision {
 
@@ -25,8 +28,12 @@ public:
     ~RobotGeometry();
 
     const std::vector<CollisionBody>& bodies() const { return bodies_; }
-    /// The bodies on `link` (indices into bodies()); none for a link without geometry.
-    std::vector<int> bodiesOn(const std::string& link) const;
+    /// The bodies on the links a pattern matches (a name, or a shell
+    /// wildcard pattern such as "arm_*"), as indices into bodies(); none when
+    /// no link with a geometry matches.
+    std::vector<int> bodiesOn(const std::string& pattern) const;
+    /// Keeps only the pairs with a body among `bodies`.
+    void keepPairsWith(const std::vector<int>& bodies);
     /// Every pair of bodies on links that are neither the same rigid body
     /// nor adjacent (joined by one moving joint), minus the pairs removed.
     const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }
@@ -45,5 +52,10 @@ private:
     std::vector<std::pair<int, int>> pairs_;
     void readPairs();
 };
+
+/// geometry.bodiesOn(pattern), or an orca::Error naming the constraint and
+/// the robot when it is empty.
+std::vector<int> bodiesMatching(const RobotGeometry& geometry, const std::string& pattern,
+                                const common::TaskBase& constraint);
 
 } // namespace orca::collision

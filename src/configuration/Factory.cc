@@ -6,6 +6,8 @@
 #include <orca/constraint/JointPositionLimitConstraint.h>
 #include <orca/constraint/JointTorqueLimitConstraint.h>
 #include <orca/constraint/JointVelocityLimitConstraint.h>
+#include <orca/constraint/ObstacleAvoidanceConstraint.h>
+#include <orca/constraint/SelfCollisionConstraint.h>
 #include <orca/task/AngularMomentumTask.h>
 #include <orca/task/CartesianTask.h>
 #include <orca/task/CoMTask.h>
@@ -116,6 +118,11 @@ Factory::Factory()
     registerConstraint<constraint::LinearizedCoulombConstraint>("LinearizedCoulombConstraint",
                                                                 loadLinearizedCoulombConstraint,
                                                                 linearizedCoulombConstraintDescription());
+    registerConstraint<constraint::SelfCollisionConstraint>("SelfCollisionConstraint", loadSelfCollisionConstraint,
+                                                            selfCollisionConstraintDescription());
+    registerConstraint<constraint::ObstacleAvoidanceConstraint>("ObstacleAvoidanceConstraint",
+                                                                loadObstacleAvoidanceConstraint,
+                                                                obstacleAvoidanceConstraintDescription());
 }
 
 Factory& Factory::instance()

@@ -27,6 +27,8 @@ class PointContact;
 class ContactExistenceConditionConstraint;
 class JointBoundConstraint;
 class LinearizedCoulombConstraint;
+class ObstacleAvoidanceConstraint;
+class SelfCollisionConstraint;
 class ViableJointLimitConstraint;
 } // namespace orca::constraint
 
@@ -137,5 +139,16 @@ void loadJointBoundConstraint(constraint::JointBoundConstraint& constraint, cons
 /// min, max and max_acceleration: a number for every joint or one per joint.
 void loadViableJointLimitConstraint(constraint::ViableJointLimitConstraint& constraint,
                                     const ConfigurationNode& node);
+
+// The collision constraints (CollisionLoaders.cc).
+
+TypeDescription selfCollisionConstraintDescription();
+TypeDescription obstacleAvoidanceConstraintDescription();
+/// minimum_distance, influence_distance, damping, max_rows; srdf and
+/// removed_pairs [{link1, link2}].
+void loadSelfCollisionConstraint(constraint::SelfCollisionConstraint& constraint, const ConfigurationNode& node);
+/// The same distances; links, obstacles [{name, shape, size, mesh, pose}].
+void loadObstacleAvoidanceConstraint(constraint::ObstacleAvoidanceConstraint& constraint,
+                                     const ConfigurationNode& node);
 
 } // namespace orca::common

@@ -140,12 +140,7 @@ void ObstacleAvoidanceConstraint::buildScene(collision::CollisionScene& scene)
             robot_bodies.push_back(static_cast<int>(i));
     }
     for (const auto& link : links_) {
-        if (!robot().hasFrame(link))
-            throw Error("'" + getName() + "': robot '" + robot().getName() + "' has no link '" + link + "'");
-        const auto on = geometry.bodiesOn(link);
-        if (on.empty())
-            throw Error("'" + getName() + "': link '" + link + "' of robot '" + robot().getName() +
-                        "' has no collision geometry: expected a link with a <collision> element");
+        const auto on = collision::bodiesMatching(geometry, link, *this);
         robot_bodies.insert(robot_bodies.end(), on.begin(), on.end());
     }
     std::vector<int> in_scene;

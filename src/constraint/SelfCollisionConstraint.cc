@@ -32,6 +32,18 @@ void SelfCollisionConstraint::removePair(const std::string& link_a, const std::s
     }
 }
 
+void SelfCollisionConstraint::setLinks(const std::vector<std::string>& links)
+{
+    const auto previous = links_;
+    links_ = links;
+    try {
+        rebuildScene();
+    } catch (...) {
+        links_ = previous;
+        throw;
+    }
+}
+
 std::vector<std::pair<std::string, std::string>> SelfCollisionConstraint::getLinkPairs() const
 {
     std::vector<std::pair<std::string, std::string>> links;
@@ -51,6 +63,14 @@ void SelfCollisionConstraint::buildScene(collision::CollisionScene& scene)
                 throw Error("'" + getName() + "': cannot remove the pair (" + a + ", " + b + "): robot '" +
                             robot().getName() + "' has no link '" + link + "'");
         geometry.removeLinkPair(a, b);
+    }
+    if (!links_.empty()) {
+        std::vector<int> chosen;
+        for (const auto& link : links_) {
+            const auto on = collision::bodiesMatching(geometry, link, *this);
+            chosen.insert(chosen.end(), on.begin(), on.end());
+        }
+        geometry.keepPairsWith(chosen);
     }
     for (const auto& body : geometry.bodies())
         scene.addBody(body);

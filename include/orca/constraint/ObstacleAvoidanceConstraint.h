@@ -36,8 +36,9 @@ public:
     explicit ObstacleAvoidanceConstraint(std::string name);
 
     /// The links kept away (every link with a collision geometry by
-    /// default). orca::Error, once the robot is known, for a link it does
-    /// not have or one without a collision geometry.
+    /// default): names or shell wildcard patterns ("arm_*"). orca::Error,
+    /// once the robot is known, for one that matches no link with a
+    /// collision geometry.
     void setLinks(const std::vector<std::string>& links);
     const std::vector<std::string>& getLinks() const { return links_; }
     /// orca::Error for an empty or repeated name, a size that is not the

@@ -26,6 +26,12 @@ public:
     /// once the robot is known, for a link it does not have.
     void removePair(const std::string& link_a, const std::string& link_b);
     const std::vector<std::pair<std::string, std::string>>& getRemovedPairs() const { return removed_; }
+    /// Only the pairs with at least one of these links are checked (every
+    /// pair by default): names or shell wildcard patterns ("arm_*"), each
+    /// matching at least one link with a collision geometry (orca::Error
+    /// otherwise, once the robot is known).
+    void setLinks(const std::vector<std::string>& links);
+    const std::vector<std::string>& getLinks() const { return links_; }
     /// The links of the pairs checked, one entry per pair (each link named
     /// by its frame), for a simulator to collide the same pairs.
     std::vector<std::pair<std::string, std::string>> getLinkPairs() const;
@@ -35,6 +41,7 @@ private:
 
     std::string srdf_;
     std::vector<std::pair<std::string, std::string>> removed_;
+    std::vector<std::string> links_;
 };
 
 } // namespace orca::constraint
