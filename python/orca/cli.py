@@ -1,6 +1,6 @@
 """The ``orca`` command line (also ``python -m orca``).
 
-    orca sim SCENARIO.yaml [--out DIR] [--video FILE] [--log FILE] [--viewer]   run a scenario in MuJoCo
+    orca sim SCENARIO.yaml [--out DIR] [--video FILE] [--log FILE] [--viewer] [--without C...]   run a scenario
     orca check CONFIG.yaml                              report every problem of a file
     orca run CONFIG.yaml                                the real-time loop against a simulated robot
     orca log summary FILE | plot FILE [TASK...]         read a per-cycle log
@@ -55,6 +55,13 @@ def _summary(metrics, torque_limit_names):
     for push in metrics.get("pushes", []):
         lines.append(f"push at {push['time']:.2f} s on {push['body']}: {push['force']} N for {push['duration']} s "
                      f"({push['impulse']:.2f} N.s, {push['velocity_change']:.2f} m/s for the whole robot)")
+    if "collision" in metrics:
+        c = metrics["collision"]
+        margin = f" (minimum set {1e3 * c['minimum_distance_set']:.1f} mm)" if c["minimum_distance_set"] is not None else ""
+        lines.append(f"collisions: smallest distance {1e3 * c['min_distance']:.1f} mm in MuJoCo{margin}, "
+                     f"{c['contact_cycles']} cycles with a contact")
+        for contact in c["first_contacts"]:
+            lines.append(f"  contact {contact['geoms'][0]} - {contact['geoms'][1]} from {contact['time']:.3f} s")
     ct = metrics["controller_time_us"]
     lines.append(f"controller time per cycle: median {ct['median']:.1f} us, p99 {ct['p99']:.1f} us, "
                  f"max {ct['max']:.1f} us")
@@ -67,6 +74,9 @@ def _sim(args):
     scenario = Scenario.from_file(args.scenario)
     for warning in scenario.load_warnings():
         print(f"warning: {warning}")
+    if args.without:
+        scenario.remove_constraints(args.without)
+        print(f"without {', '.join(args.without)}")
     print("\n".join(_joints(scenario.robot)))
     if args.viewer:
         return _sim_with_viewer(args, scenario)
@@ -208,6 +218,8 @@ def main(argv=None):
     sim.add_argument("--video", help="render the run offscreen to FILE (.gif or .mp4)")
     sim.add_argument("--no-progress", action="store_true", help="no progress bar")
     sim.add_argument("--log", help="record every cycle to FILE (CSV: orca log summary|plot FILE)")
+    sim.add_argument("--without", nargs="+", metavar="CONSTRAINT",
+                     help="run without these constraints (the simulated world keeps their obstacles)")
     sim.add_argument("--viewer", action="store_true",
                      help="show the run live in a web page on 127.0.0.1 (drag targets, pause, step, push)")
     sim.add_argument("--port", type=int, default=8080, help="the web view's port (8080, or the next free one)")

@@ -48,7 +48,11 @@ class MujocoSimulation:
     motor). floating_base: adds a free joint to the root link. timestep: MuJoCo's
     integration step (s); ``step`` advances by whole steps per control period.
     joint_limits=False removes MuJoCo's end stops, so that a test sees what
-    the controller alone does at the limits. ``adjustments`` says what of the
+    the controller alone does at the limits. ``obstacles`` (orca.constraint.
+    Obstacle) are placed in the world, where the robot touches them;
+    ``link_pairs`` (pairs of link names) are the pairs of the robot's own
+    links that collide (none by default), so that a self-collision shows as a
+    contact. ``adjustments`` says what of the
     description MuJoCo could not take as it is and how it is simulated
     instead (see mujoco_spec), one sentence each.
     """
@@ -62,9 +66,12 @@ class MujocoSimulation:
     # default lets a foot sink by most of a millimetre. 5 ms stays above the
     # 2 timesteps MuJoCo needs at 1 kHz.
     _CONTACT_SOLREF = [0.005, 1.0]
+    # How far apart (m) the distances between the robot and the obstacles and
+    # between its checked links are measured.
+    _DISTANCE_REACH = 0.05
 
     def __init__(self, urdf_url, joint_names, floating_base=False, timestep=0.001, floor=True,
-                 joint_limits=True):
+                 joint_limits=True, obstacles=(), link_pairs=()):
         spec = mujoco.MjSpec.from_string(load_urdf_text(urdf_url))
         self.adjustments = make_compilable(spec)
         # Every link keeps its body (MuJoCo fuses a URDF's welded links into
@@ -98,6 +105,14 @@ class MujocoSimulation:
             geom.solref = self._CONTACT_SOLREF
         if floating_base:
             spec.worldbody.first_body().add_freejoint()
+        robot_geoms = self._name_geoms(spec)
+        obstacle_names = [self._add_obstacle(spec, obstacle) for obstacle in obstacles]
+        checked_pairs = []
+        for link_a, link_b in link_pairs:
+            for geom_a in robot_geoms.get(link_a, []):
+                for geom_b in robot_geoms.get(link_b, []):
+                    spec.add_pair(geomname1=geom_a, geomname2=geom_b, solref=self._CONTACT_SOLREF)
+                    checked_pairs.append((geom_a, geom_b))
         if floor:
             spec.worldbody.add_geom(
                 name="floor",
@@ -119,6 +134,14 @@ class MujocoSimulation:
             spec.add_actuator(name=name + "_motor", target=name, trntype=mujoco.mjtTrn.mjTRN_JOINT)
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
+        geom_id = lambda name: self.model.geom(name).id  # noqa: E731
+        self._obstacle_geoms = {geom_id(name) for name in obstacle_names}
+        self._robot_geoms = [geom_id(g) for geoms in robot_geoms.values() for g in geoms]
+        self._checked_pairs = [(geom_id(a), geom_id(b)) for a, b in checked_pairs]
+        self._checked_set = set(self._checked_pairs)
+        self._measured_pairs = np.array(
+            [(g, o) for o in self._obstacle_geoms for g in self._robot_geoms] + self._checked_pairs,
+            dtype=int).reshape(-1, 2)
         self.floating_base = floating_base
         self.joint_names = list(joint_names)
         self._qpos = np.array([self.model.joint(n).qposadr[0] for n in joint_names], dtype=int)
@@ -133,6 +156,68 @@ class MujocoSimulation:
                 self._followers.append((self.model.jnt_qposadr[follower], self.model.jnt_dofadr[follower],
                                         self.model.jnt_qposadr[leader], self.model.jnt_dofadr[leader],
                                         self.model.eq_data[eq, :5].copy()))
+
+    @staticmethod
+    def _name_geoms(spec):
+        """Names every robot geom "<link>/<i>" (the URDF leaves them unnamed);
+        returns them per link."""
+        per_link = {}
+        for body in spec.bodies:
+            if body.name == "world":
+                continue
+            for i, geom in enumerate(body.geoms):
+                if not geom.name:
+                    geom.name = f"{body.name}/{i}"
+                per_link.setdefault(body.name, []).append(geom.name)
+        return per_link
+
+    def _add_obstacle(self, spec, obstacle):
+        shape = _orca.constraint.ObstacleShape
+        size = np.asarray(obstacle.size, dtype=float)
+        pose = np.asarray(obstacle.pose)
+        quaternion = np.zeros(4)
+        mujoco.mju_mat2Quat(quaternion, pose[:3, :3].flatten())
+        name = "obstacle/" + obstacle.name
+        geom = dict(name=name, pos=pose[:3, 3], quat=quaternion, contype=self._FLOOR_CONTYPE,
+                    conaffinity=self._FLOOR_CONAFFINITY, rgba=[0.9, 0.45, 0.1, 0.6], solref=self._CONTACT_SOLREF)
+        if obstacle.shape == shape.Sphere:
+            geom.update(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[size[0], 0, 0])
+        elif obstacle.shape == shape.Box:
+            geom.update(type=mujoco.mjtGeom.mjGEOM_BOX, size=0.5 * size)
+        elif obstacle.shape == shape.Capsule:
+            geom.update(type=mujoco.mjtGeom.mjGEOM_CAPSULE, size=[size[0], 0.5 * size[1], 0])
+        elif obstacle.shape == shape.Cylinder:
+            geom.update(type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[size[0], 0.5 * size[1], 0])
+        else:
+            spec.add_mesh(name=name, file=_orca.robot.resolvePackageUri(obstacle.mesh), scale=size)
+            geom.update(type=mujoco.mjtGeom.mjGEOM_MESH, meshname=name)
+        spec.worldbody.add_geom(**geom)
+        return name
+
+    def collision_contacts(self):
+        """The robot touching an obstacle or two of its checked links touching, as (geom, geom) names."""
+        found = []
+        for contact in self.data.contact[:self.data.ncon]:
+            g1, g2 = int(contact.geom1), int(contact.geom2)
+            if ((g1 in self._obstacle_geoms) != (g2 in self._obstacle_geoms)
+                    or (g1, g2) in self._checked_set or (g2, g1) in self._checked_set):
+                found.append((self.model.geom(g1).name, self.model.geom(g2).name))
+        return found
+
+    def smallest_distance(self):
+        """MuJoCo's smallest signed distance between the robot and the obstacles and
+        between its checked links (m; inf beyond _DISTANCE_REACH). Only the
+        pairs whose bounding spheres come that near are measured."""
+        pairs = self._measured_pairs
+        if len(pairs) == 0:
+            return np.inf
+        centres, radii = self.data.geom_xpos, self.model.geom_rbound
+        gaps = np.linalg.norm(centres[pairs[:, 0]] - centres[pairs[:, 1]], axis=1) - radii[pairs[:, 0]] - radii[pairs[:, 1]]
+        smallest = np.inf
+        for a, b in pairs[gaps < self._DISTANCE_REACH]:
+            smallest = min(smallest, mujoco.mj_geomDistance(self.model, self.data, int(a), int(b),
+                                                            self._DISTANCE_REACH, None))
+        return smallest if smallest < self._DISTANCE_REACH else np.inf
 
     @property
     def time(self):

@@ -12,7 +12,8 @@ import numpy as np  # noqa: E402
 
 
 def write_plots(result, directory):
-    """Writes tracking.png, torques.png and controller_time.png; returns their paths."""
+    """Writes tracking.png, torques.png, collisions.png (with collision constraints or their world) and
+    controller_time.png; returns their paths."""
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     paths = []
@@ -42,6 +43,19 @@ def write_plots(result, directory):
     ax.set_title("Joint torques against their limits")
     ax.legend(loc="upper right", fontsize="x-small", ncol=3)
     paths.append(_save(fig, directory / "torques.png"))
+
+    if result.collision_distance is not None:
+        fig, ax = plt.subplots(figsize=(8, 4))
+        shown = lambda d: np.where(np.isfinite(d), 1e3 * d, np.nan)  # noqa: E731
+        ax.plot(result.time, shown(result.collision_distance), label="MuJoCo (robot to obstacles, checked links)")
+        ax.plot(result.time, shown(result.constraint_distance), "--", label="the constraints' closest pair")
+        if result.collision_margin is not None:
+            ax.axhline(1e3 * result.collision_margin, color="red", linestyle=":", label="minimum distance set")
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel("smallest distance [mm]")
+        ax.set_title("Collision avoidance")
+        ax.legend(loc="upper right")
+        paths.append(_save(fig, directory / "collisions.png"))
 
     fig, ax = plt.subplots(figsize=(8, 4))
     times_us = 1e6 * result.controller_time

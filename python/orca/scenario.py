@@ -29,6 +29,12 @@ plus what the simulation does with it, run in closed loop in MuJoCo.
         - {time: 4.0, exchange_priorities: [hand, posture], duration: 1.0}   # Generalized
         - {time: 6.0, priority: {higher: hand, lower: posture, value: 0.5}, duration: 1.0}
 
+The collision constraints' obstacles (ObstacleAvoidanceConstraint) are put
+in MuJoCo's world, and the pairs of links a SelfCollisionConstraint checks
+collide there, so that a crossing shows as a contact (Result.collisions);
+Scenario.remove_constraints takes constraints out of the controller and
+leaves the simulated world as it is.
+
 Every key is checked: a mistake anywhere is reported with its YAML path.
 """
 
@@ -126,6 +132,7 @@ class Scenario:
         scenario = cls(document, configuration)
         node = root.child("scenario") if root.has("scenario") else None
         scenario._read(node)
+        scenario._read_collision_world()
         if node is not None and configuration.controller is None:
             node.skipUnknownKeyCheck()  # nothing to check it against without a controller
         document.checkUnknownKeys()
@@ -160,6 +167,26 @@ class Scenario:
             self._read_trajectory(traj_node, ndof)
         for event_node in node.sequence("events"):
             self._read_event(event_node)
+
+    def _collision_constraints(self):
+        return [c for c in self.controller.getConstraints()
+                if isinstance(c, _orca.constraint.CollisionAvoidanceConstraint)] if self.controller else []
+
+    def _read_collision_world(self):
+        """The simulated world of the collision constraints, kept when they are removed."""
+        self.obstacles, self.link_pairs = [], []
+        for c in self._collision_constraints():
+            if isinstance(c, _orca.constraint.ObstacleAvoidanceConstraint):
+                self.obstacles += list(c.getObstacles())
+            elif isinstance(c, _orca.constraint.SelfCollisionConstraint):
+                self.link_pairs += [pair for pair in c.getLinkPairs() if pair not in self.link_pairs]
+
+    def remove_constraints(self, names):
+        """Takes these constraints out of the controller (the simulated world keeps
+        their obstacles and checked pairs); RuntimeError for an unknown name."""
+        for name in names:
+            self.controller.getConstraint(name)  # raises, naming it, if unknown
+            self.controller.removeConstraint(name)
 
     def _check_times(self, node):
         if not self.duration > 0.0:
@@ -284,7 +311,10 @@ class Scenario:
         robot, controller = self.robot, self.controller
         ndof = robot.getNrOfDegreesOfFreedom()
         sim = MujocoSimulation(robot.getUrdfUrl(), robot.getJointNames(), robot.isFloatingBase(),
-                               self.simulation_timestep, floor=self.floor)
+                               self.simulation_timestep, floor=self.floor, obstacles=self.obstacles,
+                               link_pairs=self.link_pairs)
+        collision_constraints = self._collision_constraints()
+        collision_world = bool(self.obstacles or self.link_pairs)
         sim.set_state(self.initial_posture, world_H_base=self.initial_base_pose)
         sim.send_state_to(robot)
         if viewer is not None:
@@ -314,6 +344,12 @@ class Scenario:
         steps = int(round(self.duration / self.controller_period))
         result = Result.allocate(steps, ndof, [t.getName() for t in cartesian_tasks],
                                  [c.getName() for c in contacts])
+        if collision_world:
+            result.collision_distance = np.full(steps, np.inf)
+            result.constraint_distance = np.full(steps, np.inf)
+            if collision_constraints:
+                result.collision_margin = min(c.getMinimumDistance() for c in collision_constraints)
+        touching = set()
         tau_max = robot.getJointTorqueMax()
         events = sorted(self.events, key=lambda e: e.time)
         push_until = -1.0
@@ -387,7 +423,21 @@ class Scenario:
             if record_frames is not None and t >= next_frame:
                 record_frames(sim)
                 next_frame += 1.0 / getattr(record_frames, "fps", 30.0)
+            if collision_world:
+                # The closest pairs the constraints bound, for the video.
+                sim.overlay_segments = [(p.first_point, p.second_point) for c in collision_constraints
+                                        if c.isActive() for p in c.getBoundedPairs()]
+                result.constraint_distance[k] = min((c.getSmallestDistance() for c in collision_constraints
+                                                     if c.isActive()), default=np.inf)
             sim.step_drives(controller, self.controller_period, 1.0 / self.drive_rate if self.drive_rate else None)
+            if collision_world:
+                result.collision_distance[k] = sim.smallest_distance()
+                found = sim.collision_contacts()
+                result.collision_contact_cycles += bool(found)
+                for pair in found:
+                    if frozenset(pair) not in touching:
+                        touching.add(frozenset(pair))
+                        result.collision_contacts.append({"time": t, "geoms": list(pair)})
             if progress and (k % max(1, steps // 50) == 0 or k == steps - 1):
                 _progress_bar(k + 1, steps)
         if progress:
@@ -528,6 +578,14 @@ class Result:
     com_position: np.ndarray | None = None  # (cycles, 3)
     contact_slip: np.ndarray | None = None  # (cycles, contacts, 3): the contact points' velocity, integrated
     torque_limit: np.ndarray | None = None
+    # The collision constraints' world: MuJoCo's smallest distance between the
+    # robot and the obstacles or between its checked links, per cycle (inf far
+    # away), orca's (the constraints' smallest queried), the contacts there.
+    collision_distance: np.ndarray | None = None
+    constraint_distance: np.ndarray | None = None
+    collision_contact_cycles: int = 0
+    collision_contacts: list = dataclasses.field(default_factory=list)  # the first of each pair: time, geoms
+    collision_margin: float | None = None  # the smallest minimum distance of the constraints
     position_min: np.ndarray | None = None
     position_max: np.ndarray | None = None
     log_dropped_cycles: int = 0  # cycles the log (run(log=...)) dropped, its buffer full
@@ -627,6 +685,14 @@ class Result:
             metrics["contact_drift_max"] = self.contact_drift()
         if self.pushes:
             metrics["pushes"] = self.pushes
+        if self.collision_distance is not None:
+            metrics["collision"] = {
+                "contact_cycles": int(self.collision_contact_cycles),
+                "first_contacts": self.collision_contacts[:10],
+                "min_distance": float(np.min(self.collision_distance)),
+                "min_distance_by_constraints": float(np.min(self.constraint_distance)),
+                "minimum_distance_set": self.collision_margin,
+            }
         if self.contact_switches:
             steps = self.torque_steps()
             for switch in self.contact_switches:

@@ -8,6 +8,20 @@ import mujoco
 import numpy as np
 
 
+def _draw_segments(scene, segments, width=0.004, rgba=(1.0, 0.1, 0.1, 1.0)):
+    """Adds each (p, q) segment to the scene as a thin red capsule: the closest
+    pairs of the collision constraints."""
+    for p, q in segments:
+        if scene.ngeom >= scene.maxgeom:
+            return
+        geom = scene.geoms[scene.ngeom]
+        mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, np.zeros(3), np.zeros(3), np.zeros(9),
+                            np.asarray(rgba, dtype=np.float32))
+        mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, width, np.asarray(p, dtype=float),
+                             np.asarray(q, dtype=float))
+        scene.ngeom += 1
+
+
 class VideoRecorder:
     """Called with the simulation at each frame time; finish() writes the file.
 
@@ -37,6 +51,7 @@ class VideoRecorder:
         # Follow the robot (a floating base moves).
         self._camera.lookat[:] = bodies.mean(axis=0)
         self._renderer.update_scene(sim.data, camera=self._camera)
+        _draw_segments(self._renderer.scene, getattr(sim, "overlay_segments", ()))
         self.frames.append(self._renderer.render().copy())
 
     def finish(self):

@@ -236,6 +236,14 @@ class Viewer:
                                                             colors=(20, 170, 60), thickness=0.005)
         self._forces = self.server.scene.add_arrows("/contact_forces", np.zeros((1, 2, 3)), colors=(230, 40, 40),
                                                     shaft_radius=0.006, head_radius=0.015, head_length=0.03)
+        self.collision_constraints = [c for c in controller.getConstraints()
+                                      if isinstance(c, _orca.constraint.CollisionAvoidanceConstraint)]
+        for c in self.collision_constraints:
+            if isinstance(c, _orca.constraint.ObstacleAvoidanceConstraint):
+                for obstacle in c.getObstacles():
+                    self._add_obstacle(obstacle)
+        self._closest = self.server.scene.add_line_segments("/closest_pairs", np.zeros((1, 2, 3)),
+                                                            colors=(230, 30, 30), thickness=0.004)
         self._add_controls()
         # The camera: beside the robot, looking at its centre of mass.
         com = np.asarray(self.robot.getCenterOfMassPosition(), dtype=float)
@@ -357,6 +365,7 @@ class Viewer:
                 target.show()
             self._com.position = tuple(self.robot.getCenterOfMassPosition())
             self._draw_contacts()
+            self._draw_closest_pairs()
             self._record(t)
             self.time_field.value = f"{t:.3f}"
 
@@ -380,6 +389,37 @@ class Viewer:
             self._support.points = np.stack([ground, np.roll(ground, -1, axis=0)], axis=1)
         else:
             self._support.points = np.zeros((1, 2, 3))
+
+    def _add_obstacle(self, obstacle):
+        """An obstacle of an ObstacleAvoidanceConstraint, translucent orange."""
+        shape = _orca.constraint.ObstacleShape
+        pose = np.asarray(obstacle.pose, dtype=float)
+        size = np.asarray(obstacle.size, dtype=float)
+        name = f"/obstacles/{obstacle.name}"
+        placed = dict(wxyz=_quaternion_wxyz(pose[:3, :3]), position=tuple(pose[:3, 3]))
+        colour, opacity = (230, 115, 25), 0.6
+        if obstacle.shape == shape.Sphere:
+            self.server.scene.add_icosphere(name, radius=float(size[0]), color=colour, opacity=opacity, **placed)
+        elif obstacle.shape == shape.Box:
+            self.server.scene.add_box(name, dimensions=tuple(size), color=colour, opacity=opacity, **placed)
+        elif obstacle.shape in (shape.Capsule, shape.Cylinder):
+            import trimesh
+
+            make = trimesh.creation.capsule if obstacle.shape == shape.Capsule else trimesh.creation.cylinder
+            mesh = make(radius=float(size[0]), height=float(size[1]))
+            self.server.scene.add_mesh_simple(name, mesh.vertices, mesh.faces, color=colour, opacity=opacity, **placed)
+        else:
+            import trimesh
+
+            mesh = trimesh.load(_orca.robot.resolvePackageUri(obstacle.mesh), force="mesh")
+            self.server.scene.add_mesh_simple(name, mesh.vertices * size, mesh.faces, color=colour,
+                                              opacity=opacity, **placed)
+
+    def _draw_closest_pairs(self):
+        """The closest points of the pairs the collision constraints bound, joined by a red segment."""
+        segments = [[p.first_point, p.second_point] for c in self.collision_constraints if c.isActive()
+                    for p in c.getBoundedPairs()]
+        self._closest.points = np.array(segments, dtype=float) if segments else np.zeros((1, 2, 3))
 
     def _support_points(self, contact, point):
         if not isinstance(contact, _orca.constraint.Contact):
