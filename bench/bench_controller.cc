@@ -7,7 +7,7 @@
 //
 //   bench_controller [--cycles N] [--warmup N]
 //                    [--scenario panda_reach|panda_reach_mimic|talos_balance|talos_balance_levels|
-//                                talos_balance_generalized|talos_balance_recorded]
+//                                talos_balance_generalized|talos_balance_recorded|panda_obstacle]
 //                    [--backend proxqp|eiquadprog|qpOASES|daqp|tsid]
 #include "HeapAllocationCounter.h"
 #include "PandaReachScenario.h"
@@ -143,6 +143,46 @@ struct PandaReach {
     {
         Eigen::Matrix4d target = scenario.start_pose;
         target.topRightCorner<3, 1>() += 0.1 * Eigen::Vector3d(std::cos(t) - 1.0, std::sin(t), 0.0);
+        scenario.servo->setDesiredPose(target);
+    }
+    void setState() { scenario.robot->setRobotState(scenario.q, scenario.v); }
+    void setCommand(const Eigen::VectorXd& tau) { tau_ = &tau; }
+    void advance(double dt) { scenario.simulate(*tau_, dt); }
+    const Eigen::VectorXd* tau_ = nullptr;
+};
+
+/// The Panda's hand driven back and forth between its start and a point
+/// behind a wall (examples/panda_obstacle.yaml's box), with the obstacle
+/// avoidance constraint (and the self-collision one) or without.
+struct PandaObstacle {
+    examples::PandaReachScenario scenario;
+    Eigen::Vector3d behind{0.68, 0.0, 0.30};
+    PandaObstacle(optim::QPSolverImplType solver, bool obstacle, bool self)
+        : scenario(solver, examples::PandaReachScenario::kUrdf)
+    {
+        if (obstacle) {
+            auto avoid = scenario.controller->addConstraint<constraint::ObstacleAvoidanceConstraint>("box_avoidance");
+            constraint::Obstacle box;
+            box.name = "box";
+            box.shape = constraint::Obstacle::Shape::Box;
+            box.size = Eigen::Vector3d(0.1, 0.5, 0.45);
+            box.pose.topRightCorner<3, 1>() = Eigen::Vector3d(0.55, 0.0, 0.225);
+            avoid->addObstacle(box);
+            avoid->setMinimumDistance(0.02);
+            avoid->setInfluenceDistance(0.1);
+            avoid->activate();
+        }
+        if (self) {
+            auto self_collision = scenario.controller->addConstraint<constraint::SelfCollisionConstraint>("self");
+            self_collision->setSrdf("package://example-robot-data/robots/panda_description/srdf/panda.srdf");
+            self_collision->activate();
+        }
+    }
+    void setReference(double t)
+    {
+        Eigen::Matrix4d target = scenario.start_pose;
+        const double s = 0.5 * (1.0 - std::cos(1.5 * t)); // 0 -> 1 -> 0 in 4.2 s
+        target.topRightCorner<3, 1>() += s * (behind - scenario.start_pose.topRightCorner<3, 1>());
         scenario.servo->setDesiredPose(target);
     }
     void setState() { scenario.robot->setRobotState(scenario.q, scenario.v); }
@@ -342,6 +382,28 @@ int main(int argc, char** argv)
                         static_cast<unsigned long long>(recorder.getDroppedCycles()));
         }
         std::filesystem::remove(path);
+    }
+    // The collision constraints: the same motion without them, with the
+    // obstacle's, with both (the Panda's 44 self pairs), in turns.
+    std::vector<std::pair<std::string, Timing>> collision_costs;
+    if (wanted("panda_obstacle", optim::QPSolverImplType::eiquadprog)) {
+        PandaObstacle plain(optim::QPSolverImplType::eiquadprog, false, false),
+            obstacle(optim::QPSolverImplType::eiquadprog, true, false),
+            both(optim::QPSolverImplType::eiquadprog, true, true);
+        std::vector<Contestant> contestants{orcaContestant(plain, *plain.scenario.controller),
+                                            orcaContestant(obstacle, *obstacle.scenario.controller),
+                                            orcaContestant(both, *both.scenario.controller)};
+        const auto timings = timeInTurns(contestants, cycles, warmup);
+        printOrcaRow("panda_obstacle (none)", *plain.scenario.controller, timings[0]);
+        printOrcaRow("panda_obstacle (obstacle)", *obstacle.scenario.controller, timings[1]);
+        printOrcaRow("panda_obstacle (obstacle, self)", *both.scenario.controller, timings[2]);
+        collision_costs = {{"without", timings[0]}, {"obstacle avoidance", timings[1]},
+                           {"obstacle avoidance and self-collision", timings[2]}};
+    }
+    if (!collision_costs.empty()) {
+        std::printf("\nthe collision constraints' cost per cycle (panda_obstacle, eiquadprog, timed in turns):\n");
+        for (const auto& [what, timing] : collision_costs)
+            std::printf("  %s: median %.1f us, p99 %.1f us\n", what.c_str(), timing.median, timing.p99);
     }
     for (const auto& [with_log, without] : recorder_costs)
         std::printf("\nthe recorder's cost per cycle (talos_balance, eiquadprog, timed in turns): median %.1f -> "
