@@ -62,6 +62,7 @@ nav:
       - The dynamics equation: concepts/dynamics.md
       - Contacts and friction: concepts/contacts.md
       - Joint limits: concepts/joint-limits.md
+      - Collision avoidance: concepts/collisions.md
       - Resolution strategies: concepts/strategies.md
       - The reduced problem, soft constraints, the fallback: concepts/reduction.md
   - Tutorials:
@@ -74,6 +75,8 @@ nav:
       - go1_stand: tutorials/go1_stand.md
       - go1_three_legs: tutorials/go1_three_legs.md
       - go1_crawl: tutorials/go1_crawl.md
+      - panda_obstacle: tutorials/panda_obstacle.md
+      - talos_self_collision: tutorials/talos_self_collision.md
   - Guides:
       - What the library offers: library.md
       - Writing a task or a constraint: extending.md
