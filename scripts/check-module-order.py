@@ -18,6 +18,7 @@ MODULES = [
     "common",  # orca::Error, the one type every module throws
     "math",  # weighted norms, constraint functions, SE3 errors, small kernels
     "robot",  # RobotModel: description loading, state, kinematics, dynamics
+    "collision",  # convex collision shapes on the robot and in the world, their distances (Coal)
     "servo",  # PID and Cartesian servos turning references into accelerations
     "trajectory",  # reference generators (min-jerk, ...)
     "formulation",  # the optimisation vector's layout and the plain rows objects produce

@@ -5,7 +5,6 @@
 #include <orca/common/Error.h>
 #include <orca/robot/PackagePaths.h>
 #include <orca/robot/RobotModel.h>
-#include <orca/task/TaskBase.h>
 
 #include <pinocchio/geometry.hpp>
 #include <pinocchio/multibody/model.hpp>
@@ -132,12 +131,12 @@ int RobotGeometry::removeLinkPair(const std::string& link_a, const std::string& 
     return removed;
 }
 
-std::vector<int> bodiesMatching(const RobotGeometry& geometry, const std::string& pattern,
-                                const common::TaskBase& constraint)
+std::vector<int> bodiesMatching(const RobotGeometry& geometry, const std::string& pattern, const std::string& who,
+                                const std::string& robot)
 {
     auto on = geometry.bodiesOn(pattern);
     if (on.empty())
-        throw Error("'" + constraint.getName() + "': no link of robot '" + constraint.robot().getName() +
+        throw Error("'" + who + "': no link of robot '" + robot +
                     "' with a collision geometry matches '" + pattern +
                     "': expected the name (or a wildcard pattern) of a link with a <collision> element");
     return on;

@@ -10,9 +10,6 @@
 namespace orca::robot {
 class RobotModel;
 }
-namespace orca::common {
-class TaskBase;
-}
 
 namespace orca::collision {
 
@@ -53,9 +50,9 @@ private:
     void readPairs();
 };
 
-/// geometry.bodiesOn(pattern), or an orca::Error naming the constraint and
-/// the robot when it is empty.
-std::vector<int> bodiesMatching(const RobotGeometry& geometry, const std::string& pattern,
-                                const common::TaskBase& constraint);
+/// geometry.bodiesOn(pattern), or an orca::Error naming `who` (the
+/// constraint asking) and the robot when it is empty.
+std::vector<int> bodiesMatching(const RobotGeometry& geometry, const std::string& pattern, const std::string& who,
+                                const std::string& robot);
 
 } // namespace orca::collision

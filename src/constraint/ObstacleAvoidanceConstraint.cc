@@ -140,7 +140,7 @@ void ObstacleAvoidanceConstraint::buildScene(collision::CollisionScene& scene)
             robot_bodies.push_back(static_cast<int>(i));
     }
     for (const auto& link : links_) {
-        const auto on = collision::bodiesMatching(geometry, link, *this);
+        const auto on = collision::bodiesMatching(geometry, link, getName(), robot().getName());
         robot_bodies.insert(robot_bodies.end(), on.begin(), on.end());
     }
     std::vector<int> in_scene;

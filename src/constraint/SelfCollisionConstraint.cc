@@ -67,7 +67,7 @@ void SelfCollisionConstraint::buildScene(collision::CollisionScene& scene)
     if (!links_.empty()) {
         std::vector<int> chosen;
         for (const auto& link : links_) {
-            const auto on = collision::bodiesMatching(geometry, link, *this);
+            const auto on = collision::bodiesMatching(geometry, link, getName(), robot().getName());
             chosen.insert(chosen.end(), on.begin(), on.end());
         }
         geometry.keepPairsWith(chosen);
