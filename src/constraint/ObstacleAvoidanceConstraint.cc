@@ -71,17 +71,7 @@ ObstacleAvoidanceConstraint::ObstacleAvoidanceConstraint(std::string name)
 {
 }
 
-void ObstacleAvoidanceConstraint::setLinks(const std::vector<std::string>& links)
-{
-    const auto previous = links_;
-    links_ = links;
-    try {
-        rebuildScene();
-    } catch (...) {
-        links_ = previous;
-        throw;
-    }
-}
+void ObstacleAvoidanceConstraint::setLinks(const std::vector<std::string>& links) { changeScene(links_, links); }
 
 void ObstacleAvoidanceConstraint::addObstacle(const Obstacle& obstacle)
 {
@@ -105,13 +95,9 @@ void ObstacleAvoidanceConstraint::addObstacle(const Obstacle& obstacle)
     } catch (const Error& e) {
         throw Error(what + ": " + e.what());
     }
-    obstacles_.push_back(obstacle);
-    try {
-        rebuildScene();
-    } catch (...) {
-        obstacles_.pop_back();
-        throw;
-    }
+    auto obstacles = obstacles_;
+    obstacles.push_back(obstacle);
+    changeScene(obstacles_, std::move(obstacles));
 }
 
 bool ObstacleAvoidanceConstraint::setObstaclePose(const std::string& name, const Eigen::Matrix4d& pose,

@@ -9,40 +9,16 @@ namespace orca::constraint {
 
 SelfCollisionConstraint::SelfCollisionConstraint(std::string name) : CollisionAvoidanceConstraint(std::move(name)) {}
 
-void SelfCollisionConstraint::setSrdf(const std::string& srdf)
-{
-    const std::string previous = srdf_;
-    srdf_ = srdf;
-    try {
-        rebuildScene();
-    } catch (...) {
-        srdf_ = previous;
-        throw;
-    }
-}
+void SelfCollisionConstraint::setSrdf(const std::string& srdf) { changeScene(srdf_, srdf); }
 
 void SelfCollisionConstraint::removePair(const std::string& link_a, const std::string& link_b)
 {
-    removed_.emplace_back(link_a, link_b);
-    try {
-        rebuildScene();
-    } catch (...) {
-        removed_.pop_back();
-        throw;
-    }
+    auto removed = removed_;
+    removed.emplace_back(link_a, link_b);
+    changeScene(removed_, std::move(removed));
 }
 
-void SelfCollisionConstraint::setLinks(const std::vector<std::string>& links)
-{
-    const auto previous = links_;
-    links_ = links;
-    try {
-        rebuildScene();
-    } catch (...) {
-        links_ = previous;
-        throw;
-    }
-}
+void SelfCollisionConstraint::setLinks(const std::vector<std::string>& links) { changeScene(links_, links); }
 
 std::vector<std::pair<std::string, std::string>> SelfCollisionConstraint::getLinkPairs() const
 {

@@ -43,58 +43,55 @@ def _within_limits(result):
     assert result.metrics()["max_joint_position_limit_violation"] < 1e-4
 
 
-def test_panda_keeps_off_the_box_it_reaches_behind(panda):
-    scenario, result = panda
+def _report(name, collision):
+    print(f"{name}: smallest distance in MuJoCo {1e3 * collision['min_distance']:.1f} mm, "
+          f"{collision['contact_cycles']} cycles with a contact, the first {collision['first_contacts'][:2]}")
+
+
+def _kept_at_the_margin(scenario, result, constraint):
+    """No failed cycle, no contact in MuJoCo, MuJoCo's smallest distance at the
+    constraint's margin (not below it, and reached: the constraint acted),
+    the limits kept."""
     collision = result.metrics()["collision"]
-    print(f"panda_obstacle: smallest distance in MuJoCo {1e3 * collision['min_distance']:.1f} mm "
-          f"(minimum set {1e3 * collision['minimum_distance_set']:.0f} mm), "
-          f"{collision['contact_cycles']} cycles with a contact")
+    _report(scenario.controller.getName(), collision)
     assert result.metrics()["solve_failures"] == 0
     assert collision["contact_cycles"] == 0, collision["first_contacts"]
-    margin = scenario.controller.getConstraint("box_avoidance").getMinimumDistance()
+    margin = scenario.controller.getConstraint(constraint).getMinimumDistance()
     assert collision["minimum_distance_set"] == margin
-    assert collision["min_distance"] >= margin - TOLERANCE
-    # The box was in the way: the hand came to the margin and stayed short of
-    # the target behind the box.
-    assert collision["min_distance"] < margin + 5e-3
-    assert result.metrics()["waypoints"][0]["position_error"] > 0.1
+    assert margin - TOLERANCE <= collision["min_distance"] < margin + 5e-3
     _within_limits(result)
 
 
-def test_panda_without_the_constraint_goes_into_the_box():
-    scenario, result = run("panda_obstacle.yaml", without=["box_avoidance"])
+def _crossing(name, without):
+    """The scenario without the constraint: its first contacts' bodies."""
+    scenario, result = run(name, without=[without])
     collision = result.metrics()["collision"]
-    print(f"panda_obstacle without box_avoidance: {collision['contact_cycles']} cycles with a contact, "
-          f"first {collision['first_contacts'][:2]}, smallest distance {1e3 * collision['min_distance']:.1f} mm")
+    _report(f"{name} without {without}", collision)
     assert result.metrics()["solve_failures"] == 0
     assert collision["contact_cycles"] > 100
-    assert any("obstacle/box" in c["geoms"] for c in collision["first_contacts"])
     assert collision["minimum_distance_set"] is None  # no constraint left
+    return {geom.split("/")[0] for c in collision["first_contacts"] for geom in c["geoms"]}
+
+
+def test_panda_keeps_off_the_box_it_reaches_behind(panda):
+    scenario, result = panda
+    _kept_at_the_margin(scenario, result, "box_avoidance")
+    # The box was in the way: the hand stayed short of the target behind it.
+    assert result.metrics()["waypoints"][0]["position_error"] > 0.1
+
+
+def test_panda_without_the_constraint_goes_into_the_box():
+    assert "obstacle" in _crossing("panda_obstacle.yaml", "box_avoidance")
 
 
 def test_talos_keeps_its_arms_off_its_body(talos):
     scenario, result = talos
-    metrics = result.metrics()
-    collision = metrics["collision"]
-    print(f"talos_self_collision: smallest distance in MuJoCo {1e3 * collision['min_distance']:.1f} mm "
-          f"(minimum set {1e3 * collision['minimum_distance_set']:.0f} mm), "
-          f"{collision['contact_cycles']} cycles with a contact, lowest CoM {metrics['min_com_height']:.3f} m")
-    assert metrics["solve_failures"] == 0
-    assert metrics["min_com_height"] > 0.87
-    assert collision["contact_cycles"] == 0, collision["first_contacts"]
-    margin = scenario.controller.getConstraint("self_collision").getMinimumDistance()
-    assert collision["min_distance"] >= margin - TOLERANCE
-    assert collision["min_distance"] < margin + 5e-3  # the arm did come to the body
-    _within_limits(result)
+    _kept_at_the_margin(scenario, result, "self_collision")
+    assert result.metrics()["min_com_height"] > 0.87
 
 
 def test_talos_without_the_constraint_crosses_its_torso():
-    scenario, result = run("talos_self_collision.yaml", without=["self_collision"])
-    collision = result.metrics()["collision"]
-    print(f"talos_self_collision without self_collision: {collision['contact_cycles']} cycles with a contact, "
-          f"first {collision['first_contacts'][:2]}")
-    assert collision["contact_cycles"] > 100
-    bodies = {geom.split("/")[0] for c in collision["first_contacts"] for geom in c["geoms"]}
+    bodies = _crossing("talos_self_collision.yaml", "self_collision")
     assert any(b.startswith("arm_") for b in bodies) and bodies & {"base_link", "torso_1_link", "torso_2_link"}
 
 

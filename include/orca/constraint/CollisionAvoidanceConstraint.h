@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace orca::collision {
@@ -99,6 +100,20 @@ protected:
     virtual void buildScene(collision::CollisionScene& scene) = 0;
     /// Rebuilds the scene now if the robot is known (at the next resize otherwise).
     void rebuildScene();
+    /// setting = value, then rebuildScene(); a rebuild that throws (a link
+    /// the robot lacks, a file that cannot be read) leaves the setting as it was.
+    template <class Setting>
+    void changeScene(Setting& setting, Setting value)
+    {
+        Setting previous = std::move(setting);
+        setting = std::move(value);
+        try {
+            rebuildScene();
+        } catch (...) {
+            setting = std::move(previous);
+            throw;
+        }
+    }
     /// The robot's collision geometries, read once per robot (every pair
     /// restored on each call).
     collision::RobotGeometry& robotGeometry();
