@@ -18,12 +18,14 @@
 
 #include <coal/BVH/BVH_model.h>
 #include <coal/distance.h>
+#include <coal/mesh_loader/loader.h>
 #include <coal/shape/geometric_shapes.h>
 
 #include <gtest/gtest.h>
 
 #include <map>
 #include <random>
+#include <tuple>
 
 using namespace orca;
 
@@ -188,6 +190,54 @@ TEST(CollisionDistances, MatchCoalAndTheirRatesMatchFiniteDifferences)
         }
     }
     EXPECT_GT(checked, 100);
+}
+
+// Each obstacle shape, at a pose with a rotation, against the Panda's hand:
+// the distance is Coal's between the same shape built here (a mesh's
+// convex hull) and the hand placed by Pinocchio.
+TEST(CollisionDistances, EveryObstacleShapeMatchesCoal)
+{
+    auto robot = test::loadRobot(test::kPandaUrdf);
+    robot->setRobotState(kPandaHome, Eigen::VectorXd::Zero(8));
+    const ReferenceGeometry reference(*robot);
+    const auto placed = reference.placements(kPandaHome);
+    const Eigen::Vector3d hand = robot->getTransform("panda_hand").topRightCorner<3, 1>();
+    Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
+    pose.topLeftCorner<3, 3>() = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1.0, 2.0, 0.5).normalized()).matrix();
+    pose.topRightCorner<3, 1>() = hand + Eigen::Vector3d(0.05, 0.02, -0.25);
+    const std::string mesh = robot::resolvePackageUri(
+        "package://example-robot-data/robots/panda_description/meshes/collision/link3.stl");
+    coal::BVHModelPtr_t mesh_model = coal::MeshLoader().load(mesh, Eigen::Vector3d(1.0, 1.0, 1.2));
+    mesh_model->buildConvexHull(true, "Qt");
+    using Shape = constraint::Obstacle::Shape;
+    const std::vector<std::tuple<Shape, Eigen::VectorXd, std::shared_ptr<coal::CollisionGeometry>>> shapes{
+        {Shape::Sphere, Eigen::VectorXd::Constant(1, 0.06), std::make_shared<coal::Sphere>(0.06)},
+        {Shape::Box, Eigen::Vector3d(0.1, 0.2, 0.05), std::make_shared<coal::Box>(0.1, 0.2, 0.05)},
+        {Shape::Capsule, Eigen::Vector2d(0.04, 0.2), std::make_shared<coal::Capsule>(0.04, 0.2)},
+        {Shape::Cylinder, Eigen::Vector2d(0.04, 0.2), std::make_shared<coal::Cylinder>(0.04, 0.2)},
+        {Shape::Mesh, Eigen::Vector3d(1.0, 1.0, 1.2), mesh_model->convex},
+    };
+    for (const auto& [shape, size, coal_shape] : shapes) {
+        optim::Controller controller("c", robot);
+        auto constraint = controller.addConstraint<constraint::ObstacleAvoidanceConstraint>("avoid");
+        constraint->setLinks({"panda_hand"});
+        constraint->setInfluenceDistance(1.0);
+        constraint::Obstacle obstacle;
+        obstacle.name = constraint::toString(shape);
+        obstacle.shape = shape;
+        obstacle.size = size;
+        obstacle.mesh = mesh;
+        obstacle.pose = pose;
+        constraint->addObstacle(obstacle);
+        controller.activateTasksAndConstraints();
+        constraint->update(0.0, 0.001);
+        ASSERT_EQ(constraint->getBoundedPairs().size(), 1u) << obstacle.name;
+        const double expected =
+            ReferenceGeometry::distance(*reference.shapes.at("panda_hand_0"), placed.at("panda_hand_0"), *coal_shape,
+                                        coal::Transform3s(pose.topLeftCorner<3, 3>(), pose.topRightCorner<3, 1>()));
+        EXPECT_NEAR(constraint->getBoundedPairs()[0].distance, expected, 1e-9) << obstacle.name;
+        EXPECT_GT(expected, 0.0) << obstacle.name;
+    }
 }
 
 // A box on three prismatic joints facing a sphere: the distance is the gap
