@@ -51,7 +51,7 @@ def test_an_include_of_a_higher_module_fails_with_its_line(tmp_path):
     assert result.returncode == 1
     assert (
         "src/task/CartesianTask.cc:2: task includes configuration (<orca/configuration/Node.h>); "
-        "task may include: common, math, robot, servo, trajectory, formulation, task"
+        "task may include: common, math, robot, collision, servo, trajectory, formulation, task"
     ) in result.stdout
     assert "1 errors" in result.stdout
 
