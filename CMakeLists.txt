@@ -83,6 +83,10 @@ set(ORCA_SOURCES
   src/formulation/ControlVariable.cc
   src/formulation/ControlVariableMapping.cc
   src/formulation/Formulation.cc
+  src/locomotion/DcmComPattern.cc
+  src/locomotion/FootstepPlan.cc
+  src/locomotion/SwingTrajectory.cc
+  src/locomotion/WalkSchedule.cc
   src/math/ConstraintFunction.cc
   src/math/SE3Error.cc
   src/math/WeightedEuclidianNormFunction.cc

@@ -94,6 +94,7 @@ nav:
           - orca.task: reference/python/task.md
           - orca.constraint: reference/python/constraint.md
           - orca.optim: reference/python/optim.md
+          - orca.locomotion: reference/python/locomotion.md
           - orca.runtime: reference/python/runtime.md
           - orca.scenario: reference/python/scenario.md
           - orca.mujoco_bridge: reference/python/mujoco_bridge.md
@@ -112,6 +113,7 @@ nav:
           - optim: reference/cpp/optim.md
           - strategy: reference/cpp/strategy.md
           - controller: reference/cpp/controller.md
+          - locomotion: reference/cpp/locomotion.md
           - runtime: reference/cpp/runtime.md
           - configuration: reference/cpp/configuration.md
   - Performance and reliability:

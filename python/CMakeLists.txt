@@ -15,6 +15,7 @@ nanobind_add_module(_orca NB_STATIC
   src/bind_constraint.cc
   src/bind_configuration.cc
   src/bind_trajectory.cc
+  src/bind_locomotion.cc
   src/bind_runtime.cc)
 target_link_libraries(_orca PRIVATE orca)
 target_compile_options(_orca PRIVATE -Wall -Wextra)

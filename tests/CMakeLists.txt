@@ -36,6 +36,7 @@ add_executable(orca_unit_tests
   cpp/test_invalid_input.cc
   cpp/test_joint_limits.cc
   cpp/test_lifecycle.cc
+  cpp/test_locomotion.cc
   cpp/test_priorities.cc
   cpp/test_generalized_priorities.cc
   cpp/test_point_contact.cc

@@ -33,6 +33,10 @@
 #include <orca/formulation/ControlVariableMapping.h>
 #include <orca/formulation/Formulation.h>
 #include <orca/formulation/WeightedRows.h>
+#include <orca/locomotion/DcmComPattern.h>
+#include <orca/locomotion/FootstepPlan.h>
+#include <orca/locomotion/SwingTrajectory.h>
+#include <orca/locomotion/WalkSchedule.h>
 #include <orca/math/ConstraintFunction.h>
 #include <orca/math/SE3Error.h>
 #include <orca/math/Types.h>

@@ -20,6 +20,7 @@ if "MUJOCO_GL" not in _os.environ and not _os.environ.get("DISPLAY"):
 from ._orca import __version__  # noqa: E402
 # Plain modules re-exporting the extension's submodules, so that both
 # `orca.task.CartesianTask` and `from orca.task import CartesianTask` work.
-from . import common, constraint, math, optim, robot, runtime, task, trajectory  # noqa: E402
+from . import common, constraint, locomotion, math, optim, robot, runtime, task, trajectory  # noqa: E402
 
-__all__ = ["__version__", "common", "constraint", "math", "optim", "robot", "runtime", "task", "trajectory"]
+__all__ = ["__version__", "common", "constraint", "locomotion", "math", "optim", "robot", "runtime", "task",
+           "trajectory"]

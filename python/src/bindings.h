@@ -37,6 +37,7 @@ void bindTask(nb::module_& m);
 void bindConstraint(nb::module_& m);
 void bindConfiguration(nb::module_& m);
 void bindTrajectory(nb::module_& m);
+void bindLocomotion(nb::module_& m);
 void bindRuntime(nb::module_& m);
 
 /// "3x9", for error messages about matrix shapes.

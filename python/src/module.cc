@@ -21,13 +21,15 @@ NB_MODULE(_orca, m)
     auto task = m.def_submodule("task", "Tasks: weighted euclidean distances w * ||E x + f||^2 on the QP variables");
     auto constraint = m.def_submodule("constraint", "Constraints: lb <= C x <= ub on the QP variables");
     auto trajectory = m.def_submodule("trajectory", "Reference generators (min-jerk)");
+    auto locomotion =
+        m.def_submodule("locomotion", "Walking: footstep plans, the walk's schedule, the CoM pattern, swing trajectories");
     auto runtime = m.def_submodule("runtime", "The real-time loop, the robot interface and a simulated robot");
 
     // The classes report the public module they are used from
     // (orca.task.CartesianTask, not orca._orca.task.CartesianTask), in
     // signatures, help() and pickling, which finds them there too since
     // python/orca/<module>.py re-exports them.
-    for (auto* sub : {&math, &robot, &optim, &common, &task, &constraint, &trajectory, &runtime}) {
+    for (auto* sub : {&math, &robot, &optim, &common, &task, &constraint, &trajectory, &locomotion, &runtime}) {
         const std::string name = nb::cast<std::string>(sub->attr("__name__"));
         sub->attr("__name__") = "orca." + name.substr(name.rfind('.') + 1);
     }
@@ -43,5 +45,6 @@ NB_MODULE(_orca, m)
     // The registry's creators return tasks and constraints: bound after them.
     orca::python::bindConfiguration(common);
     orca::python::bindTrajectory(trajectory);
+    orca::python::bindLocomotion(locomotion);
     orca::python::bindRuntime(runtime);
 }

@@ -13,7 +13,7 @@ from cpp_headers import parse_header, public_headers
 
 # The Python modules of the reference: those mirroring the C++ modules, in
 # their order, then those written in Python.
-BOUND_MODULES = ("math", "robot", "common", "trajectory", "task", "constraint", "optim", "runtime")
+BOUND_MODULES = ("math", "robot", "common", "trajectory", "task", "constraint", "optim", "locomotion", "runtime")
 PYTHON_ONLY_MODULES = ("scenario", "mujoco_bridge", "log", "viewer")
 PYTHON_MODULES = BOUND_MODULES + PYTHON_ONLY_MODULES
 

@@ -1,0 +1,98 @@
+// orca.locomotion: footstep plans, the walk's schedule, the DCM CoM pattern, swing trajectories.
+#include "bindings.h"
+
+#include <nanobind/stl/tuple.h>
+
+namespace orca::python {
+
+using namespace nb::literals;
+using namespace orca::locomotion;
+
+void bindLocomotion(nb::module_& m)
+{
+    nb::enum_<Side>(m, "Side").value("Left", Side::Left).value("Right", Side::Right);
+    m.def("other", &other, "side"_a, "The other foot.");
+
+    nb::class_<Footstep>(m, "Footstep", "A foot placed on the ground: side, and the sole frame's pose (4x4).")
+        .def(nb::init<>())
+        .def("__init__", [](Footstep* f, Side side, const Eigen::Matrix4d& pose) { new (f) Footstep{side, pose}; },
+             "side"_a, "pose"_a)
+        .def_rw("side", &Footstep::side)
+        .def_rw("pose", &Footstep::pose);
+
+    nb::class_<FootstepPlan>(m, "FootstepPlan",
+                             "Where the feet go: their start poses, then one footstep per step, alternating. "
+                             "walk() makes a straight or turning walk whose last step brings the feet level.")
+        .def(nb::init<const Eigen::Matrix4d&, const Eigen::Matrix4d&, std::vector<Footstep>>(), "left_start"_a,
+             "right_start"_a, "steps"_a)
+        .def_static("walk", &FootstepPlan::walk, "left_start"_a, "right_start"_a, "steps"_a, "length"_a, "width"_a,
+                    "turn"_a = 0.0, "first"_a = Side::Right)
+        .def("start", &FootstepPlan::start, "side"_a)
+        .def("steps", &FootstepPlan::steps)
+        .def("size", &FootstepPlan::size)
+        .def("footAfter", &FootstepPlan::footAfter, "side"_a, "count"_a,
+             "Where `side` stands after `count` steps (0: its start).");
+
+    nb::class_<WalkTiming>(m, "WalkTiming", "How long each phase of a walk lasts (s).")
+        .def(nb::init<>())
+        .def_rw("single_support", &WalkTiming::single_support)
+        .def_rw("double_support", &WalkTiming::double_support)
+        .def_rw("start", &WalkTiming::start)
+        .def_rw("end", &WalkTiming::end);
+
+    nb::class_<WalkSchedule> schedule(m, "WalkSchedule",
+                                      "The phases of a walk: the start, a single and a double support per step, "
+                                      "the end.");
+    nb::enum_<WalkSchedule::Kind>(schedule, "Kind")
+        .value("Start", WalkSchedule::Kind::Start)
+        .value("Single", WalkSchedule::Kind::Single)
+        .value("Double", WalkSchedule::Kind::Double)
+        .value("End", WalkSchedule::Kind::End);
+    nb::class_<WalkSchedule::Phase>(schedule, "Phase")
+        .def_ro("kind", &WalkSchedule::Phase::kind)
+        .def_ro("step", &WalkSchedule::Phase::step)
+        .def_ro("begin", &WalkSchedule::Phase::begin)
+        .def_ro("duration", &WalkSchedule::Phase::duration)
+        .def("progress", &WalkSchedule::Phase::progress, "t"_a);
+    schedule.def(nb::init<int, const WalkTiming&>(), "steps"_a, "timing"_a)
+        .def("phases", &WalkSchedule::phases)
+        .def("phaseAt", &WalkSchedule::phaseAt, "t"_a, nb::rv_policy::copy)
+        .def("duration", &WalkSchedule::duration);
+
+    nb::class_<DcmComPattern::Sample>(m, "ComSample", "The CoM (position, velocity, acceleration), ZMP and DCM at a time.")
+        .def_ro("com", &DcmComPattern::Sample::com)
+        .def_ro("com_velocity", &DcmComPattern::Sample::com_velocity)
+        .def_ro("com_acceleration", &DcmComPattern::Sample::com_acceleration)
+        .def_ro("zmp", &DcmComPattern::Sample::zmp)
+        .def_ro("dcm", &DcmComPattern::Sample::dcm);
+    nb::class_<DcmComPattern>(m, "DcmComPattern",
+                              "The CoM pattern of a walk on the linear inverted pendulum, through its divergent "
+                              "component of motion, from a piecewise-linear ZMP over the planned feet; in closed form.")
+        .def(nb::init<const FootstepPlan&, const WalkSchedule&, const Eigen::Vector3d&, double, const Eigen::Vector2d&>(),
+             "plan"_a, "schedule"_a, "com_start"_a, "gravity"_a, "zmp_offset"_a = Eigen::Vector2d::Zero())
+        .def("sample",
+             [](const DcmComPattern& p, double t) {
+                 DcmComPattern::Sample s;
+                 p.sample(t, s);
+                 return s;
+             },
+             "t"_a)
+        .def("omega", &DcmComPattern::omega);
+
+    nb::class_<SwingTrajectory>(m, "SwingTrajectory",
+                                "A swing foot from lift-off to touch-down: min-jerk in the plane and in rotation, an "
+                                "arc of the given lift, at rest at both ends.")
+        .def(nb::init<const Eigen::Matrix4d&, const Eigen::Matrix4d&, double, double>(), "start"_a, "end"_a,
+             "lift"_a, "duration"_a)
+        .def("sample",
+             [](const SwingTrajectory& s, double t) {
+                 Eigen::Matrix4d pose;
+                 math::Vector6d velocity, acceleration;
+                 s.sample(t, pose, velocity, acceleration);
+                 return std::make_tuple(pose, velocity, acceleration);
+             },
+             "t"_a, "(pose, velocity, acceleration) at t, [linear; angular] in world axes.")
+        .def("getDuration", &SwingTrajectory::getDuration);
+}
+
+} // namespace orca::python
