@@ -87,6 +87,7 @@ set(ORCA_SOURCES
   src/locomotion/FootstepPlan.cc
   src/locomotion/SwingTrajectory.cc
   src/locomotion/WalkSchedule.cc
+  src/locomotion/WalkingController.cc
   src/math/ConstraintFunction.cc
   src/math/SE3Error.cc
   src/math/WeightedEuclidianNormFunction.cc

@@ -37,6 +37,7 @@
 #include <orca/locomotion/FootstepPlan.h>
 #include <orca/locomotion/SwingTrajectory.h>
 #include <orca/locomotion/WalkSchedule.h>
+#include <orca/locomotion/WalkingController.h>
 #include <orca/math/ConstraintFunction.h>
 #include <orca/math/SE3Error.h>
 #include <orca/math/Types.h>

@@ -77,7 +77,8 @@ void bindLocomotion(nb::module_& m)
                  return s;
              },
              "t"_a)
-        .def("omega", &DcmComPattern::omega);
+        .def("omega", &DcmComPattern::omega)
+        .def("schedule", &DcmComPattern::schedule, nb::rv_policy::reference_internal);
 
     nb::class_<SwingTrajectory>(m, "SwingTrajectory",
                                 "A swing foot from lift-off to touch-down: min-jerk in the plane and in rotation, an "
@@ -93,6 +94,29 @@ void bindLocomotion(nb::module_& m)
              },
              "t"_a, "(pose, velocity, acceleration) at t, [linear; angular] in world axes.")
         .def("getDuration", &SwingTrajectory::getDuration);
+
+    nb::class_<WalkingController>(m, "WalkingController",
+                                  "Walks a biped along a footstep plan by driving a controller's CoM task (the DCM "
+                                  "pattern with a balance feedback), feet tasks (the swings), contacts (released "
+                                  "before lift-off, made at touch-down) and torso task; update(t) before each "
+                                  "controller update.")
+        .def("__init__",
+             [](WalkingController* w, std::shared_ptr<task::CoMTask> com, std::shared_ptr<task::CartesianTask> left_foot,
+                std::shared_ptr<task::CartesianTask> right_foot, std::shared_ptr<constraint::Contact> left_contact,
+                std::shared_ptr<constraint::Contact> right_contact, std::shared_ptr<task::CartesianTask> torso) {
+                 new (w) WalkingController({com, left_foot, right_foot, left_contact, right_contact, torso});
+             },
+             "com"_a, "left_foot"_a, "right_foot"_a, "left_contact"_a, "right_contact"_a, "torso"_a = nullptr)
+        .def("walk", &WalkingController::walk, "plan"_a, "timing"_a, "lift"_a, "start_time"_a)
+        .def("setDcmGain", &WalkingController::setDcmGain, "gain"_a)
+        .def("getDcmGain", &WalkingController::getDcmGain)
+        .def("update", &WalkingController::update, "t"_a)
+        .def("isWalking", &WalkingController::isWalking, "t"_a)
+        .def("hasPlan", &WalkingController::hasPlan)
+        .def("plan", &WalkingController::plan)
+        .def("pattern", &WalkingController::pattern, nb::rv_policy::reference_internal)
+        .def("startTime", &WalkingController::startTime)
+        .def("getCommandedZmp", &WalkingController::getCommandedZmp);
 }
 
 } // namespace orca::python
