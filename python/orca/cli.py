@@ -55,6 +55,12 @@ def _summary(metrics, torque_limit_names):
     for push in metrics.get("pushes", []):
         lines.append(f"push at {push['time']:.2f} s on {push['body']}: {push['force']} N for {push['duration']} s "
                      f"({push['impulse']:.2f} N.s, {push['velocity_change']:.2f} m/s for the whole robot)")
+    if "walk" in metrics:
+        w = metrics["walk"]
+        lines.append(f"walk: {w['steps']} steps, {w['distance']:.3f} m of {w['planned_distance']:.3f} m planned, "
+                     f"turned {w['turn']:.3f} rad of {w['planned_turn']:.3f}; each foot landed within "
+                     f"{1e3 * w['max_landing_position_error']:.1f} mm and {w['max_landing_yaw_error']:.3f} rad of its "
+                     f"footstep; the base at most {1e3 * w['base_height_drop_max']:.1f} mm below its start")
     if "collision" in metrics:
         c = metrics["collision"]
         margin = f" (minimum set {1e3 * c['minimum_distance_set']:.1f} mm)" if c["minimum_distance_set"] is not None else ""

@@ -22,6 +22,9 @@ plus what the simulation does with it, run in closed loop in MuJoCo.
           start: 1.0            # s; before it the task keeps its reference
           waypoints:            # offset: relative to where the task was at the start
             - {offset: [0.0, 0.08, 0.0], duration: 2.0, hold: 1.0}
+      walk:                     # a biped's walk (orca.locomotion.WalkingController)
+        {steps: 10, length: 0.15, turn: 0.0, start: 0.5, single_support: 0.8, double_support: 0.2,
+         lift: 0.05, com: com, feet: [left_sole, right_sole], contacts: [left_foot, right_foot], torso: torso}
       events:                   # what an event activates starts inactive
         - {time: 2.0, activate: [name, ...]}
         - {time: 4.0, deactivate: [name, ...]}
@@ -161,12 +164,14 @@ class Scenario:
                 self.initial_base_pose[:3, :3] = quaternion_matrix(orientation)
         self.trajectories = []
         self.events = []
+        self.walk = None
         if node is None or self.controller is None:
             return
         for traj_node in node.sequence("trajectories"):
             self._read_trajectory(traj_node, ndof)
         for event_node in node.sequence("events"):
             self._read_event(event_node)
+        self.walk = self._read_walk(node.child("walk")) if node.has("walk") else None
 
     def _collision_constraints(self):
         return [c for c in self.controller.getConstraints()
@@ -263,6 +268,43 @@ class Scenario:
             waypoints.append(Waypoint(target, duration, hold, relative))
         self.trajectories.append(TaskTrajectory(name, kind, waypoints, start))
 
+    def _read_walk(self, node):
+        """The walk's plan and parts; the objects it drives start inactive but the contacts."""
+        walk = _Walk()
+        walk.steps = node.getInt("steps", 4)
+        walk.length = node.getDouble("length", 0.1)
+        walk.width = node.getDouble("width", 0.0)  # 0: the feet's distance at the start
+        walk.turn = node.getDouble("turn", 0.0)
+        first = node.getChoice("first", ["right", "left"], 0)
+        walk.first = _orca.locomotion.Side.Left if first == 1 else _orca.locomotion.Side.Right
+        walk.start = node.getDouble("start", 0.5)
+        timing = _orca.locomotion.WalkTiming()
+        timing.single_support = node.getDouble("single_support", timing.single_support)
+        timing.double_support = node.getDouble("double_support", timing.double_support)
+        timing.start = node.getDouble("weight_shift", timing.start)
+        timing.end = node.getDouble("end_hold", timing.end)
+        walk.timing = timing
+        walk.lift = node.getDouble("lift", 0.05)
+        walk.dcm_gain = node.getDouble("dcm_gain", 3.0)
+        names = {"com": node.getString("com", "com"), "torso": node.getString("torso", "")}
+        feet = node.getStringList("feet") or ["left_sole", "right_sole"]
+        contacts = node.getStringList("contacts") or ["left_foot", "right_foot"]
+        for key, given in (("feet", feet), ("contacts", contacts)):
+            if len(given) != 2:
+                node.reportError(key, f"expected two names [left, right], found {len(given)}")
+                return None
+        for key, name in [("com", names["com"])] + [("feet", n) for n in feet] + [("contacts", n) for n in contacts] + \
+                ([("torso", names["torso"])] if names["torso"] else []):
+            if not self._has_object(name):
+                node.reportError(key, f"no task or constraint named '{name}' in the controller")
+                return None
+        walk.parts = (self.controller.getTask(names["com"]), self.controller.getTask(feet[0]),
+                      self.controller.getTask(feet[1]), self.controller.getConstraint(contacts[0]),
+                      self.controller.getConstraint(contacts[1]),
+                      self.controller.getTask(names["torso"]) if names["torso"] else None)
+        walk.feet = feet
+        return walk
+
     def _read_event(self, node):
         event = Event(node.getDouble("time"), node.getStringList("activate"), node.getStringList("deactivate"))
         for name in event.activate + event.deactivate:
@@ -327,8 +369,11 @@ class Scenario:
                 first_event.setdefault(name, ("activate", event.time))
             for name in event.deactivate:
                 first_event.setdefault(name, ("deactivate", event.time))
+        walking_feet = set(self.walk.feet) if self.walk else set()
         for obj in list(controller.getTasks()) + list(controller.getConstraints()):
             action, when = first_event.get(obj.getName(), ("deactivate", 0.0))
+            if obj.getName() in walking_feet:
+                continue  # a foot's task is the walk's, active while the foot swings
             if not (action == "activate" and when > 0.0):
                 # The scenario starts in that state: no ramp (a robot standing
                 # at t = 0 stands on its contacts at once).
@@ -336,6 +381,10 @@ class Scenario:
                 obj.setRampDuration(0.0)
                 obj.activate()
                 obj.setRampDuration(ramp)
+        walker = None
+        if self.walk is not None:
+            walker = _orca.locomotion.WalkingController(*self.walk.parts)
+            walker.setDcmGain(self.walk.dcm_gain)
         recorder = _orca.runtime.CycleRecorder(controller, str(log)) if log is not None else None
         references = [_Reference(self, t) for t in self.trajectories]
         cartesian_tasks = [t for t in controller.getTasks() if isinstance(t, _orca.task.CartesianTask)]
@@ -350,6 +399,11 @@ class Scenario:
             if collision_constraints:
                 result.collision_margin = min(c.getMinimumDistance() for c in collision_constraints)
         touching = set()
+        contact_states = {c.getName(): c.getState() for c in contacts}
+        phase_index = -1
+        if robot.isFloatingBase():
+            result.base_height = np.zeros(steps)
+            result.base_start = np.asarray(sim.base_state()[0])
         tau_max = robot.getJointTorqueMax()
         events = sorted(self.events, key=lambda e: e.time)
         push_until = -1.0
@@ -382,6 +436,11 @@ class Scenario:
 
             begin = _time.perf_counter()
             sim.send_state_to(robot)
+            if walker is not None:
+                if not walker.hasPlan() and t >= self.walk.start - 1e-12:
+                    result.walk = self.walk.plan_from(robot)
+                    walker.walk(result.walk, self.walk.timing, self.walk.lift, t)
+                walker.update(t)
             ok = controller.update(t, self.controller_period)
             torque = controller.getJointTorqueCommand()
             result.controller_time[k] = _time.perf_counter() - begin
@@ -423,6 +482,20 @@ class Scenario:
             if record_frames is not None and t >= next_frame:
                 record_frames(sim)
                 next_frame += 1.0 / getattr(record_frames, "fps", 30.0)
+            if walker is not None:
+                # The walk's contact switches, as the events' are recorded.
+                for contact in contacts:
+                    state = contact.getState()
+                    if state != contact_states[contact.getName()] and state in (common.TaskState.Activating,
+                                                                                common.TaskState.Deactivating):
+                        result.contact_switches.append({"time": t, "contact": contact.getName(),
+                                                        "ramp": contact.getRampDuration(),
+                                                        "activate": state == common.TaskState.Activating})
+                    contact_states[contact.getName()] = state
+                if walker.hasPlan():
+                    phase_index = self._record_landing(walker, t, phase_index, result)
+            if result.base_height is not None:
+                result.base_height[k] = sim.base_state()[0][2, 3]
             if collision_world:
                 # The closest pairs the constraints bound, for the video.
                 sim.overlay_segments = [(p.first_point, p.second_point) for c in collision_constraints
@@ -445,10 +518,34 @@ class Scenario:
         if recorder is not None:
             recorder.close()
             result.log_dropped_cycles = recorder.getDroppedCycles()
+        if robot.isFloatingBase():
+            result.base_end = np.asarray(sim.base_state()[0])
         result.torque_limit = np.asarray(tau_max)
         result.position_min = np.asarray(robot.getJointPosMin())
         result.position_max = np.asarray(robot.getJointPosMax())
         return result
+
+    def _record_landing(self, walker, t, recorded, result):
+        """At the end of each double support, where its footstep's foot stands
+        against the plan; returns the last phase recorded."""
+        schedule = walker.pattern().schedule()
+        phases = schedule.phases()
+        local = t - walker.startTime()
+        current = next(i for i in range(len(phases) - 1, -1, -1) if phases[i].begin <= local) if local >= 0 else 0
+        for i in range(recorded + 1, current):
+            if phases[i].kind != _orca.locomotion.WalkSchedule.Kind.Double:
+                continue
+            step = walker.plan().steps()[phases[i].step]
+            contact = self.walk.parts[3 if step.side == _orca.locomotion.Side.Left else 4]
+            pose = np.asarray(self.robot.getTransform(contact.getContactFrame()))
+            planned = np.asarray(step.pose)
+            result.landings.append({
+                "step": phases[i].step, "time": t,
+                "side": "left" if step.side == _orca.locomotion.Side.Left else "right",
+                "position_error": float(np.linalg.norm(pose[:3, 3] - planned[:3, 3])),
+                "yaw_error": float(abs(np.remainder(_yaw(pose) - _yaw(planned) + np.pi, 2 * np.pi) - np.pi)),
+            })
+        return max(recorded, current - 1)
 
     def _object(self, name):
         try:
@@ -556,6 +653,33 @@ class _Reference:
 
 
 @dataclasses.dataclass
+class _Walk:
+    """A scenario's walk: the plan's numbers, its timing and the objects it drives."""
+
+    steps: int = 4
+    length: float = 0.1
+    width: float = 0.0
+    turn: float = 0.0
+    first: object = None
+    start: float = 0.5
+    timing: object = None
+    lift: float = 0.05
+    dcm_gain: float = 3.0
+    parts: tuple = ()
+    feet: list = dataclasses.field(default_factory=list)
+
+    def plan_from(self, robot):
+        """The footstep plan from where the contacts hold the feet now."""
+        left, right = (np.asarray(robot.getTransform(c.getContactFrame())) for c in self.parts[3:5])
+        width = self.width if self.width > 0.0 else float(np.linalg.norm(left[:2, 3] - right[:2, 3]))
+        return _orca.locomotion.FootstepPlan.walk(left, right, self.steps, self.length, width, self.turn, self.first)
+
+
+def _yaw(pose):
+    return float(np.arctan2(pose[1, 0], pose[0, 0]))
+
+
+@dataclasses.dataclass
 class Result:
     """What a run recorded, one row per control cycle."""
 
@@ -586,6 +710,13 @@ class Result:
     collision_contact_cycles: int = 0
     collision_contacts: list = dataclasses.field(default_factory=list)  # the first of each pair: time, geoms
     collision_margin: float | None = None  # the smallest minimum distance of the constraints
+    # A walk: its plan, each footstep where it landed (at the end of its
+    # double support), the base's pose at the start and at the end.
+    walk: object = None
+    landings: list = dataclasses.field(default_factory=list)
+    base_start: np.ndarray | None = None
+    base_end: np.ndarray | None = None
+    base_height: np.ndarray | None = None
     position_min: np.ndarray | None = None
     position_max: np.ndarray | None = None
     log_dropped_cycles: int = 0  # cycles the log (run(log=...)) dropped, its buffer full
@@ -685,6 +816,29 @@ class Result:
             metrics["contact_drift_max"] = self.contact_drift()
         if self.pushes:
             metrics["pushes"] = self.pushes
+        if self.walk is not None:
+            plan = self.walk
+            n = plan.size()
+            left, right = np.asarray(plan.footAfter(_orca.locomotion.Side.Left, n)), np.asarray(
+                plan.footAfter(_orca.locomotion.Side.Right, n))
+            start_middle = 0.5 * (np.asarray(plan.start(_orca.locomotion.Side.Left))[:2, 3] +
+                                  np.asarray(plan.start(_orca.locomotion.Side.Right))[:2, 3])
+            planned = 0.5 * (left[:2, 3] + right[:2, 3]) - start_middle
+            reached = self.base_end[:2, 3] - self.base_start[:2, 3]
+            planned_turn = np.remainder(_yaw(left) - _yaw(np.asarray(plan.start(_orca.locomotion.Side.Left))) + np.pi,
+                                        2 * np.pi) - np.pi
+            reached_turn = np.remainder(_yaw(self.base_end) - _yaw(self.base_start) + np.pi, 2 * np.pi) - np.pi
+            metrics["walk"] = {
+                "steps": n,
+                "landings": self.landings,
+                "max_landing_position_error": max((x["position_error"] for x in self.landings), default=0.0),
+                "max_landing_yaw_error": max((x["yaw_error"] for x in self.landings), default=0.0),
+                "planned_distance": float(np.linalg.norm(planned)),
+                "distance": float(np.linalg.norm(reached)),
+                "planned_turn": float(planned_turn),
+                "turn": float(reached_turn),
+                "base_height_drop_max": float(self.base_height[0] - np.min(self.base_height)),
+            }
         if self.collision_distance is not None:
             metrics["collision"] = {
                 "contact_cycles": int(self.collision_contact_cycles),
