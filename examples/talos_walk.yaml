@@ -51,8 +51,12 @@ controller:
     - name: contact_forces
       type: RegularisationTask
       control_variable: ExternalWrenches
-      # Small: the forces must be free to move from one foot to the other.
-      weight: 1.0e-7
+      # Small, for the forces to move from one foot to the other; large
+      # enough to make their split between the feet in double support
+      # definite: at 1e-7 it jumped by 12 N.m between the soles on a turning
+      # walk's touch-downs (16 N.m at a knee in one cycle), at 1e-4 the
+      # weight could no longer move to the stance foot.
+      weight: 2.0e-5
     - name: left_sole
       type: CartesianTask
       weight: 1.0
