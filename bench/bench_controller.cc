@@ -7,7 +7,7 @@
 //
 //   bench_controller [--cycles N] [--warmup N]
 //                    [--scenario panda_reach|panda_reach_mimic|talos_balance|talos_balance_levels|
-//                                talos_balance_generalized|talos_balance_recorded|panda_obstacle]
+//                                talos_balance_generalized|talos_balance_recorded|panda_obstacle|talos_walk]
 //                    [--backend proxqp|eiquadprog|qpOASES|daqp|tsid]
 #include "HeapAllocationCounter.h"
 #include "PandaReachScenario.h"
@@ -202,6 +202,34 @@ struct TalosBalance {
     void setState() { scenario.setState(); }
     void setCommand(const Eigen::VectorXd&) {}
     void advance(double dt) { scenario.integrate(dt); }
+};
+
+/// Talos walking: examples/talos_walk.yaml's controller and walk (10 steps
+/// of 0.15 m), the state following the controller's own accelerations; the
+/// walking controller's update is part of the timed cycle.
+struct TalosWalk {
+    bench::TalosBalanceBench scenario;
+    std::unique_ptr<locomotion::WalkingController> walker;
+    explicit TalosWalk(optim::QPSolverImplType solver) : scenario(ORCA_EXAMPLES_DIR "/talos_walk.yaml", solver)
+    {
+        auto& controller = *scenario.controller;
+        const auto task = [&](const char* name) {
+            return std::dynamic_pointer_cast<task::CartesianTask>(controller.getTask(name));
+        };
+        const auto contact = [&](const char* name) {
+            return std::dynamic_pointer_cast<constraint::Contact>(controller.getConstraint(name));
+        };
+        for (const char* foot : {"left_sole", "right_sole"})
+            controller.getTask(foot)->deactivate(); // the walk's, while a foot swings
+        walker = std::make_unique<locomotion::WalkingController>(locomotion::WalkingController::Parts{
+            std::dynamic_pointer_cast<task::CoMTask>(controller.getTask("com")), task("left_sole"), task("right_sole"),
+            contact("left_foot"), contact("right_foot"), task("torso")});
+        const Eigen::Matrix4d left = scenario.robot->getTransform("left_sole_link");
+        const Eigen::Matrix4d right = scenario.robot->getTransform("right_sole_link");
+        const double width = (left.topRightCorner<3, 1>() - right.topRightCorner<3, 1>()).norm();
+        walker->walk(locomotion::FootstepPlan::walk(left, right, 10, 0.15, width, 0.0), locomotion::WalkTiming{},
+                     0.05, 0.0);
+    }
 };
 
 /// The controller orca is compared with on a scenario (TSID): its
@@ -400,6 +428,29 @@ int main(int argc, char** argv)
         collision_costs = {{"without", timings[0]}, {"obstacle avoidance", timings[1]},
                            {"obstacle avoidance and self-collision", timings[2]}};
     }
+    // Walking, in turns with the standing balance of the same controller.
+    std::vector<std::pair<Timing, Timing>> walking_costs;
+    if (wanted("talos_walk", optim::QPSolverImplType::eiquadprog)) {
+        TalosWalk walking(optim::QPSolverImplType::eiquadprog);
+        TalosBalance standing(optim::QPSolverImplType::eiquadprog);
+        Contestant walk{[](double) {},
+                        [&walking](double t) {
+                            walking.scenario.setState(); // state in, the walk's references, update, torque out
+                            walking.walker->update(t);
+                            const bool ok = walking.scenario.controller->update(t, 0.001);
+                            (void)walking.scenario.controller->getJointTorqueCommand();
+                            return ok;
+                        },
+                        [&walking](double dt) { walking.scenario.integrate(dt); }};
+        std::vector<Contestant> contestants{walk, orcaContestant(standing, *standing.scenario.controller)};
+        const auto timings = timeInTurns(contestants, cycles, warmup);
+        printOrcaRow("talos_walk", *walking.scenario.controller, timings[0]);
+        walking_costs.emplace_back(timings[0], timings[1]);
+    }
+    for (const auto& [walking, standing] : walking_costs)
+        std::printf("\nwalking against standing (talos_walk against talos_balance, eiquadprog, timed in turns): "
+                    "median %.1f against %.1f us, p99 %.1f against %.1f us\n",
+                    walking.median, standing.median, walking.p99, standing.p99);
     if (!collision_costs.empty()) {
         std::printf("\nthe collision constraints' cost per cycle (panda_obstacle, eiquadprog, timed in turns):\n");
         for (const auto& [what, timing] : collision_costs)
