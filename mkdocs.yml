@@ -63,6 +63,7 @@ nav:
       - Contacts and friction: concepts/contacts.md
       - Joint limits: concepts/joint-limits.md
       - Collision avoidance: concepts/collisions.md
+      - Walking: concepts/walking.md
       - Resolution strategies: concepts/strategies.md
       - The reduced problem, soft constraints, the fallback: concepts/reduction.md
   - Tutorials:
@@ -77,6 +78,9 @@ nav:
       - go1_crawl: tutorials/go1_crawl.md
       - panda_obstacle: tutorials/panda_obstacle.md
       - talos_self_collision: tutorials/talos_self_collision.md
+      - talos_walk: tutorials/talos_walk.md
+      - talos_walk_turn: tutorials/talos_walk_turn.md
+      - talos_walk_push: tutorials/talos_walk_push.md
   - Guides:
       - What the library offers: library.md
       - Writing a task or a constraint: extending.md
