@@ -8,6 +8,9 @@
 
 #include <orca/orca.h>
 
+#include <fstream>
+#include <sstream>
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -196,6 +199,68 @@ INSTANTIATE_TEST_SUITE_P(Backends, CollisionAllocations,
                          ::testing::Values(optim::QPSolverImplType::eiquadprog, optim::QPSolverImplType::proxqp,
                                            optim::QPSolverImplType::daqp),
                          [](const auto& info) { return std::string(optim::toString(info.param)); });
+
+// Walking: the walking controller's update and the controller's cycle
+// allocate nothing through a single support and a double support, past the
+// cycle where a contact leaves or joins the QP (its size changes, and its
+// set-up allocates then). The state is held: only the cycle's own work is
+// counted.
+TEST(AllocationsWhileWalking, NoneThroughASingleAndADoubleSupport)
+{
+    std::ifstream file(ORCA_EXAMPLES_DIR "/talos_walk.yaml");
+    std::stringstream text;
+    text << file.rdbuf();
+    const std::string yaml = text.str().substr(0, text.str().find("\nscenario:"));
+    auto configuration = common::ControllerConfiguration::fromString(yaml);
+    auto robot = configuration.robot;
+    auto& controller = *configuration.controller;
+    const int n = robot->getNrOfDegreesOfFreedom();
+    Eigen::Matrix4d base = Eigen::Matrix4d::Identity();
+    base(2, 3) = 1.0223;
+    robot->setRobotState(base, configuration.home_posture, math::Vector6d::Zero(), Eigen::VectorXd::Zero(n),
+                         Eigen::Vector3d(0, 0, -9.81));
+    controller.activateTasksAndConstraints();
+    for (const char* foot : {"left_sole", "right_sole"})
+        controller.getTask(foot)->deactivate();
+    const auto cartesian = [&](const char* name) {
+        return std::dynamic_pointer_cast<task::CartesianTask>(controller.getTask(name));
+    };
+    const auto contact = [&](const char* name) {
+        return std::dynamic_pointer_cast<constraint::Contact>(controller.getConstraint(name));
+    };
+    locomotion::WalkingController walker({std::dynamic_pointer_cast<task::CoMTask>(controller.getTask("com")),
+                                          cartesian("left_sole"), cartesian("right_sole"), contact("left_foot"),
+                                          contact("right_foot"), cartesian("torso")});
+    const Eigen::Matrix4d left = robot->getTransform("left_sole_link"), right = robot->getTransform("right_sole_link");
+    walker.walk(locomotion::FootstepPlan::walk(left, right, 4, 0.15, 0.17, 0.0), locomotion::WalkTiming{}, 0.05, 0.0);
+    const auto& schedule = walker.pattern().schedule();
+    // The third step's swing and weight transfer: both single-support
+    // layouts (left, right) and the double one have been seen by then.
+    const auto& single = schedule.phases()[5];
+    const auto& dual = schedule.phases()[6];
+    long in_single = 0, in_double = 0;
+    const Eigen::VectorXd at_rest = Eigen::VectorXd::Zero(n);
+    for (int k = 0; k * 0.001 < dual.begin + dual.duration - 1e-9; ++k) {
+        const double t = k * 0.001;
+        const long before = test::heap_allocations.load();
+        robot->setRobotState(base, configuration.home_posture, math::Vector6d::Zero(), at_rest,
+                             Eigen::Vector3d(0, 0, -9.81));
+        walker.update(t);
+        controller.update(t, 0.001);
+        const long allocations = test::heap_allocations.load() - before;
+        // Inside each phase: a contact joins the QP at its first cycle and
+        // leaves it at the last (its release ramp ending at the lift-off).
+        const auto inside = [&](const locomotion::WalkSchedule::Phase& phase) {
+            return t > phase.begin + 0.0015 && t < phase.begin + phase.duration - 0.0015;
+        };
+        in_single += inside(single) ? allocations : 0;
+        in_double += inside(dual) ? allocations : 0;
+    }
+    EXPECT_EQ(single.kind, locomotion::WalkSchedule::Kind::Single);
+    EXPECT_EQ(dual.kind, locomotion::WalkSchedule::Kind::Double);
+    EXPECT_EQ(in_single, 0) << "heap allocations in a single support";
+    EXPECT_EQ(in_double, 0) << "heap allocations in a double support";
+}
 
 TEST(AllocationsByPriority, NonePerCycleAfterTheFirstWithThreeLevels)
 {
