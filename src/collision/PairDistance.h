@@ -4,6 +4,8 @@
 
 #include <coal/collision_data.h>
 #include <coal/distance.h>
+#include <coal/narrowphase/gjk.h>
+#include <coal/narrowphase/minkowski_difference.h>
 
 #include <Eigen/Core>
 
@@ -11,9 +13,12 @@
 
 namespace orca::collision {
 
-/// The distance between two bodies by Coal (GJK on their convex shapes, EPA
-/// when they overlap), with its solver and its warm start kept from one
-/// query to the next: no allocation per query.
+/// The distance between two bodies by Coal: its GJK on their convex shapes,
+/// warm-started from the last query's separating direction, without
+/// allocating. Shapes whose cores overlap (a pair that starts in contact, or
+/// a constraint that could not hold) need EPA's depth: Coal's whole query,
+/// which allocates inside Coal (its release build constructs the exception
+/// object of each of its checks, a string, even when the check passes).
 class PairDistance {
 public:
     PairDistance(int first, int second, const CollisionBody& a, const CollisionBody& b);
@@ -37,7 +42,16 @@ public:
     const Eigen::Vector3d& normal() const { return normal_; }
 
 private:
+    /// Overlapping: Coal's query with EPA, its witness points and normal.
+    void computeOverlap(const CollisionBody& a, const CollisionBody& b);
+
     int first_, second_;
+    const coal::ShapeBase* first_shape_;
+    const coal::ShapeBase* second_shape_;
+    coal::details::MinkowskiDiff difference_;
+    coal::details::GJK gjk_;
+    coal::Vec3s guess_ = coal::Vec3s::UnitX();
+    coal::support_func_guess_t support_hint_ = coal::support_func_guess_t::Zero();
     // A lower bound of the distance when the bodies had travelled so far.
     double lower_bound_ = -std::numeric_limits<double>::infinity();
     double first_travelled_ = 0.0, second_travelled_ = 0.0;

@@ -133,11 +133,11 @@ INSTANTIATE_TEST_SUITE_P(Backends, Allocations,
 
 // Both collision constraints, with pairs entering and leaving their
 // influence distance (the rows bounded change from cycle to cycle) and an
-// obstacle moved every cycle. Coal's distance queries allocate inside
-// libcoal (its release build constructs the exception object of each of its
-// checks, a short string, even when the check passes), and ProxQP's update
-// of its factorisation now and then when its active set changes: those are
-// counted apart and must be the only ones.
+// obstacle moved every cycle, never overlapping the robot: Coal's GJK is
+// called without allocating (its whole query, which allocates inside Coal,
+// only serves shapes whose cores overlap). ProxQP's factorisation update
+// takes a temporary now and then as its active set changes (4 in these 300
+// cycles): those are counted apart, through the call stack.
 class CollisionAllocations : public ::testing::TestWithParam<optim::QPSolverImplType> {};
 
 TEST_P(CollisionAllocations, NonePerCycleWithSelfCollisionAndAMovingObstacle)
@@ -160,39 +160,37 @@ TEST_P(CollisionAllocations, NonePerCycleWithSelfCollisionAndAMovingObstacle)
     ball.name = "ball";
     ball.size = Eigen::VectorXd::Constant(1, 0.05);
     const Eigen::Vector3d hand = robot->getTransform("panda_hand").topRightCorner<3, 1>();
-    ball.pose.topRightCorner<3, 1>() = hand + Eigen::Vector3d(0.0, 0.0, -0.2);
+    ball.pose.topRightCorner<3, 1>() = hand + Eigen::Vector3d(0.0, 0.0, -0.3);
     obstacles->addObstacle(ball);
+    obstacles->setInfluenceDistance(0.1);
     obstacles->makeSoft(1e4); // its slacks too
     controller.activateTasksAndConstraints();
     ASSERT_TRUE(controller.update(0.0, 0.001));
 
-    long allocations = 0, attributed = 0;
+    long allocations = 0, in_proxqp = 0;
     int successes = 0;
     std::size_t fewest = 100, most = 0;
-    test::attributed_code[0] = "libcoal";
-    test::attributed_code[1] = GetParam() == optim::QPSolverImplType::proxqp ? "proxsuite" : nullptr;
+    test::attributed_code[0] = GetParam() == optim::QPSolverImplType::proxqp ? "proxsuite" : nullptr;
     Eigen::VectorXd q = home, qd = Eigen::VectorXd::Zero(n);
     Eigen::Matrix4d pose = ball.pose;
     for (int k = 1; k <= 300; ++k) {
         q[3] = home[3] + 0.4 * std::sin(0.02 * k); // the elbow folds and opens
         qd[3] = 0.008 * std::cos(0.02 * k);
-        pose(2, 3) = ball.pose(2, 3) + 0.1 * std::sin(0.03 * k); // the ball comes and goes
-        const long before = test::heap_allocations.load(), before_attributed = test::heap_allocations_attributed.load();
+        pose(2, 3) = ball.pose(2, 3) + 0.08 * std::sin(0.03 * k); // the ball comes near the fingers and goes
+        const long before = test::heap_allocations.load(), before_in_proxqp = test::heap_allocations_attributed.load();
         robot->setRobotState(q, qd);
         obstacles->setObstaclePose("ball", pose);
         successes += controller.update(k * 0.001, 0.001) ? 1 : 0;
         allocations += test::heap_allocations.load() - before;
-        attributed += test::heap_allocations_attributed.load() - before_attributed;
+        in_proxqp += test::heap_allocations_attributed.load() - before_in_proxqp;
         const auto bounded = self->getBoundedPairs().size() + obstacles->getBoundedPairs().size();
         fewest = std::min(fewest, bounded);
         most = std::max(most, bounded);
     }
-    const char* whose = test::attributed_code[1] ? "Coal's distance queries and ProxQP" : "Coal's distance queries";
-    test::attributed_code[0] = test::attributed_code[1] = nullptr;
+    test::attributed_code[0] = nullptr;
     EXPECT_EQ(successes, 300);
     EXPECT_LT(fewest, most) << "the pairs bounded should change over the run";
-    EXPECT_EQ(allocations - attributed, 0) << "heap allocations outside Coal (and ProxQP) in 300 cycles";
-    std::printf("%.1f allocations per cycle inside %s\n", attributed / 300.0, whose);
+    EXPECT_EQ(allocations - in_proxqp, 0) << "heap allocations in 300 cycles with the collision constraints";
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, CollisionAllocations,
