@@ -1,8 +1,6 @@
 // orca.locomotion: footstep plans, the walk's schedule, the DCM CoM pattern, swing trajectories.
 #include "bindings.h"
 
-#include <nanobind/stl/tuple.h>
-
 namespace orca::python {
 
 using namespace nb::literals;
@@ -85,14 +83,8 @@ void bindLocomotion(nb::module_& m)
                                 "arc of the given lift, at rest at both ends.")
         .def(nb::init<const Eigen::Matrix4d&, const Eigen::Matrix4d&, double, double>(), "start"_a, "end"_a,
              "lift"_a, "duration"_a)
-        .def("sample",
-             [](const SwingTrajectory& s, double t) {
-                 Eigen::Matrix4d pose;
-                 math::Vector6d velocity, acceleration;
-                 s.sample(t, pose, velocity, acceleration);
-                 return std::make_tuple(pose, velocity, acceleration);
-             },
-             "t"_a, "(pose, velocity, acceleration) at t, [linear; angular] in world axes.")
+        .def("sample", &samplePose<SwingTrajectory, &SwingTrajectory::sample>, "t"_a,
+             "(pose, velocity, acceleration) at t, [linear; angular] in world axes.")
         .def("getDuration", &SwingTrajectory::getDuration);
 
     nb::class_<WalkingController>(m, "WalkingController",

@@ -1,8 +1,6 @@
 // orca.trajectory: min-jerk reference generators.
 #include "bindings.h"
 
-#include <nanobind/stl/tuple.h>
-
 #include <tuple>
 
 namespace orca::python {
@@ -35,15 +33,8 @@ void bindTrajectory(nb::module_& m)
         "[linear; angular] in world axes.")
         .def(nb::init<const Eigen::Matrix4d&, const Eigen::Matrix4d&, double>(), "start"_a, "end"_a, "duration"_a)
         .def("getDuration", &MinJerkPoseTrajectory::getDuration)
-        .def(
-            "evaluate",
-            [](const MinJerkPoseTrajectory& traj, double t) {
-                Eigen::Matrix4d pose;
-                math::Vector6d v, a;
-                traj.evaluate(t, pose, v, a);
-                return std::make_tuple(pose, v, a);
-            },
-            "t"_a, "(pose 4x4, velocity 6, acceleration 6) at t seconds from the start.")
+        .def("evaluate", &samplePose<MinJerkPoseTrajectory, &MinJerkPoseTrajectory::evaluate>, "t"_a,
+             "(pose 4x4, velocity 6, acceleration 6) at t seconds from the start.")
         .def("pose", &MinJerkPoseTrajectory::pose, "t"_a);
 }
 

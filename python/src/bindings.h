@@ -10,11 +10,13 @@
 #include <nanobind/stl/function.h>
 #include <nanobind/stl/shared_ptr.h>
 #include <nanobind/stl/string.h>
+#include <nanobind/stl/tuple.h>
 #include <nanobind/stl/unique_ptr.h>
 #include <nanobind/stl/vector.h>
 #include <nanobind/trampoline.h>
 
 #include <string>
+#include <tuple>
 
 // nanobind 3's trampolines size themselves (NB_TRAMPOLINE(Base)) and deliver
 // a Python override's super().hook() call to the C++ base instead of back to
@@ -36,6 +38,18 @@ void bindCommon(nb::module_& m);
 void bindTask(nb::module_& m);
 void bindConstraint(nb::module_& m);
 void bindConfiguration(nb::module_& m);
+/// A pose trajectory's (pose, velocity, acceleration) at t as one Python
+/// tuple, from its C++ method filling the three.
+template <class Trajectory,
+          void (Trajectory::*Sample)(double, Eigen::Matrix4d&, math::Vector6d&, math::Vector6d&) const>
+std::tuple<Eigen::Matrix4d, math::Vector6d, math::Vector6d> samplePose(const Trajectory& trajectory, double t)
+{
+    Eigen::Matrix4d pose;
+    math::Vector6d velocity, acceleration;
+    (trajectory.*Sample)(t, pose, velocity, acceleration);
+    return {pose, velocity, acceleration};
+}
+
 void bindTrajectory(nb::module_& m);
 void bindLocomotion(nb::module_& m);
 void bindRuntime(nb::module_& m);
