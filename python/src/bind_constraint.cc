@@ -94,6 +94,9 @@ void bindCollisionConstraints(nb::module_& m)
         .def("getInfluenceDistance", &CollisionAvoidanceConstraint::getInfluenceDistance)
         .def("setDamping", &CollisionAvoidanceConstraint::setDamping, "damping"_a)
         .def("getDamping", &CollisionAvoidanceConstraint::getDamping)
+        .def("setExactAcceleration", &CollisionAvoidanceConstraint::setExactAcceleration, "exact"_a,
+             "d_ddot's bias exact (two more distance queries per bounded pair) or to first order (default).")
+        .def("isExactAcceleration", &CollisionAvoidanceConstraint::isExactAcceleration)
         .def("setMaximumRows", &CollisionAvoidanceConstraint::setMaximumRows, "rows"_a)
         .def("getMaximumRows", &CollisionAvoidanceConstraint::getMaximumRows)
         .def("getBoundedPairs", &CollisionAvoidanceConstraint::getBoundedPairs, nb::rv_policy::copy,

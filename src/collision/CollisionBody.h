@@ -39,6 +39,11 @@ struct CollisionBody {
     /// The box bounding the shape in its own axes, grown by the margin on
     /// every side, at world_pose.
     coal::OBB world_box;
+    /// The body's velocity as a twist about the world's origin, [v; omega]
+    /// (v: the velocity of the body's point at the origin), set by place().
+    Eigen::Matrix<double, 6, 1> world_twist = Eigen::Matrix<double, 6, 1>::Zero();
+    /// world_pose moved by the constant world twist for `time` seconds.
+    coal::Transform3s poseAfter(double time) const;
     /// A bound on how far any point of the shape has moved since the first
     /// placement (m): the sum over the placements of the centre's
     /// displacement plus the radius times the rotation's angle.

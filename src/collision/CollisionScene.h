@@ -26,6 +26,7 @@ public:
     const std::vector<CollisionBody>& bodies() const { return bodies_; }
     int pairCount() const { return static_cast<int>(pairs_.size()); }
     const PairDistance& pair(int k) const { return *pairs_[k]; }
+    PairDistance& pair(int k) { return *pairs_[k]; }
     /// Moves a world body (its next update() accounts for the move).
     void placeWorldBody(int body, const Eigen::Matrix4d& pose, const Eigen::Matrix<double, 6, 1>& velocity);
     /// Sizes the cycle's scratch for `budget` pairs (configuration time).

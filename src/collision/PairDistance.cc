@@ -75,6 +75,25 @@ void PairDistance::compute(const CollisionBody& a, const CollisionBody& b)
         normal_ = between / between.norm();
 }
 
+double PairDistance::distanceAt(const coal::Transform3s& a, const coal::Transform3s& b)
+{
+    using Status = coal::details::GJK::Status;
+    difference_.set(first_shape_, second_shape_, a, b);
+    const Status status = gjk_.evaluate(difference_, guess_, support_hint_);
+    if (status == Status::NoCollision || status == Status::CollisionWithPenetrationInformation)
+        return gjk_.distance;
+    coal::DistanceResult result;
+    query_(a, b, request_, result);
+    return result.min_distance;
+}
+
+double PairDistance::secondDerivativeUnderTwists(const CollisionBody& a, const CollisionBody& b, double step)
+{
+    const double ahead = distanceAt(a.poseAfter(step), b.poseAfter(step));
+    const double behind = distanceAt(a.poseAfter(-step), b.poseAfter(-step));
+    return (ahead - 2.0 * distance_ + behind) / (step * step);
+}
+
 void PairDistance::computeOverlap(const CollisionBody& a, const CollisionBody& b)
 {
     result_.clear();

@@ -37,6 +37,11 @@ public:
     /// and the unit normal from the first to the second.
     void compute(const CollisionBody& a, const CollisionBody& b);
     double distance() const { return distance_; }
+    /// The second time derivative of the distance while both bodies move by
+    /// their constant world twists (central differences of GJK's distance
+    /// over +-`step` s): the part of d_ddot the witness points' sliding and
+    /// the normal's turning make. Leaves compute()'s results as they were.
+    double secondDerivativeUnderTwists(const CollisionBody& a, const CollisionBody& b, double step);
     const Eigen::Vector3d& firstPoint() const { return first_point_; }
     const Eigen::Vector3d& secondPoint() const { return second_point_; }
     const Eigen::Vector3d& normal() const { return normal_; }
@@ -44,6 +49,8 @@ public:
 private:
     /// Overlapping: Coal's query with EPA, its witness points and normal.
     void computeOverlap(const CollisionBody& a, const CollisionBody& b);
+    /// GJK's distance at these poses (Coal's query when the cores overlap).
+    double distanceAt(const coal::Transform3s& a, const coal::Transform3s& b);
 
     int first_, second_;
     const coal::ShapeBase* first_shape_;

@@ -17,6 +17,8 @@ Keys distanceKeys()
         {"influence_distance", "0.08", "0.05", "d_i: below it a pair is bounded, m"},
         {"damping", "0.5", "0.5", "xi: the approach speed allowed at d_i, falling to 0 at d_s, m/s"},
         {"max_rows", "16", "16", "the row budget: at most this many pairs, the closest, bounded in a cycle"},
+        {"exact_acceleration", "true", "false",
+         "d_ddot's bias exact (two more distance queries per bounded pair) or to first order"},
     };
 }
 
@@ -36,6 +38,8 @@ void loadDistanceKeys(constraint::CollisionAvoidanceConstraint& constraint, cons
     });
     setIfPresent(node, "damping", constraint.getDamping(), [&](double xi) { constraint.setDamping(xi); });
     setIfPresent(node, "max_rows", constraint.getMaximumRows(), [&](int rows) { constraint.setMaximumRows(rows); });
+    if (node.has("exact_acceleration"))
+        constraint.setExactAcceleration(node.getBool("exact_acceleration", constraint.isExactAcceleration()));
 }
 } // namespace
 

@@ -13,6 +13,9 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // The lower bound of a row no pair takes: 0 >= -1.
 constexpr double kOpenRowBound = -1.0;
+// The time step (s) of the central differences that give d_ddot's part at
+// constant twists.
+constexpr double kTwistStep = 1e-4;
 // The period assumed before the controller has given a valid one.
 constexpr double kDefaultPeriod = 1e-3;
 } // namespace
@@ -149,7 +152,7 @@ void CollisionAvoidanceConstraint::onUpdateConstraintFunction(double, double dt)
         pair.second_point = query.secondPoint();
         pair.normal = query.normal();
         const int row = static_cast<int>(bounded_.size());
-        differentiate(row, pair);
+        differentiate(k, row, pair);
         // The damping that admits the pair's approach speed where it entered.
         const double depth = (pair.distance - minimum_distance_) / span;
         if (entry_damping[k] == 0.0)
@@ -160,14 +163,18 @@ void CollisionAvoidanceConstraint::onUpdateConstraintFunction(double, double dt)
     }
 }
 
-void CollisionAvoidanceConstraint::differentiate(int row, BoundedPair& pair)
+void CollisionAvoidanceConstraint::differentiate(int k, int row, BoundedPair& pair)
 {
     auto C = constraintFunction().C().row(row);
     pair.rate = 0.0;
     pair.bias_acceleration = 0.0;
+    // Each witness point held to its body: its velocity v, its body's
+    // angular velocity w and its acceleration a = J dnu + bias. Exact: a - w
+    // x v is what the body's acceleration adds to the motion it would have
+    // at a constant twist, whose own part of d_ddot the pair gives.
     const auto addPoint = [&](const collision::CollisionBody& body, const Eigen::Vector3d& point,
                               Eigen::MatrixXd& jacobian, double sign) {
-        if (!body.onRobot()) { // a world body moves by its own velocity
+        if (!body.onRobot()) { // a world body moves by its own, constant, velocity
             const Eigen::Vector3d from_origin = point - body.world_pose.getTranslation();
             const Eigen::Vector3d velocity =
                 body.world_velocity.head<3>() + body.world_velocity.tail<3>().cross(from_origin);
@@ -178,13 +185,20 @@ void CollisionAvoidanceConstraint::differentiate(int row, BoundedPair& pair)
         const Eigen::Vector3d local =
             world_H_frame.topLeftCorner<3, 3>().transpose() * (point - world_H_frame.topRightCorner<3, 1>());
         robot().getPointFreeFloatingJacobian(body.frame, local, jacobian);
+        const auto& nu = robot().getGeneralizedVelocity();
+        const Eigen::Vector3d velocity = jacobian.topRows<3>() * nu, angular = jacobian.bottomRows<3>() * nu;
         C.noalias() += sign * pair.normal.transpose() * jacobian.topRows<3>();
-        pair.bias_acceleration += sign * pair.normal.dot(robot().getPointBiasAcc(body.frame, local).head<3>());
+        const Eigen::Vector3d bias = robot().getPointBiasAcc(body.frame, local).head<3>();
+        pair.bias_acceleration +=
+            sign * pair.normal.dot(exact_acceleration_ ? Eigen::Vector3d(bias - angular.cross(velocity)) : bias);
     };
     const auto& bodies = scene_->bodies();
     addPoint(bodies[pair.first], pair.first_point, jacobian_a_, -1.0);
     addPoint(bodies[pair.second], pair.second_point, jacobian_b_, 1.0);
     pair.rate += C.dot(robot().getGeneralizedVelocity());
+    if (exact_acceleration_)
+        pair.bias_acceleration += scene_->pair(k).secondDerivativeUnderTwists(bodies[pair.first],
+                                                                             bodies[pair.second], kTwistStep);
 }
 
 } // namespace orca::constraint

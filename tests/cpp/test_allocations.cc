@@ -163,7 +163,8 @@ TEST_P(CollisionAllocations, NonePerCycleWithSelfCollisionAndAMovingObstacle)
     ball.pose.topRightCorner<3, 1>() = hand + Eigen::Vector3d(0.0, 0.0, -0.3);
     obstacles->addObstacle(ball);
     obstacles->setInfluenceDistance(0.1);
-    obstacles->makeSoft(1e4); // its slacks too
+    obstacles->setExactAcceleration(true); // its queries at the moved poses too
+    obstacles->makeSoft(1e4);              // its slacks too
     controller.activateTasksAndConstraints();
     ASSERT_TRUE(controller.update(0.0, 0.001));
 

@@ -134,11 +134,26 @@ double rateOf(F f, double h)
     return (f(h) - f(-h)) / (2.0 * h);
 }
 
+/// The second derivative, by the central difference of fourth order.
+template <class F>
+double secondOf(F f, double h)
+{
+    return (-f(2 * h) + 16 * f(h) - 30 * f(0.0) + 16 * f(-h) - f(-2 * h)) / (12.0 * h * h);
+}
+
+/// The row of a bounded pair.
+int row(const constraint::CollisionAvoidanceConstraint& c, const constraint::CollisionAvoidanceConstraint::BoundedPair& pair)
+{
+    return static_cast<int>(&pair - c.getBoundedPairs().data());
+}
+
 } // namespace
 
 // Every pair near an obstacle and every self pair of the Panda: the
-// distance is Coal's between the shapes placed by Pinocchio, and d_dot
-// the derivative of that distance along the state's motion.
+// distance is Coal's between the shapes placed by Pinocchio, d_dot the
+// derivative of that distance along the joints' motion, and d_ddot = (the
+// row) ddq + bias its second derivative for a random joint acceleration
+// (with the exact bias).
 TEST(CollisionDistances, MatchCoalAndTheirRatesMatchFiniteDifferences)
 {
     auto robot = test::loadRobot(test::kPandaUrdf);
@@ -151,6 +166,7 @@ TEST(CollisionDistances, MatchCoalAndTheirRatesMatchFiniteDifferences)
     auto self = controller.addConstraint<constraint::SelfCollisionConstraint>("self");
     self->setSrdf(kPandaSrdf);
     for (auto* c : std::initializer_list<constraint::CollisionAvoidanceConstraint*>{obstacles.get(), self.get()}) {
+        c->setExactAcceleration(true);
         c->setMinimumDistance(0.0);
         c->setInfluenceDistance(5.0); // every pair bounded
         c->setMaximumRows(64);
@@ -159,10 +175,11 @@ TEST(CollisionDistances, MatchCoalAndTheirRatesMatchFiniteDifferences)
     const coal::Sphere ball(radius);
 
     std::mt19937 rng(3);
-    int checked = 0;
+    int checked = 0, at_feature_change = 0;
     for (int trial = 0; trial < 5; ++trial) {
         const Eigen::VectorXd q = test::randomWithin(robot->getJointPosMin(), robot->getJointPosMax(), rng);
         const Eigen::VectorXd v = test::randomVector(q.size(), rng);
+        const Eigen::VectorXd a = test::randomVector(q.size(), rng, 3.0);
         robot->setRobotState(q, v);
         obstacles->update(0.0, 0.001);
         self->update(0.0, 0.001);
@@ -171,25 +188,43 @@ TEST(CollisionDistances, MatchCoalAndTheirRatesMatchFiniteDifferences)
         for (const auto& pair : obstacles->getBoundedPairs()) {
             const auto& link = obstacles->getShapeName(pair.first);
             EXPECT_EQ(obstacles->getShapeName(pair.second), "ball");
-            const auto d = [&](double t) { return reference.sphereDistance(q + t * v, link, ball, centre); };
+            // Along q(t) = q + v t + a t^2 / 2 (the joints' motion of this state and acceleration).
+            const auto d = [&](double t) {
+                return reference.sphereDistance(q + t * v + 0.5 * t * t * a, link, ball, centre);
+            };
             EXPECT_NEAR(pair.distance, d(0.0), 1e-9) << link;
             const double fd = rateOf(d, 1e-5);
             EXPECT_NEAR(pair.rate, fd, 1e-5 * std::max(1.0, std::abs(fd))) << link;
+            const double second = secondOf(d, 1e-4);
+            const double model = obstacles->getConstraintMatrix().row(row(*obstacles, pair)).dot(a) + pair.bias_acceleration;
+            EXPECT_NEAR(model, second, 1e-5 * std::max(1.0, std::abs(second))) << link;
             ++checked;
         }
         for (const auto& pair : self->getBoundedPairs()) {
-            const auto& a = self->getShapeName(pair.first);
-            const auto& b = self->getShapeName(pair.second);
-            const auto d = [&](double t) { return reference.pairDistance(q + t * v, a, b); };
-            EXPECT_NEAR(pair.distance, d(0.0), 1e-9) << a << " - " << b;
+            const auto& first = self->getShapeName(pair.first);
+            const auto& second = self->getShapeName(pair.second);
+            const auto d = [&](double t) { return reference.pairDistance(q + t * v + 0.5 * t * t * a, first, second); };
+            EXPECT_NEAR(pair.distance, d(0.0), 1e-9) << first << " - " << second;
             if (pair.distance <= 0.0)
                 continue; // overlapping (a random posture): the depth's derivative is not the damper's concern
             const double fd = rateOf(d, 1e-5);
-            EXPECT_NEAR(pair.rate, fd, 1e-5 * std::max(1.0, std::abs(fd))) << a << " - " << b;
+            EXPECT_NEAR(pair.rate, fd, 1e-5 * std::max(1.0, std::abs(fd))) << first << " - " << second;
+            // Between two polytopes the distance is smooth but where the
+            // closest features change (vertex, edge, face): a pair whose
+            // differences at two steps disagree is at such a change.
+            const double fdd = secondOf(d, 1e-4), coarser = secondOf(d, 2e-4);
+            if (std::abs(fdd - coarser) > 1e-6 * std::max(1.0, std::abs(fdd))) {
+                ++at_feature_change;
+                continue;
+            }
+            const double model = self->getConstraintMatrix().row(row(*self, pair)).dot(a) + pair.bias_acceleration;
+            EXPECT_NEAR(model, fdd, 1e-5 * std::max(1.0, std::abs(fdd))) << first << " - " << second;
             ++checked;
         }
     }
     EXPECT_GT(checked, 100);
+    EXPECT_LT(at_feature_change, checked / 20);
+    std::printf("%d pairs checked, %d at a change of closest features left out\n", checked, at_feature_change);
 }
 
 // Each obstacle shape, at a pose with a rotation, against the Panda's hand:

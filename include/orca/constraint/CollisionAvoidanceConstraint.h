@@ -26,13 +26,22 @@ namespace orca::constraint {
 /// speed allowed at d_i, falling to 0 at d_s; a pair below d_s is pushed
 /// apart). It is held on the velocity at the end of the control period,
 /// d_dot + d_ddot dt, which is linear in the generalised acceleration:
-///     n'(J_b - J_a) dnu >= (-xi (d - d_s)/(d_i - d_s) - d_dot) / dt - n'(a_b - a_a)
+///     n'(J_b - J_a) dnu >= (-xi (d - d_s)/(d_i - d_s) - d_dot) / dt - b
 /// where p_a, p_b are the closest points of the two shapes (Coal's witness
-/// points), n = (p_b - p_a) / d, J and a the Jacobian (linear rows) and the
-/// bias acceleration of each point held fixed to its body, and
-/// d_dot = n'(J_b - J_a) nu. d and d_dot are exact; d_ddot is taken to first
-/// order: the term of the points sliding on the shapes and of n turning, of
-/// the order of (tangential speed)^2 / (curvature radius), is left out.
+/// points), n = (p_b - p_a) / d, J the Jacobian (linear rows) of each point
+/// held fixed to its body and d_dot = n'(J_b - J_a) nu. The bias b of
+/// d_ddot = n'(J_b - J_a) dnu + b is, by default, n'(a_b - a_a), a the
+/// witness points' bias accelerations: d_ddot to first order, the points
+/// held to their bodies and n fixed over the cycle. With
+/// setExactAcceleration(true) it is exact: with v and w each witness
+/// point's velocity and its body's angular velocity,
+///   b = d_ddot_twists + n'((a_b - w_b x v_b) - (a_a - w_a x v_a)),
+/// d_ddot_twists the second derivative of the distance while both bodies
+/// keep their current twists (the witness points sliding on the shapes, the
+/// normal turning), by central differences of GJK's distance over 0.1 ms:
+/// two more queries per bounded pair, and a term that spikes where the
+/// closest features of two polytopes change (an edge for a face), which
+/// the first-order bound does not feel.
 ///
 /// A pair that enters d_i approaching faster than xi allows keeps the
 /// damping that makes its entry speed admissible (as mc_rtc does) until it
@@ -58,6 +67,9 @@ public:
     /// xi (m/s, finite, > 0; 0.5 by default).
     void setDamping(double damping);
     double getDamping() const { return damping_; }
+    /// d_ddot's bias exact (true) or to first order (false, the default).
+    void setExactAcceleration(bool exact) { exact_acceleration_ = exact; }
+    bool isExactAcceleration() const { return exact_acceleration_; }
     /// The row budget (>= 1; 16 by default): at most this many pairs are
     /// bounded in a cycle, the closest.
     void setMaximumRows(int rows);
@@ -66,7 +78,7 @@ public:
     /// A pair bounded at the last update: its shapes (getShapeName), distance
     /// (m, negative when they overlap), closest points (world), the unit
     /// normal n from the first to the second, d_dot (m/s) and the bias
-    /// n'(a_b - a_a) of d_ddot = (its row) dnu + bias.
+    /// b of d_ddot = (its row) dnu + b.
     struct BoundedPair {
         int first = -1, second = -1;
         double distance = std::numeric_limits<double>::infinity();
@@ -121,8 +133,8 @@ protected:
 private:
     void onResize() override;
     void onUpdateConstraintFunction(double current_time, double dt) override;
-    /// Row `row` of C, n'(J_b - J_a), and the pair's rate and bias.
-    void differentiate(int row, BoundedPair& pair);
+    /// Row `row` of C, n'(J_b - J_a), and the rate and bias of pair k.
+    void differentiate(int k, int row, BoundedPair& pair);
 
     std::unique_ptr<collision::CollisionScene> scene_;
     std::unique_ptr<collision::RobotGeometry> geometry_;
@@ -130,6 +142,7 @@ private:
     const robot::RobotModel* scene_robot_ = nullptr; ///< the robot the scene was built for
     double minimum_distance_ = 0.01, influence_distance_ = 0.05, damping_ = 0.5;
     int maximum_rows_ = 16;
+    bool exact_acceleration_ = false;
     std::vector<BoundedPair> bounded_;
     double smallest_distance_ = std::numeric_limits<double>::infinity();
     Eigen::MatrixXd jacobian_a_, jacobian_b_; ///< 6 x nv, at the witness points
