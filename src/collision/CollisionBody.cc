@@ -7,19 +7,20 @@
 
 namespace orca::collision {
 
-void CollisionBody::place(const robot::RobotModel& robot, double box_margin)
+void CollisionBody::place(const robot::RobotModel& robot, double box_margin, bool twist)
 {
     if (onRobot()) {
         const Eigen::Matrix4d world_H_shape = robot.getTransform(frame) * frame_H_shape;
         world_pose.setRotation(world_H_shape.topLeftCorner<3, 3>());
         world_pose.setTranslation(world_H_shape.topRightCorner<3, 1>());
     }
-    // The twist: the frame's velocity at its origin, moved to the world's.
-    const Eigen::Matrix<double, 6, 1> velocity = onRobot() ? robot.getFrameVelocity(frame) : world_velocity;
-    const Eigen::Vector3d origin = onRobot() ? robot.getTransform(frame).topRightCorner<3, 1>().eval()
-                                             : world_pose.getTranslation();
-    world_twist.tail<3>() = velocity.tail<3>();
-    world_twist.head<3>() = velocity.head<3>() - velocity.tail<3>().cross(origin);
+    if (twist) { // the frame's velocity at its origin, moved to the world's
+        const Eigen::Matrix<double, 6, 1> velocity = onRobot() ? robot.getFrameVelocity(frame) : world_velocity;
+        const Eigen::Vector3d origin = onRobot() ? robot.getTransform(frame).topRightCorner<3, 1>().eval()
+                                                 : world_pose.getTranslation();
+        world_twist.tail<3>() = velocity.tail<3>();
+        world_twist.head<3>() = velocity.head<3>() - velocity.tail<3>().cross(origin);
+    }
     const Eigen::Vector3d centre = world_pose.transform(shape->aabb_center);
     if (placed_) {
         const Eigen::Matrix3d turn = previous_pose_.getRotation().transpose() * world_pose.getRotation();

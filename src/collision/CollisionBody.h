@@ -30,8 +30,9 @@ struct CollisionBody {
 
     bool onRobot() const { return frame >= 0; }
     /// world_pose from the robot's current state (a world body keeps the
-    /// pose it was given), then the bounds below. No allocation.
-    void place(const robot::RobotModel& robot, double box_margin);
+    /// pose it was given), then the bounds below, and with `twist`,
+    /// world_twist. No allocation.
+    void place(const robot::RobotModel& robot, double box_margin, bool twist);
 
     double boundingRadius() const { return shape->aabb_radius; }
     /// The centre of the sphere bounding the shape, world coordinates.
@@ -40,7 +41,8 @@ struct CollisionBody {
     /// every side, at world_pose.
     coal::OBB world_box;
     /// The body's velocity as a twist about the world's origin, [v; omega]
-    /// (v: the velocity of the body's point at the origin), set by place().
+    /// (v: the velocity of the body's point at the origin), set by place()
+    /// when asked.
     Eigen::Matrix<double, 6, 1> world_twist = Eigen::Matrix<double, 6, 1>::Zero();
     /// world_pose moved by the constant world twist for `time` seconds.
     coal::Transform3s poseAfter(double time) const;

@@ -30,10 +30,10 @@ void CollisionScene::reserve(int budget)
     closest_.reserve(budget);
 }
 
-void CollisionScene::update(const robot::RobotModel& robot, double reach, int budget)
+void CollisionScene::update(const robot::RobotModel& robot, double reach, int budget, bool twists)
 {
     for (auto& body : bodies_)
-        body.place(robot, 0.5 * reach);
+        body.place(robot, 0.5 * reach, twists);
     within_.clear();
     smallest_ = std::numeric_limits<double>::infinity();
     for (int k = 0; k < pairCount(); ++k) {

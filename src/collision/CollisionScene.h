@@ -36,7 +36,8 @@ public:
     /// that may have come within `reach` (PairDistance::mayComeWithin);
     /// closest() then holds the pairs closer than `reach`, closest first, at
     /// most `budget`. No allocation once reserved.
-    void update(const robot::RobotModel& robot, double reach, int budget);
+    /// `twists`: the bodies' world twists too (CollisionBody::place).
+    void update(const robot::RobotModel& robot, double reach, int budget, bool twists);
     const std::vector<int>& closest() const { return closest_; }
     /// The smallest distance queried (+inf when none was).
     double smallestDistance() const { return smallest_; }

@@ -136,7 +136,7 @@ void CollisionAvoidanceConstraint::onUpdateConstraintFunction(double, double dt)
     f.C().setZero();
     f.lowerBound().setConstant(kOpenRowBound);
     f.upperBound().setConstant(kInf);
-    scene_->update(robot(), influence_distance_, maximum_rows_);
+    scene_->update(robot(), influence_distance_, maximum_rows_, exact_acceleration_);
     smallest_distance_ = scene_->smallestDistance();
 
     bounded_.clear();
