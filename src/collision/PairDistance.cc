@@ -49,13 +49,7 @@ bool PairDistance::mayComeWithin(const CollisionBody& a, const CollisionBody& b,
 
 void PairDistance::compute(const CollisionBody& a, const CollisionBody& b)
 {
-    // GJK in a's frame (b relative to it), from the last separating direction.
-    difference_.set(first_shape_, second_shape_, a.world_pose, b.world_pose);
-    // Separated, or overlapping by the swept radii only (a sphere's, a
-    // capsule's: GJK has the depth then); the cores overlapping need EPA.
-    using Status = coal::details::GJK::Status;
-    const Status status = gjk_.evaluate(difference_, guess_, support_hint_);
-    if (status != Status::NoCollision && status != Status::CollisionWithPenetrationInformation) {
+    if (!runGjk(a.world_pose, b.world_pose)) {
         computeOverlap(a, b);
     } else {
         coal::Vec3s first, second, normal;
@@ -75,12 +69,20 @@ void PairDistance::compute(const CollisionBody& a, const CollisionBody& b)
         normal_ = between / between.norm();
 }
 
+bool PairDistance::runGjk(const coal::Transform3s& a, const coal::Transform3s& b)
+{
+    // In a's frame (b relative to it), from the last separating direction.
+    difference_.set(first_shape_, second_shape_, a, b);
+    // Separated, or overlapping by the swept radii only (a sphere's, a
+    // capsule's: GJK has the depth then); the cores overlapping need EPA.
+    using Status = coal::details::GJK::Status;
+    const Status status = gjk_.evaluate(difference_, guess_, support_hint_);
+    return status == Status::NoCollision || status == Status::CollisionWithPenetrationInformation;
+}
+
 double PairDistance::distanceAt(const coal::Transform3s& a, const coal::Transform3s& b)
 {
-    using Status = coal::details::GJK::Status;
-    difference_.set(first_shape_, second_shape_, a, b);
-    const Status status = gjk_.evaluate(difference_, guess_, support_hint_);
-    if (status == Status::NoCollision || status == Status::CollisionWithPenetrationInformation)
+    if (runGjk(a, b))
         return gjk_.distance;
     coal::DistanceResult result;
     query_(a, b, request_, result);

@@ -49,6 +49,9 @@ public:
 private:
     /// Overlapping: Coal's query with EPA, its witness points and normal.
     void computeOverlap(const CollisionBody& a, const CollisionBody& b);
+    /// GJK at these poses (no allocation); false when the cores overlap and
+    /// only EPA (Coal's whole query) has the distance.
+    bool runGjk(const coal::Transform3s& a, const coal::Transform3s& b);
     /// GJK's distance at these poses (Coal's query when the cores overlap).
     double distanceAt(const coal::Transform3s& a, const coal::Transform3s& b);
 
