@@ -130,7 +130,7 @@ Eigen::Vector2d WalkingController::clampToSupport(const Eigen::Vector2d& p, cons
 {
     std::array<Point, 8> corners;
     int count = 0;
-    const int done = phase.kind == WalkSchedule::Kind::Single ? phase.step : phase.step + 1;
+    const int done = phase.stepsDone();
     for (const Side side : {Side::Left, Side::Right}) {
         if (phase.kind == WalkSchedule::Kind::Single && side == plan_.steps()[phase.step].side)
             continue; // swinging
@@ -213,7 +213,7 @@ void WalkingController::update(double t)
             const double right = yawOf(plan_.footAfter(Side::Right, done));
             return right + 0.5 * std::remainder(left - right, 2.0 * M_PI);
         };
-        const int done = phase.kind == WalkSchedule::Kind::Single ? phase.step : phase.step + 1;
+        const int done = phase.stepsDone();
         double yaw = heading(done), rate = 0.0, acceleration = 0.0;
         if (phase.kind == WalkSchedule::Kind::Single) {
             const double turn = std::remainder(heading(done + 1) - yaw, 2.0 * M_PI);

@@ -26,6 +26,8 @@ public:
         int step = -1; ///< the footstep the phase belongs to (-1 before the first)
         double begin = 0.0, duration = 0.0;
         double progress(double t) const { return duration > 0.0 ? (t - begin) / duration : 1.0; }
+        /// The footsteps landed during the phase: its step's once it is down.
+        int stepsDone() const { return kind == Kind::Single ? step : step + 1; }
     };
 
     WalkSchedule() = default;
