@@ -144,7 +144,13 @@ set(ORCA_SOURCES
 # Eigen keeps the 16-byte alignment and the plain malloc of the SSE2 code it
 # shares objects with (Pinocchio's libraries, the Python module, a user's
 # program): left to itself it would align its heap blocks for AVX by its own
-# scheme, which code built without AVX cannot free.
+# scheme, which code built without AVX cannot free. Its products' and
+# triangular solves' scratch blocks are still stored with 32-byte aligned
+# AVX stores: taken from malloc (16-byte aligned) they fault, and Eigen 3.4.1
+# takes them from the heap above its 128 KiB stack limit (Talos's 152
+# variables need 185 KiB). On the stack Eigen aligns them itself, so the limit
+# is raised to 4 MiB for these sources (the blocks are bounded by the caches'
+# sizes, a few hundred KiB for these problems).
 # -DORCA_NATIVE_ARITHMETIC=OFF builds a library for any x86-64.
 include(CheckCXXSourceRuns)
 set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
@@ -201,7 +207,8 @@ if(ORCA_NATIVE_ARITHMETIC)
   set_target_properties(orca_dense PROPERTIES POSITION_INDEPENDENT_CODE ON)
   orca_library_settings(orca_dense)
   target_compile_options(orca_dense PRIVATE -mavx2 -mfma)
-  target_compile_definitions(orca_dense PRIVATE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  target_compile_definitions(orca_dense PRIVATE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MALLOC_ALREADY_ALIGNED=1
+                                                EIGEN_STACK_ALLOCATION_LIMIT=4194304)
   add_library(orca SHARED ${orca_portable_sources} $<TARGET_OBJECTS:orca_dense>)
 else()
   add_library(orca SHARED ${ORCA_SOURCES})
