@@ -29,7 +29,9 @@ void bindLocomotion(nb::module_& m)
         .def("steps", &FootstepPlan::steps)
         .def("size", &FootstepPlan::size)
         .def("footAfter", &FootstepPlan::footAfter, "side"_a, "count"_a,
-             "Where `side` stands after `count` steps (0: its start).");
+             "Where `side` stands after `count` steps (0: its start).")
+        .def("followedBy", &FootstepPlan::followedBy, "kept"_a, "next"_a,
+             "This plan's first `kept` steps, then `next`'s (which starts where the feet stand after them).");
 
     nb::class_<WalkTiming>(m, "WalkTiming", "How long each phase of a walk lasts (s).")
         .def(nb::init<>())
@@ -55,6 +57,10 @@ void bindLocomotion(nb::module_& m)
     schedule.def(nb::init<int, const WalkTiming&>(), "steps"_a, "timing"_a)
         .def("phases", &WalkSchedule::phases)
         .def("phaseAt", &WalkSchedule::phaseAt, "t"_a, nb::rv_policy::copy)
+        .def("replacedAt", &WalkSchedule::replacedAt, "t"_a, "steps"_a, "timing"_a,
+             "Its phases up to the one at t, then `steps` more steps, then the end.")
+        .def("stepsKept", &WalkSchedule::stepsKept, "t"_a, "The steps started before t.")
+        .def("timing", &WalkSchedule::timing)
         .def("duration", &WalkSchedule::duration);
 
     nb::class_<DcmComPattern::Sample>(m, "ComSample", "The CoM (position, velocity, acceleration), ZMP and DCM at a time.")
@@ -63,9 +69,14 @@ void bindLocomotion(nb::module_& m)
         .def_ro("com_acceleration", &DcmComPattern::Sample::com_acceleration)
         .def_ro("zmp", &DcmComPattern::Sample::zmp)
         .def_ro("dcm", &DcmComPattern::Sample::dcm);
-    nb::class_<DcmComPattern>(m, "DcmComPattern",
-                              "The CoM pattern of a walk on the linear inverted pendulum, through its divergent "
-                              "component of motion, from a piecewise-linear ZMP over the planned feet; in closed form.")
+    nb::class_<DcmComPattern> pattern(m, "DcmComPattern",
+                                      "The CoM pattern of a walk on the linear inverted pendulum, through its "
+                                      "divergent component of motion, from a piecewise-linear ZMP over the planned "
+                                      "feet; in closed form.");
+    nb::enum_<DcmComPattern::Reshaping>(pattern, "Reshaping")
+        .value("PhaseUnderWay", DcmComPattern::Reshaping::PhaseUnderWay)
+        .value("NextPhase", DcmComPattern::Reshaping::NextPhase);
+    pattern
         .def(nb::init<const FootstepPlan&, const WalkSchedule&, const Eigen::Vector3d&, double, const Eigen::Vector2d&>(),
              "plan"_a, "schedule"_a, "com_start"_a, "gravity"_a, "zmp_offset"_a = Eigen::Vector2d::Zero())
         .def("sample",
@@ -75,6 +86,9 @@ void bindLocomotion(nb::module_& m)
                  return s;
              },
              "t"_a)
+        .def("continuedAt", &DcmComPattern::continuedAt, "t"_a, "plan"_a, "schedule"_a, "where"_a,
+             "This pattern replaced at t by one over a plan and schedule that keep its steps and phases up to t; "
+             "the ZMP, DCM and CoM continuous at t, the ZMP moved off the new plan's in `where`.")
         .def("omega", &DcmComPattern::omega)
         .def("schedule", &DcmComPattern::schedule, nb::rv_policy::reference_internal);
 
@@ -100,6 +114,11 @@ void bindLocomotion(nb::module_& m)
              },
              "com"_a, "left_foot"_a, "right_foot"_a, "left_contact"_a, "right_contact"_a, "torso"_a = nullptr)
         .def("walk", &WalkingController::walk, "plan"_a, "timing"_a, "lift"_a, "start_time"_a)
+        .def("replace", &WalkingController::replace, "plan"_a, "t"_a,
+             "Replaces the walk under way at t by `plan` from the next step (the steps started are kept).")
+        .def("stepsKept", &WalkingController::stepsKept, "t"_a)
+        .def("nextWalk", &WalkingController::nextWalk, "t"_a, "steps"_a, "length"_a, "width"_a, "turn"_a = 0.0,
+             "A walk from where the feet stand after the steps a replacement at t keeps.")
         .def("setDcmGain", &WalkingController::setDcmGain, "gain"_a)
         .def("getDcmGain", &WalkingController::getDcmGain)
         .def("update", &WalkingController::update, "t"_a)

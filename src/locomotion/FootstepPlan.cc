@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -63,6 +64,21 @@ FootstepPlan FootstepPlan::walk(const Eigen::Matrix4d& left_start, const Eigen::
         plan.push_back({side, groundPose(Eigen::Vector3d(foot.x(), foot.y(), middle.z()), heading)});
     }
     return FootstepPlan(left_start, right_start, std::move(plan));
+}
+
+FootstepPlan FootstepPlan::followedBy(int kept, const FootstepPlan& next) const
+{
+    if (kept < 0 || kept > size())
+        throw Error("footstep plan: keeping " + std::to_string(kept) + " of its " + std::to_string(size()) +
+                    " steps");
+    for (const Side side : {Side::Left, Side::Right})
+        if (!next.start(side).isApprox(footAfter(side, kept), 1e-9))
+            throw Error(std::string("footstep plan: the plan that follows starts its ") + name(side) +
+                        " foot elsewhere than where it stands after step " + std::to_string(kept - 1) +
+                        " (expected its start there)");
+    std::vector<Footstep> steps(steps_.begin(), steps_.begin() + kept);
+    steps.insert(steps.end(), next.steps().begin(), next.steps().end());
+    return FootstepPlan(left_start_, right_start_, std::move(steps));
 }
 
 const Eigen::Matrix4d& FootstepPlan::footAfter(Side side, int count) const

@@ -65,6 +65,9 @@ Point projectOnPolygon(const Point& p, const std::array<Point, 16>& polygon, int
 
 double yawOf(const Eigen::Matrix4d& pose) { return std::atan2(pose(1, 0), pose(0, 0)); }
 
+/// How far a replanned ZMP may be outside the feet (m).
+constexpr double kSupportTolerance = 1e-3;
+
 } // namespace
 
 WalkingController::WalkingController(Parts parts) : parts_(std::move(parts))
@@ -126,15 +129,101 @@ bool WalkingController::isWalking(double t) const
     return planned_ && t - start_time_ < pattern_.schedule().duration();
 }
 
-Eigen::Vector2d WalkingController::clampToSupport(const Eigen::Vector2d& p, const WalkSchedule::Phase& phase) const
+int WalkingController::stepsKept(double t) const
+{
+    if (!planned_)
+        throw Error("walking controller: no walk planned");
+    return pattern_.schedule().stepsKept(t - start_time_);
+}
+
+FootstepPlan WalkingController::nextWalk(double t, int steps, double length, double width, double turn) const
+{
+    const int kept = stepsKept(t);
+    const Side first = kept > 0 ? other(plan_.steps()[kept - 1].side) : plan_.steps()[0].side;
+    return FootstepPlan::walk(plan_.footAfter(Side::Left, kept), plan_.footAfter(Side::Right, kept), steps, length,
+                              width, turn, first);
+}
+
+void WalkingController::replace(const FootstepPlan& plan, double t)
+{
+    if (!isWalking(t))
+        throw Error("walking controller: no walk under way at " + std::to_string(t) + " s to replace");
+    const double local = t - start_time_;
+    if (local <= 0.0) { // not started: planned anew from the same state
+        const auto& timing = pattern_.schedule().timing();
+        planned_ = false;
+        try {
+            walk(plan, timing, lift_, start_time_);
+        } catch (...) {
+            planned_ = true;
+            throw;
+        }
+        return;
+    }
+    const int kept = stepsKept(t);
+    const FootstepPlan spliced = plan_.followedBy(kept, plan);
+    if (released_step_ >= kept && (spliced.size() == kept || spliced.steps()[kept].side != plan_.steps()[kept].side))
+        throw Error("walking controller: step " + std::to_string(kept) +
+                    "'s foot is being released already: the new plan must step with it first");
+    const WalkSchedule schedule = pattern_.schedule().replacedAt(local, plan.size(), pattern_.schedule().timing());
+    // The ZMP moved in the phase under way (sooner) or else in the next one,
+    // as long as it stays in the feet's support.
+    const auto& phases = schedule.phases();
+    const auto current = &schedule.phaseAt(local) - phases.data();
+    const auto& next = phases[std::min<std::size_t>(current + 1, phases.size() - 1)];
+    DcmComPattern pattern;
+    double outside = std::numeric_limits<double>::infinity(), where = local;
+    for (const auto reshaping : {DcmComPattern::Reshaping::PhaseUnderWay, DcmComPattern::Reshaping::NextPhase}) {
+        DcmComPattern candidate;
+        try {
+            candidate = pattern_.continuedAt(local, spliced, schedule, reshaping);
+        } catch (const Error&) {
+            continue; // no time left in the phase under way, or no next phase
+        }
+        double excess = 0.0, at = local;
+        DcmComPattern::Sample moved;
+        for (double tau = local; tau <= next.begin + next.duration; tau += 0.001) {
+            candidate.sample(tau, moved);
+            const Eigen::Vector2d zmp = moved.zmp.head<2>();
+            const double distance = (clampToSupport(zmp, spliced, schedule.phaseAt(tau)) - zmp).norm();
+            if (distance > excess) {
+                excess = distance;
+                at = tau;
+            }
+        }
+        if (excess < outside) {
+            outside = excess;
+            where = at;
+            pattern = std::move(candidate);
+        }
+        if (outside <= kSupportTolerance)
+            break;
+    }
+    if (!(outside <= kSupportTolerance))
+        throw Error("walking controller: the new plan asks for the ZMP " + std::to_string(1e3 * outside) +
+                    " mm outside the feet at " + std::to_string(start_time_ + where) +
+                    " s: too far from the walk under way (replace it nearer, or later)");
+    std::vector<SwingTrajectory> swings(swings_.begin(), swings_.begin() + kept);
+    for (int k = kept; k < spliced.size(); ++k) {
+        const Side side = spliced.steps()[k].side;
+        swings.emplace_back(spliced.footAfter(side, k), spliced.steps()[k].pose, lift_,
+                            schedule.timing().single_support);
+    }
+    plan_ = spliced;
+    pattern_ = std::move(pattern);
+    swings_ = std::move(swings);
+}
+
+Eigen::Vector2d WalkingController::clampToSupport(const Eigen::Vector2d& p, const FootstepPlan& plan,
+                                                  const WalkSchedule::Phase& phase) const
 {
     std::array<Point, 8> corners;
     int count = 0;
     const int done = phase.stepsDone();
     for (const Side side : {Side::Left, Side::Right}) {
-        if (phase.kind == WalkSchedule::Kind::Single && side == plan_.steps()[phase.step].side)
+        if (phase.kind == WalkSchedule::Kind::Single && side == plan.steps()[phase.step].side)
             continue; // swinging
-        const Eigen::Matrix4d& sole = plan_.footAfter(side, done);
+        const Eigen::Matrix4d& sole = plan.footAfter(side, done);
         const Eigen::Vector4d& r = sole_rectangle_[side == Side::Left ? 0 : 1];
         for (const double x : {r[0], r[1]})
             for (const double y : {r[2], r[3]})
@@ -199,7 +288,7 @@ void WalkingController::update(double t)
     const Eigen::Vector2d dcm = c.head<2>() + v.head<2>() / w;
     Eigen::Vector2d zmp = sample_.zmp.head<2>();
     if (dcm_gain_ > 0.0)
-        zmp = clampToSupport(zmp + dcm_gain_ * (dcm - sample_.dcm.head<2>()), phase);
+        zmp = clampToSupport(zmp + dcm_gain_ * (dcm - sample_.dcm.head<2>()), plan_, phase);
     zmp_command_ << zmp, sample_.zmp.z();
     const Eigen::Vector2d acceleration = w * w * (c.head<2>() - zmp);
     parts_.com->setDesired(Eigen::Vector3d(c.x(), c.y(), sample_.com.z()), Eigen::Vector3d(v.x(), v.y(), 0.0),

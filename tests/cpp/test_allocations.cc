@@ -202,9 +202,9 @@ INSTANTIATE_TEST_SUITE_P(Backends, CollisionAllocations,
 // Walking: the walking controller's update and the controller's cycle
 // allocate nothing through a single support and a double support, past the
 // cycle where a contact leaves or joins the QP (its size changes, and its
-// set-up allocates then). The state is held: only the cycle's own work is
-// counted.
-TEST(AllocationsWhileWalking, NoneThroughASingleAndADoubleSupport)
+// set-up allocates then), in a walk replaced (a new target) in the step
+// before. The state is held: only the cycle's own work is counted.
+TEST(AllocationsWhileWalking, NoneThroughASingleAndADoubleSupportOfAReplacedWalk)
 {
     std::ifstream file(ORCA_EXAMPLES_DIR "/talos_walk.yaml");
     std::stringstream text;
@@ -232,15 +232,21 @@ TEST(AllocationsWhileWalking, NoneThroughASingleAndADoubleSupport)
                                           contact("right_foot"), cartesian("torso")});
     const Eigen::Matrix4d left = robot->getTransform("left_sole_link"), right = robot->getTransform("right_sole_link");
     walker.walk(locomotion::FootstepPlan::walk(left, right, 4, 0.15, 0.17, 0.0), locomotion::WalkTiming{}, 0.05, 0.0);
-    const auto& schedule = walker.pattern().schedule();
+    // A new target in step 1's swing: from step 2 on, three steps turning.
+    const double replaced = 2.5;
     // The third step's swing and weight transfer: both single-support
-    // layouts (left, right) and the double one have been seen by then.
-    const auto& single = schedule.phases()[5];
-    const auto& dual = schedule.phases()[6];
+    // layouts (left, right) and the double one have been seen by then (the
+    // replaced walk's phases keep their times: the timing stays).
+    const auto single = walker.pattern().schedule().phases()[5];
+    const auto dual = walker.pattern().schedule().phases()[6];
     long in_single = 0, in_double = 0;
     const Eigen::VectorXd at_rest = Eigen::VectorXd::Zero(n);
     for (int k = 0; k * 0.001 < dual.begin + dual.duration - 1e-9; ++k) {
         const double t = k * 0.001;
+        if (std::abs(t - replaced) < 1e-9) {
+            walker.replace(walker.nextWalk(t, 3, 0.15, 0.17, 0.2), t);
+            ASSERT_EQ(walker.stepsKept(t), 2);
+        }
         const long before = test::heap_allocations.load();
         robot->setRobotState(base, configuration.home_posture, math::Vector6d::Zero(), at_rest,
                              Eigen::Vector3d(0, 0, -9.81));
@@ -257,6 +263,8 @@ TEST(AllocationsWhileWalking, NoneThroughASingleAndADoubleSupport)
     }
     EXPECT_EQ(single.kind, locomotion::WalkSchedule::Kind::Single);
     EXPECT_EQ(dual.kind, locomotion::WalkSchedule::Kind::Double);
+    EXPECT_EQ(walker.plan().size(), 2 + 3);
+    EXPECT_EQ(walker.pattern().schedule().phases()[5].begin, single.begin);
     EXPECT_EQ(in_single, 0) << "heap allocations in a single support";
     EXPECT_EQ(in_double, 0) << "heap allocations in a double support";
 }

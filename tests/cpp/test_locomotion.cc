@@ -125,6 +125,56 @@ TEST(FootstepPlan, BadPlansAreRefused)
 
 namespace {
 
+/// The feet down at t: both but the swinging one.
+std::vector<Eigen::Matrix4d> feetDown(const locomotion::FootstepPlan& plan, const locomotion::WalkSchedule& schedule,
+                                      double t)
+{
+    const auto& phase = schedule.phaseAt(t);
+    const int done = phase.kind == locomotion::WalkSchedule::Kind::Single ? phase.step : phase.step + 1;
+    if (phase.kind == locomotion::WalkSchedule::Kind::Single)
+        return {plan.footAfter(locomotion::other(plan.steps()[phase.step].side), done)};
+    return {plan.footAfter(Side::Left, done), plan.footAfter(Side::Right, done)};
+}
+
+struct PatternCheck {
+    double worst = 0.0; ///< the largest distance between the CoM's ZMP and the pattern's (m)
+    int outside = 0;    ///< samples whose ZMP is outside the feet down (by 1 mm)
+};
+
+/// From `from` to the end: the ZMP of the pattern's CoM, by the pendulum's
+/// equation and central differences, against the pattern's ZMP and the feet
+/// down; the samples' rates against the differences of their positions.
+PatternCheck checkPattern(const locomotion::FootstepPlan& plan, const locomotion::WalkSchedule& schedule,
+                          const locomotion::DcmComPattern& pattern, double from)
+{
+    const double w = pattern.omega(), h = 1e-4;
+    locomotion::DcmComPattern::Sample a, b, c;
+    PatternCheck check;
+    for (double t = from + h; t < schedule.duration() - h; t += 0.002) {
+        pattern.sample(t - h, a);
+        pattern.sample(t, b);
+        pattern.sample(t + h, c);
+        const Eigen::Vector2d acceleration = (a.com.head<2>() - 2.0 * b.com.head<2>() + c.com.head<2>()) / (h * h);
+        const Eigen::Vector2d zmp = b.com.head<2>() - acceleration / (w * w);
+        check.worst = std::max(check.worst, (zmp - b.zmp.head<2>()).norm());
+        // Away from a phase's ends, where the feet down change.
+        const auto& phase = schedule.phaseAt(t);
+        if (t - phase.begin > h && phase.begin + phase.duration - t > h)
+            check.outside += inSupport(zmp, feetDown(plan, schedule, t), Sole{}, 1e-3) ? 0 : 1;
+        EXPECT_NEAR(((c.com - a.com) / (2 * h) - b.com_velocity).norm(), 0.0, 1e-6) << t;
+        EXPECT_NEAR(((c.com_velocity - a.com_velocity) / (2 * h) - b.com_acceleration).norm(), 0.0, 1e-5) << t;
+        EXPECT_NEAR((b.dcm - (b.com + b.com_velocity / w)).head<2>().norm(), 0.0, 1e-12) << t;
+    }
+    return check;
+}
+
+/// The final feet's middle.
+Eigen::Vector2d finalMiddle(const locomotion::FootstepPlan& plan)
+{
+    return 0.5 * (plan.footAfter(Side::Left, plan.size()).topRightCorner<2, 1>() +
+                  plan.footAfter(Side::Right, plan.size()).topRightCorner<2, 1>());
+}
+
 struct Pattern {
     locomotion::FootstepPlan plan;
     locomotion::WalkSchedule schedule;
@@ -136,15 +186,6 @@ struct Pattern {
           pattern(plan, schedule, Eigen::Vector3d(0.01, 0.0, 0.88), 9.81)
     {
     }
-    /// The feet down at t: both but the swinging one.
-    std::vector<Eigen::Matrix4d> feetDown(double t) const
-    {
-        const auto& phase = schedule.phaseAt(t);
-        const int done = phase.kind == locomotion::WalkSchedule::Kind::Single ? phase.step : phase.step + 1;
-        if (phase.kind == locomotion::WalkSchedule::Kind::Single)
-            return {plan.footAfter(locomotion::other(plan.steps()[phase.step].side), done)};
-        return {plan.footAfter(Side::Left, done), plan.footAfter(Side::Right, done)};
-    }
 };
 
 class PatternTest : public ::testing::TestWithParam<std::pair<double, double>> {};
@@ -155,48 +196,171 @@ TEST_P(PatternTest, TheZmpOfItsCoMStaysInTheSupportPolygonAndItEndsAtRest)
 {
     const auto [length, turn] = GetParam();
     const Pattern p(10, length, turn);
-    const double w = p.pattern.omega(), h = 1e-4;
-    locomotion::DcmComPattern::Sample a, b, c;
-    double worst = 0.0;
-    int outside = 0;
-    for (double t = h; t < p.schedule.duration() - h; t += 0.002) {
-        p.pattern.sample(t - h, a);
-        p.pattern.sample(t, b);
-        p.pattern.sample(t + h, c);
-        // The ZMP of the CoM's motion, by the pendulum and central differences.
-        const Eigen::Vector2d acceleration = (a.com.head<2>() - 2.0 * b.com.head<2>() + c.com.head<2>()) / (h * h);
-        const Eigen::Vector2d zmp = b.com.head<2>() - acceleration / (w * w);
-        worst = std::max(worst, (zmp - b.zmp.head<2>()).norm());
-        // Away from a phase's ends, where the ZMP's rate changes.
-        const auto& phase = p.schedule.phaseAt(t);
-        if (t - phase.begin > h && phase.begin + phase.duration - t > h)
-            outside += inSupport(zmp, p.feetDown(t), Sole{}, 1e-3) ? 0 : 1;
-        // The samples' rates are the positions'.
-        EXPECT_NEAR(((c.com - a.com) / (2 * h) - b.com_velocity).norm(), 0.0, 1e-6) << t;
-        EXPECT_NEAR(((c.com_velocity - a.com_velocity) / (2 * h) - b.com_acceleration).norm(), 0.0, 1e-5) << t;
-        EXPECT_NEAR((b.dcm - (b.com + b.com_velocity / w)).head<2>().norm(), 0.0, 1e-12) << t;
-    }
-    EXPECT_EQ(outside, 0);
-    EXPECT_LT(worst, 1e-3);
+    const auto check = checkPattern(p.plan, p.schedule, p.pattern, 0.0);
+    EXPECT_EQ(check.outside, 0);
+    EXPECT_LT(check.worst, 1e-3);
     // The check itself: a foot's centre is in its sole, 1 cm past its toe is not.
     const Eigen::Matrix4d foot = p.plan.steps()[3].pose;
     EXPECT_TRUE(inSupport(foot.topRightCorner<2, 1>(), {foot}, Sole{}, 1e-3));
     EXPECT_FALSE(inSupport((foot * Eigen::Vector4d(0.1, 0.0, 0.0, 1.0)).head<2>(), {foot}, Sole{}, 1e-3));
     // At rest at the start, where it was; at rest at the end, over the final feet.
+    locomotion::DcmComPattern::Sample a, c;
     p.pattern.sample(0.0, a);
     EXPECT_NEAR((a.com - Eigen::Vector3d(0.01, 0.0, 0.88)).norm(), 0.0, 1e-12);
     EXPECT_NEAR(a.com_velocity.norm(), 0.0, 1e-12);
     p.pattern.sample(p.schedule.duration(), c);
-    const Eigen::Vector2d middle =
-        0.5 * (p.plan.footAfter(Side::Left, 10).topRightCorner<2, 1>() + p.plan.footAfter(Side::Right, 10).topRightCorner<2, 1>());
+    const Eigen::Vector2d middle = finalMiddle(p.plan);
     EXPECT_LT((c.com.head<2>() - middle).norm(), 1e-3);
     EXPECT_LT(c.com_velocity.norm(), 3e-3);
     std::printf("ZMP of the CoM within %.2e m of the plan's; CoM %.2e m from the final feet's middle, at %.2e m/s\n",
-                worst, (c.com.head<2>() - middle).norm(), c.com_velocity.norm());
+                check.worst, (c.com.head<2>() - middle).norm(), c.com_velocity.norm());
 }
 
 INSTANTIATE_TEST_SUITE_P(Walks, PatternTest,
                          ::testing::Values(std::pair{0.15, 0.0}, std::pair{0.2, 0.0}, std::pair{0.1, M_PI / 18.0}));
+
+TEST(WalkSchedule, AReplacementKeepsThePhasesUnderWayAndCutsAnEnd)
+{
+    using Kind = locomotion::WalkSchedule::Kind;
+    const locomotion::WalkSchedule schedule(4, locomotion::WalkTiming{0.8, 0.2, 1.0, 2.0});
+    const locomotion::WalkTiming faster{0.6, 0.1, 0.5, 1.5};
+    // 0.3 s into step 1's single support: steps 0 and 1 kept, step 1's
+    // double support with them; then three steps of the new timing.
+    const double t = 1.0 + 1.0 + 0.3;
+    EXPECT_EQ(schedule.stepsKept(t), 2);
+    const auto replaced = schedule.replacedAt(t, 3, faster);
+    const auto& phases = replaced.phases();
+    ASSERT_EQ(phases.size(), 5u + 2 * 3 + 1);
+    for (int i = 0; i < 5; ++i) {
+        EXPECT_EQ(phases[i].kind, schedule.phases()[i].kind) << i;
+        EXPECT_EQ(phases[i].begin, schedule.phases()[i].begin) << i;
+        EXPECT_EQ(phases[i].duration, schedule.phases()[i].duration) << i;
+    }
+    EXPECT_EQ(phases[4].kind, Kind::Double);
+    EXPECT_EQ(phases[4].step, 1);
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_EQ(phases[5 + 2 * k].kind, Kind::Single);
+        EXPECT_EQ(phases[5 + 2 * k].step, 2 + k);
+        EXPECT_EQ(phases[5 + 2 * k].duration, 0.6);
+        EXPECT_EQ(phases[6 + 2 * k].duration, 0.1);
+    }
+    EXPECT_EQ(phases.back().kind, Kind::End);
+    EXPECT_EQ(phases.back().step, 4);
+    EXPECT_NEAR(replaced.duration(), 3.0 + 3 * 0.7 + 1.5, 1e-12);
+    // 0.5 s into the end: cut there, a weight shift, then the new steps.
+    const double end = schedule.phases().back().begin;
+    EXPECT_EQ(schedule.stepsKept(end + 0.5), 4);
+    const auto after = schedule.replacedAt(end + 0.5, 2, faster);
+    const auto& cut = after.phases()[schedule.phases().size() - 1];
+    EXPECT_EQ(cut.kind, Kind::End);
+    EXPECT_NEAR(cut.duration, 0.5, 1e-12);
+    const auto& shift = after.phases()[schedule.phases().size()];
+    EXPECT_EQ(shift.kind, Kind::Start);
+    EXPECT_EQ(shift.stepsDone(), 4);
+    EXPECT_NEAR(shift.begin, end + 0.5, 1e-12);
+    EXPECT_EQ(&after.phaseAt(end + 0.5), &shift);
+    EXPECT_EQ(after.phases().back().step, 5);
+    EXPECT_THROW(schedule.replacedAt(t, 3, locomotion::WalkTiming{0.0, 0.1, 0.5, 1.5}), Error);
+}
+
+namespace {
+
+/// A walk of 10 steps of 0.15 m replaced at t by `steps` more, of `length`
+/// and `turn`, from where the feet stand after the steps kept.
+struct Replaced {
+    Pattern walk{10, 0.15, 0.0};
+    int kept;
+    locomotion::FootstepPlan plan;
+    locomotion::WalkSchedule schedule;
+    locomotion::DcmComPattern pattern;
+    Replaced(double t, int steps, double length, double turn, locomotion::DcmComPattern::Reshaping where)
+        : kept(walk.schedule.stepsKept(t)),
+          plan(walk.plan.followedBy(
+              kept, locomotion::FootstepPlan::walk(
+                        walk.plan.footAfter(Side::Left, kept), walk.plan.footAfter(Side::Right, kept), steps, length,
+                        0.17, turn, kept > 0 ? locomotion::other(walk.plan.steps()[kept - 1].side) : Side::Right))),
+          schedule(walk.schedule.replacedAt(t, steps, walk.schedule.timing())),
+          pattern(walk.pattern.continuedAt(t, plan, schedule, where))
+    {
+    }
+};
+
+using Reshaping = locomotion::DcmComPattern::Reshaping;
+class ReplacedPatternTest : public ::testing::TestWithParam<std::tuple<double, Reshaping>> {};
+
+} // namespace
+
+// The pattern of a walk replaced under way (in its start, a single and a
+// double support, its end) by a turning walk: continuous where it is
+// replaced, the pendulum's own from then on, its ZMP in the new feet's
+// support, the new plan's ZMP once past the phases it moved, at rest at the end.
+TEST_P(ReplacedPatternTest, IsContinuousStaysInTheSupportAndEndsAtRest)
+{
+    const auto [t, where] = GetParam();
+    const Replaced r(t, 6, 0.15, M_PI / 10.0, where);
+    locomotion::DcmComPattern::Sample before, after;
+    r.walk.pattern.sample(t, before);
+    r.pattern.sample(t, after);
+    EXPECT_NEAR((before.zmp - after.zmp).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((before.dcm - after.dcm).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((before.com - after.com).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((before.com_velocity - after.com_velocity).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((before.com_acceleration - after.com_acceleration).norm(), 0.0, 1e-9);
+    const auto check = checkPattern(r.plan, r.schedule, r.pattern, t);
+    if (t > 11.0 && where == Reshaping::NextPhase)
+        EXPECT_GT(check.outside, 0) << "at rest in the end, the ZMP can start the new walk from the weight shift only";
+    else
+        EXPECT_EQ(check.outside, 0);
+    EXPECT_LT(check.worst, 1e-3);
+    // Past the phase whose ZMP moved (the one under way or the next), the
+    // ZMP is the new plan's: at a single support's stance foot.
+    const auto& phases = r.schedule.phases();
+    const int current = static_cast<int>(&r.schedule.phaseAt(t) - phases.data());
+    int singles = 0;
+    for (int i = current + 2; i < static_cast<int>(phases.size()); ++i) {
+        if (phases[i].kind != locomotion::WalkSchedule::Kind::Single)
+            continue;
+        const int k = phases[i].step;
+        const Eigen::Matrix4d& stance = r.plan.footAfter(locomotion::other(r.plan.steps()[k].side), k);
+        r.pattern.sample(phases[i].begin + 0.5 * phases[i].duration, after);
+        EXPECT_NEAR((after.zmp.head<2>() - stance.topRightCorner<2, 1>()).norm(), 0.0, 1e-12) << k;
+        ++singles;
+    }
+    EXPECT_GE(singles, 4);
+    r.pattern.sample(r.schedule.duration(), after);
+    const Eigen::Vector2d middle = finalMiddle(r.plan);
+    EXPECT_LT((after.com.head<2>() - middle).norm(), 1e-3);
+    EXPECT_LT(after.com_velocity.norm(), 3e-3);
+    EXPECT_NEAR(yawOf(r.plan.footAfter(Side::Left, r.plan.size())), 5 * M_PI / 10.0, 1e-12);
+    for (int k = 0; k < r.kept; ++k)
+        EXPECT_EQ(r.plan.steps()[k].pose, r.walk.plan.steps()[k].pose);
+    std::printf("replaced at %.2f s (%d steps kept, reshaped %s): ZMP of the CoM within %.2e m of the plan's, CoM "
+                "%.2e m from the final feet's middle\n",
+                t, r.kept, where == Reshaping::PhaseUnderWay ? "under way" : "next", check.worst,
+                (after.com.head<2>() - middle).norm());
+}
+
+// In the start, a single support (0.2 and 0.15 s in), a double support, the end.
+INSTANTIATE_TEST_SUITE_P(UnderWay, ReplacedPatternTest,
+                         ::testing::Combine(::testing::Values(0.5, 1.0 + 2.0 + 0.2, 1.0 + 3.0 + 0.15,
+                                                              1.0 + 3.0 + 0.9, 11.0 + 0.05, 11.0 + 1.0),
+                                            ::testing::Values(Reshaping::PhaseUnderWay, Reshaping::NextPhase)));
+
+TEST(FootstepPlan, AFollowingPlanStartsWhereTheFeetStand)
+{
+    const Pattern p(4, 0.15, 0.0);
+    const auto next = locomotion::FootstepPlan::walk(p.plan.footAfter(Side::Left, 2), p.plan.footAfter(Side::Right, 2),
+                                                     3, 0.1, 0.17, 0.0, Side::Right);
+    const auto spliced = p.plan.followedBy(2, next);
+    ASSERT_EQ(spliced.size(), 5);
+    EXPECT_EQ(spliced.steps()[1].pose, p.plan.steps()[1].pose);
+    EXPECT_EQ(spliced.steps()[2].pose, next.steps()[0].pose);
+    EXPECT_THROW(p.plan.followedBy(1, next), Error); // not where the feet stand after one step
+    EXPECT_THROW(p.plan.followedBy(5, next), Error);
+    const auto same_foot = locomotion::FootstepPlan::walk(p.plan.footAfter(Side::Left, 2),
+                                                          p.plan.footAfter(Side::Right, 2), 3, 0.1, 0.17, 0.0, Side::Left);
+    EXPECT_THROW(p.plan.followedBy(2, same_foot), Error); // step 1 moved the left foot
+}
 
 TEST(SwingTrajectory, LeavesAndLandsAtRestAtThePlannedPoses)
 {

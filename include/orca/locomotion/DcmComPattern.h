@@ -28,6 +28,13 @@ namespace orca::locomotion {
 /// CoM: the pattern starts from rest. Preview control (Kajita 2003) would
 /// track the same ZMP with a finite horizon and an approximate end.
 ///
+/// A walk replaced while under way (continuedAt) keeps the pattern up to
+/// then and goes on from where its ZMP and DCM are to the new plan's ZMP:
+/// one point of the ZMP, midway through the time left in the phase under
+/// way or in the middle of the next phase, is chosen so that the DCM is
+/// continuous. The ZMP, the DCM and the CoM stay continuous, and the ZMP is
+/// the new plan's once past that point's phase.
+///
 /// Planned once (allocates); sample() is for the control loop.
 class DcmComPattern {
 public:
@@ -45,22 +52,42 @@ public:
     DcmComPattern(const FootstepPlan& plan, const WalkSchedule& schedule, const Eigen::Vector3d& com_start,
                   double gravity, const Eigen::Vector2d& zmp_offset = Eigen::Vector2d::Zero());
 
+    /// Where a continued pattern moves its ZMP off the new plan's.
+    enum class Reshaping { PhaseUnderWay, NextPhase };
+    /// This pattern replaced at t (from the walk's start) by one over `plan`
+    /// and `schedule`, which keep this one's steps and phases up to those
+    /// under way at t (FootstepPlan::followedBy, WalkSchedule::replacedAt).
+    /// The caller checks that the moved ZMP stays in the feet's support.
+    /// orca::Error for a plan and a schedule of different steps, or a phase
+    /// to reshape that has no time left (under way) or is not there (next).
+    DcmComPattern continuedAt(double t, const FootstepPlan& plan, const WalkSchedule& schedule,
+                              Reshaping where) const;
+
     /// At time t (from the walk's start; held before 0 and after the end).
     void sample(double t, Sample& out) const;
     double omega() const { return omega_; }
     const WalkSchedule& schedule() const { return schedule_; }
 
-private:
-    /// p(tau) = p0 + v tau on [0, duration]; xi(tau) = p(tau) + v / omega +
-    /// C e^(omega tau); c(tau) = p(tau) + C/2 e^(omega tau) + D e^(-omega tau).
-    struct Segment {
-        Eigen::Vector2d p0, v, C, D;
+    /// A linear piece of the ZMP, p(tau) = p0 + v tau on [0, duration] from
+    /// `begin` (s from the walk's start), and its closed forms:
+    /// xi(tau) = p(tau) + v / omega + C e^(omega tau),
+    /// c(tau) = p(tau) + C/2 e^(omega tau) + D e^(-omega tau).
+    struct Piece {
+        double begin = 0.0, duration = 0.0;
+        Eigen::Vector2d p0 = Eigen::Vector2d::Zero(), v = Eigen::Vector2d::Zero(), C = Eigen::Vector2d::Zero(),
+                        D = Eigen::Vector2d::Zero();
     };
+    /// The pieces in time: one per phase, and those of each continuation
+    /// from the time it was made (the earlier ones kept before it).
+    const std::vector<Piece>& pieces() const { return pieces_; }
+
+private:
     WalkSchedule schedule_;
-    std::vector<Segment> segments_; ///< one per phase of the schedule
+    std::vector<Piece> pieces_;
     double omega_ = 1.0;
     double height_ = 0.0;     ///< the ground's (the ZMP's)
     double com_height_ = 0.0; ///< the CoM's, constant
+    Eigen::Vector2d zmp_offset_ = Eigen::Vector2d::Zero();
 };
 
 } // namespace orca::locomotion

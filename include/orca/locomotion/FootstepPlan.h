@@ -41,6 +41,11 @@ public:
     static FootstepPlan walk(const Eigen::Matrix4d& left_start, const Eigen::Matrix4d& right_start, int steps,
                              double length, double width, double turn, Side first = Side::Right);
 
+    /// This plan's first `kept` steps, then `next`'s: `next` starts where
+    /// the feet stand after them, its first step with the other foot than
+    /// the last kept. orca::Error otherwise.
+    FootstepPlan followedBy(int kept, const FootstepPlan& next) const;
+
     const Eigen::Matrix4d& start(Side side) const { return side == Side::Left ? left_start_ : right_start_; }
     const std::vector<Footstep>& steps() const { return steps_; }
     int size() const { return static_cast<int>(steps_.size()); }

@@ -16,14 +16,18 @@ struct WalkTiming {
 
 /// The phases of a walk in time: the start, then per step a single support
 /// (the step's foot swinging, the other standing) and a double support (the
-/// step's foot down, the weight moving onto it), then the end. Made once;
-/// phaseAt() is for the control loop (no allocation).
+/// step's foot down, the weight moving onto it), then the end. A walk
+/// replaced while under way keeps its phases up to the current one and
+/// continues with the new steps' (replacedAt). Made once; phaseAt() is for
+/// the control loop (no allocation).
 class WalkSchedule {
 public:
     enum class Kind { Start, Single, Double, End };
     struct Phase {
         Kind kind = Kind::Start;
-        int step = -1; ///< the footstep the phase belongs to (-1 before the first)
+        /// The footstep the phase belongs to: a start's is the one before the
+        /// step it leads to (-1 before the first).
+        int step = -1;
         double begin = 0.0, duration = 0.0;
         double progress(double t) const { return duration > 0.0 ? (t - begin) / duration : 1.0; }
         /// The footsteps landed during the phase: its step's once it is down.
@@ -34,6 +38,15 @@ public:
     /// orca::Error for a duration that is not > 0 and finite.
     WalkSchedule(int steps, const WalkTiming& timing);
 
+    /// This schedule replaced at t: its phases up to the one at t (and a
+    /// single support's double support), then `steps` more steps with
+    /// `timing`, then the end. An end phase under way at t is cut there and
+    /// followed by a start (the weight moving to the first new step's
+    /// stance foot). orca::Error for a bad timing.
+    WalkSchedule replacedAt(double t, int steps, const WalkTiming& timing) const;
+    /// The steps a replacement at t keeps: those started before t.
+    int stepsKept(double t) const { return phaseAt(t).step + 1; }
+
     const std::vector<Phase>& phases() const { return phases_; }
     /// The phase at t (the start's before 0, the end's after the end).
     const Phase& phaseAt(double t) const;
@@ -41,7 +54,10 @@ public:
     const WalkTiming& timing() const { return timing_; }
 
 private:
-    WalkTiming timing_;
+    /// Appends `steps` steps numbered from `first`, then the end.
+    void appendSteps(int first, int steps);
+
+    WalkTiming timing_; ///< the last steps'
     std::vector<Phase> phases_;
 };
 

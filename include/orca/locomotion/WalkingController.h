@@ -33,7 +33,10 @@ namespace orca::locomotion {
 ///   over its ramp duration (while the ZMP has left the foot), made at
 ///   touch-down, its force ramped up over the double support;
 /// - a torso task (optional): its orientation follows the feet's heading.
-/// walk() plans (allocates); update() samples (no allocation).
+/// A walk under way can be replaced (a new target): the steps started are
+/// kept, the new plan takes over from the next step, and the CoM pattern
+/// continues from the walk's state (DcmComPattern::continuedAt).
+/// walk() and replace() plan (allocate); update() samples (no allocation).
 class WalkingController {
 public:
     struct Parts {
@@ -50,6 +53,19 @@ public:
     /// `lift`: the swing's height (m). orca::Error for a bad plan or timing,
     /// or when a walk is under way.
     void walk(const FootstepPlan& plan, const WalkTiming& timing, double lift, double start_time);
+    /// Replaces the walk under way at t by `plan`, from the next step: the
+    /// steps started before t (stepsKept) are kept, then `plan`'s, which
+    /// starts where the feet stand after them, its first step with the other
+    /// foot than the last kept one (nextWalk makes such a plan). The timing
+    /// and the lift stay. orca::Error (and the walk unchanged) without a
+    /// walk under way, for such a plan, or when the ZMP the change needs in
+    /// the phase under way or the next would leave the feet's support.
+    void replace(const FootstepPlan& plan, double t);
+    /// The steps a replacement at t keeps (those started before t).
+    int stepsKept(double t) const;
+    /// A walk (FootstepPlan::walk) from where the feet stand after the steps
+    /// a replacement at t keeps, with the other foot first.
+    FootstepPlan nextWalk(double t, int steps, double length, double width, double turn) const;
     /// k of the balance feedback (> 1; 3 by default; 0 turns it off).
     void setDcmGain(double gain);
     double getDcmGain() const { return dcm_gain_; }
@@ -67,8 +83,9 @@ public:
 private:
     std::shared_ptr<task::CartesianTask> footTask(Side side) const;
     std::shared_ptr<constraint::Contact> contact(Side side) const;
-    /// p clamped to the support polygon of the feet down at t.
-    Eigen::Vector2d clampToSupport(const Eigen::Vector2d& p, const WalkSchedule::Phase& phase) const;
+    /// p clamped to the support polygon of `plan`'s feet down in `phase`.
+    Eigen::Vector2d clampToSupport(const Eigen::Vector2d& p, const FootstepPlan& plan,
+                                   const WalkSchedule::Phase& phase) const;
     /// The swinging foot's reference, tau into the phase.
     void drive(const WalkSchedule::Phase& phase, double tau);
 
