@@ -31,6 +31,7 @@ plus what the simulation does with it, run in closed loop in MuJoCo.
         - {time: 3.0, push: {body: panda_link7, force: [0, 20, 0], duration: 0.1}}
         - {time: 4.0, exchange_priorities: [hand, posture], duration: 1.0}   # Generalized
         - {time: 6.0, priority: {higher: hand, lower: posture, value: 0.5}, duration: 1.0}
+        - {time: 4.3, walk: {steps: 6, length: 0.15, turn: 0.3}}   # a new walk from the next step
 
 The collision constraints' obstacles (ObstacleAvoidanceConstraint) are put
 in MuJoCo's world, and the pairs of links a SelfCollisionConstraint checks
@@ -88,6 +89,7 @@ class Event:
     exchange: list = dataclasses.field(default_factory=list)  # two task names
     priority: tuple | None = None  # (higher, lower, value)
     transition: float = 0.0
+    walk: dict | None = None  # a new walk from the next step: steps, length, width, turn
 
 
 
@@ -169,9 +171,9 @@ class Scenario:
             return
         for traj_node in node.sequence("trajectories"):
             self._read_trajectory(traj_node, ndof)
+        self.walk = self._read_walk(node.child("walk")) if node.has("walk") else None
         for event_node in node.sequence("events"):
             self._read_event(event_node)
-        self.walk = self._read_walk(node.child("walk")) if node.has("walk") else None
 
     def _collision_constraints(self):
         return [c for c in self.controller.getConstraints()
@@ -316,6 +318,16 @@ class Scenario:
             event.push_body = push.getString("body")
             event.push_force = push.getVector("force", 3)
             event.push_duration = push.getDouble("duration", 0.1)
+        if node.has("walk"):
+            if self.walk is None or not event.time > self.walk.start:
+                node.reportError("walk", "a new walk replaces the scenario's walk under way: expected a walk key "
+                                 "and a time after its start")
+            else:
+                walk = node.child("walk")
+                event.walk = {"steps": walk.getInt("steps", self.walk.steps),
+                              "length": walk.getDouble("length", self.walk.length),
+                              "width": walk.getDouble("width", self.walk.width),
+                              "turn": walk.getDouble("turn", 0.0)}
         event.exchange = node.getStringList("exchange_priorities")
         if node.has("priority"):
             priority = node.child("priority")
@@ -423,6 +435,13 @@ class Scenario:
                     controller.exchangeTaskPriorities(*event.exchange, event.transition)
                 if event.priority:
                     controller.setTaskPriority(*event.priority, event.transition)
+                if event.walk:
+                    kept = walker.stepsKept(t)
+                    new_walk = dict(event.walk, width=event.walk["width"] or self.walk.width_used)
+                    walker.replace(walker.nextWalk(t, new_walk["steps"], new_walk["length"], new_walk["width"],
+                                                   new_walk["turn"]), t)
+                    result.walk = walker.plan()
+                    result.walk_replacements.append({"time": t, "steps_kept": kept, **new_walk})
                 if event.push_body:
                     sim.apply_external_force(event.push_body, event.push_force)
                     push_until = t + event.push_duration
@@ -668,11 +687,14 @@ class _Walk:
     parts: tuple = ()
     feet: list = dataclasses.field(default_factory=list)
 
+    width_used: float = 0.0  # the first plan's
+
     def plan_from(self, robot):
         """The footstep plan from where the contacts hold the feet now."""
         left, right = (np.asarray(robot.getTransform(c.getContactFrame())) for c in self.parts[3:5])
-        width = self.width if self.width > 0.0 else float(np.linalg.norm(left[:2, 3] - right[:2, 3]))
-        return _orca.locomotion.FootstepPlan.walk(left, right, self.steps, self.length, width, self.turn, self.first)
+        self.width_used = self.width if self.width > 0.0 else float(np.linalg.norm(left[:2, 3] - right[:2, 3]))
+        return _orca.locomotion.FootstepPlan.walk(left, right, self.steps, self.length, self.width_used, self.turn,
+                                                  self.first)
 
 
 def _yaw(pose):
@@ -714,6 +736,7 @@ class Result:
     # double support), the base's pose at the start and at the end.
     walk: object = None
     landings: list = dataclasses.field(default_factory=list)
+    walk_replacements: list = dataclasses.field(default_factory=list)  # time, steps kept, the new walk's numbers
     base_start: np.ndarray | None = None
     base_end: np.ndarray | None = None
     base_height: np.ndarray | None = None
@@ -839,6 +862,13 @@ class Result:
                 "turn": float(reached_turn),
                 "base_height_drop_max": float(self.base_height[0] - np.min(self.base_height)),
             }
+            if self.walk_replacements:
+                steps = self.torque_steps()
+                for replacement in self.walk_replacements:
+                    # The change of torque at the replacement, over its cycle and the next 50 ms.
+                    window = (self.time >= replacement["time"]) & (self.time <= replacement["time"] + 0.05)
+                    replacement["max_torque_step"] = float(np.max(steps[window]))
+                metrics["walk"]["replacements"] = self.walk_replacements
         if self.collision_distance is not None:
             metrics["collision"] = {
                 "contact_cycles": int(self.collision_contact_cycles),

@@ -28,6 +28,7 @@ def _run(name):
     ("talos_walk", 10, 1.35, 0.0),
     ("talos_walk_turn", 8, None, np.pi / 2),
     ("talos_walk_push", 10, 1.35, 0.0),
+    ("talos_walk_replan", 3 + 6, None, np.pi / 2),
 ])
 def test_talos_walks_and_stops_with_its_feet_level(name, steps, distance, turn):
     result = _run(name)
@@ -63,3 +64,18 @@ def test_talos_walks_and_stops_with_its_feet_level(name, steps, distance, turn):
               f"{1e3 * sideways[-1]:.1f} mm at the end")
         assert sideways.max() > 0.01
         assert sideways[-1] < 0.005
+    if name == "talos_walk_replan":
+        # A new target while step 2 swings: the three steps started kept, as
+        # the straight walk planned them, the run that walk's until then,
+        # and no jump in the torque when the plan changes.
+        straight = _run("talos_walk")
+        [replacement] = w["replacements"]
+        print(f"  replaced at {replacement['time']} s, {replacement['steps_kept']} steps kept, torque step "
+              f"{replacement['max_torque_step']:.2f} N.m over the next 50 ms")
+        assert replacement["steps_kept"] == 3
+        for k in range(3):
+            assert np.asarray(result.walk.steps()[k].pose) == pytest.approx(np.asarray(straight.walk.steps()[k].pose))
+        before = result.time < replacement["time"]
+        assert np.array_equal(result.torque[before], straight.torque[before])
+        assert not np.allclose(result.torque[~before], straight.torque[~before])
+        assert replacement["max_torque_step"] < 10.0
