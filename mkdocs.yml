@@ -81,6 +81,7 @@ nav:
       - talos_walk: tutorials/talos_walk.md
       - talos_walk_turn: tutorials/talos_walk_turn.md
       - talos_walk_push: tutorials/talos_walk_push.md
+      - talos_walk_replan: tutorials/talos_walk_replan.md
   - Guides:
       - What the library offers: library.md
       - Writing a task or a constraint: extending.md
