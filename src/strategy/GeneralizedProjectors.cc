@@ -10,25 +10,29 @@ namespace {
 constexpr double kDependent = 1e-10;
 
 /// Gram-Schmidt on the rows of M, in order, into Q (same shape): each row of Q
-/// is orthonormal to those above it, or zero for a dependent row. Twice
-/// orthogonalised, so that Q stays orthonormal to round-off. With L (rows x
-/// rows), also M = L Q, L lower triangular, L_ii = 0 for a dependent row.
-/// No allocation.
+/// is orthonormal to those above it, or zero for a dependent row. Each row is
+/// taken out of the rows above twice at once (classical Gram-Schmidt with a
+/// second pass: products of the rows above with a vector, which vectorise,
+/// where one row at a time read Q across its columns), so that Q stays
+/// orthonormal to round-off. With L (rows x rows), also M = L Q, L lower
+/// triangular, L_ii = 0 for a dependent row. `residual` has M's columns,
+/// `along` at least M's rows. No allocation.
 void orthonormaliseRows(const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Ref<Eigen::MatrixXd> Q,
-                        Eigen::VectorXd& residual, Eigen::MatrixXd* L = nullptr)
+                        Eigen::VectorXd& residual, Eigen::VectorXd& along, Eigen::MatrixXd* L = nullptr)
 {
     if (L)
         L->setZero();
     for (Eigen::Index i = 0; i < M.rows(); ++i) {
         residual = M.row(i).transpose();
         const double norm = residual.norm();
-        for (int pass = 0; pass < 2; ++pass)
-            for (Eigen::Index j = 0; j < i; ++j) {
-                const double along = Q.row(j).dot(residual);
-                residual -= along * Q.row(j).transpose();
-                if (L)
-                    (*L)(i, j) += along;
-            }
+        const auto above = Q.topRows(i);
+        auto coefficients = along.head(i);
+        for (int pass = 0; pass < 2 && i > 0; ++pass) {
+            coefficients.noalias() = above * residual;
+            residual.noalias() -= above.transpose() * coefficients;
+            if (L)
+                L->row(i).head(i) += coefficients.transpose();
+        }
         const double left = residual.norm();
         if (norm == 0.0 || left <= kDependent * norm) {
             Q.row(i).setZero();
@@ -88,7 +92,7 @@ void GeneralizedProjectors::generalizedProjector(int own)
         rows += static_cast<int>(basis.rows());
     }
     p.above_rows = rows;
-    orthonormaliseRows(stack_.topRows(rows), p.above.topRows(rows), residual_);
+    orthonormaliseRows(stack_.topRows(rows), p.above.topRows(rows), residual_, along_);
 }
 
 void GeneralizedProjectors::seeThroughProjector(Prioritised& p)
@@ -169,6 +173,7 @@ const std::vector<WeightedRows>& GeneralizedProjectors::project(const Formulatio
         all_rows += rows;
     }
     stack_.resize(all_rows, nv_);
+    along_.resize(all_rows);
     for (auto& p : prioritised_) {
         const auto rows = p.on_acceleration.rows();
         p.above.resize(all_rows, nv_);
@@ -196,7 +201,7 @@ const std::vector<WeightedRows>& GeneralizedProjectors::project(const Formulatio
     for (int i = 0; i < count; ++i) {
         Prioritised& p = prioritised_[i];
         if ((alpha_.row(i).array() > 0.0).any() || (alpha_.col(i).array() > 0.0).any())
-            orthonormaliseRows(p.on_acceleration, p.basis, residual_, &p.in_basis);
+            orthonormaliseRows(p.on_acceleration, p.basis, residual_, along_, &p.in_basis);
     }
 
     // Every task as it is, but those with a task above them: their view (a

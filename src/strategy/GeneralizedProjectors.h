@@ -94,7 +94,7 @@ private:
     std::vector<WeightedRows> cost_;
     Eigen::MatrixXd alpha_; ///< alpha(i, j): how strictly prioritised task j is above i
     Eigen::MatrixXd stack_;
-    Eigen::VectorXd residual_;
+    Eigen::VectorXd residual_, along_; ///< Gram-Schmidt's buffers
     std::vector<int> order_;
     int nv_ = 0;
 };
