@@ -407,6 +407,7 @@ void QPAssembler::forEachRowBlock(const std::vector<BoundedRows>& constraints, b
 ReturnCode QPAssembler::build(int size, const std::vector<WeightedRows>& cost,
                               const std::vector<BoundedRows>& constraints)
 {
+    shared_cost_built_ = false;
     if (gatherDetermined(constraints)) {
         classified_size_ = -1;
         // A column is given by one block at most.
@@ -661,13 +662,22 @@ void QPAssembler::buildCost(const std::vector<WeightedRows>& cost, Eigen::Matrix
     math::addGram(cost_rows_.topRows(r_rows), H.topLeftCorner(ny, ny));
 }
 
-ReturnCode QPAssembler::buildLowerLevel(std::size_t level, const std::vector<WeightedRows>& cost,
-                                        const HeldLevels& held, const Eigen::VectorXd& y_star)
+ReturnCode QPAssembler::buildLowerLevel(std::size_t level, const std::vector<WeightedRows>& shared,
+                                        const std::vector<WeightedRows>& cost, const HeldLevels& held,
+                                        const Eigen::VectorXd& y_star)
 {
     while (lower_levels_.size() < level)
         lower_levels_.push_back(std::make_unique<LowerLevelElimination>());
     auto& lower = *lower_levels_[level - 1];
+    // The cost is linear in its tasks (their rows' Gram, the dense rows'
+    // summed weights): the shared part once a cycle, the level's own added.
+    if (!shared_cost_built_) {
+        buildCost(shared, shared_hessian_, shared_gradient_);
+        shared_cost_built_ = true;
+    }
     buildCost(cost, lower.hessian(), lower.gradient());
+    lower.hessian() += shared_hessian_;
+    lower.gradient() += shared_gradient_;
     return lower.build(qp_, held.G(), held.h(), y_star);
 }
 

@@ -66,9 +66,13 @@ public:
     void recover(const Eigen::VectorXd& y, Eigen::VectorXd& x) const;
 
     /// Level `level` (1, 2, ...) of a cascade on problem()'s variables y:
-    /// the cost of `cost`, problem()'s inequalities and bounds, and `held`
-    /// (G y = h at the last level's solution y_star) eliminated.
-    ReturnCode buildLowerLevel(std::size_t level, const std::vector<WeightedRows>& cost, const HeldLevels& held,
+    /// the cost of `shared` and `cost`, problem()'s inequalities and bounds,
+    /// and `held` (G y = h at the last level's solution y_star) eliminated.
+    /// `shared` is the cost every lower level of the cycle has (the
+    /// regularisation, whose weight reaches every dense row of P): built at
+    /// the cycle's first lower level, after build(), and added to the others.
+    ReturnCode buildLowerLevel(std::size_t level, const std::vector<WeightedRows>& shared,
+                               const std::vector<WeightedRows>& cost, const HeldLevels& held,
                                const Eigen::VectorXd& y_star);
     const Problem& lowerLevelProblem(std::size_t level) const { return lower_levels_[level - 1]->problem(); }
     /// y from the lower level's solution u.
@@ -200,6 +204,9 @@ private:
     Problem qp_;
 
     std::vector<std::unique_ptr<LowerLevelElimination>> lower_levels_;
+    Eigen::MatrixXd shared_hessian_; ///< the lower levels' shared cost, this cycle's
+    Eigen::VectorXd shared_gradient_;
+    bool shared_cost_built_ = false; ///< since the last build()
 };
 
 } // namespace orca::optim

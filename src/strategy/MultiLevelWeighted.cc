@@ -4,10 +4,11 @@
 
 namespace orca::optim {
 
-void MultiLevelWeighted::gatherLevel(const Formulation& formulation, int level)
+void MultiLevelWeighted::gatherLevel(const Formulation& formulation, int level, bool with_regularisation)
 {
     cost_.clear();
-    cost_.push_back(formulation.regularisation);
+    if (with_regularisation)
+        cost_.push_back(formulation.regularisation);
     formulation.appendTasks(cost_, level);
 }
 
@@ -22,7 +23,7 @@ ReturnCode MultiLevelWeighted::solve(const Formulation& formulation, Eigen::Vect
     if (levels_.empty())
         levels_.push_back(0);
 
-    gatherLevel(formulation, levels_.front());
+    gatherLevel(formulation, levels_.front(), true);
     ReturnCode code = solveFirstLevel(cost_, formulation, x);
     const Problem& first = assembler_.problem();
     if (code != ReturnCode::Success || levels_.size() == 1 || first.getNumberOfVariables() == 0)
@@ -33,6 +34,7 @@ ReturnCode MultiLevelWeighted::solve(const Formulation& formulation, Eigen::Vect
     v_ = solver_->getPrimalSolution();
     held_.clear(first.getNumberOfVariables());
     held_.holdSlacks(assembler_, formulation.constraints);
+    regularisation_.assign(1, formulation.regularisation); // every lower level's, built once
     while (lower_levels_.size() + 1 < levels_.size())
         lower_levels_.emplace_back().solver = QPSolver::create(solver_->getImplType());
     for (std::size_t k = 1; k < levels_.size(); ++k) {
@@ -40,9 +42,9 @@ ReturnCode MultiLevelWeighted::solve(const Formulation& formulation, Eigen::Vect
         formulation.appendTasks(held_tasks_, levels_[k - 1]);
         held_.holdTasks(assembler_, held_tasks_);
         held_.takeValuesAt(v_);
-        gatherLevel(formulation, levels_[k]);
+        gatherLevel(formulation, levels_[k], false);
         ++solved_levels_;
-        code = assembler_.buildLowerLevel(k, cost_, held_, v_);
+        code = assembler_.buildLowerLevel(k, regularisation_, cost_, held_, v_);
         if (code != ReturnCode::Success)
             return code;
         const Problem& problem = assembler_.lowerLevelProblem(k);

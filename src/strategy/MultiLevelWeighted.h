@@ -29,8 +29,8 @@ public:
     const Problem& solvedProblem() const override;
 
 private:
-    /// The regularisation and the tasks of `level`, into cost_.
-    void gatherLevel(const Formulation& formulation, int level);
+    /// The tasks of `level` (and the regularisation), into cost_.
+    void gatherLevel(const Formulation& formulation, int level, bool with_regularisation);
 
     std::vector<int> levels_; ///< this cycle's levels, highest first
     /// A level below the first: its backend, keeping its warm start, and a
@@ -43,7 +43,7 @@ private:
         int rows = -1, variables = -1; ///< the sizes the backend last solved
     };
     std::vector<LowerLevel> lower_levels_;
-    std::vector<WeightedRows> cost_, held_tasks_;
+    std::vector<WeightedRows> cost_, held_tasks_, regularisation_;
     HeldLevels held_;
     Eigen::VectorXd v_; ///< the last level's solution on the first QP's variables
 };
