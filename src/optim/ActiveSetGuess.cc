@@ -20,6 +20,10 @@ constexpr double kActiveTolerance = 1e-7;
 // this tolerance relative to the size of their terms: the guess's solve is
 // direct, its errors are round-off.
 constexpr double kOptimalityTolerance = 1e-10;
+// How many times a refused guess is repaired (a row let go or added) before
+// the backend is asked: a guess from the last cycle or the level above is
+// most often a row or two off the optimum's.
+constexpr int kRepairs = 3;
 
 /// +1 (at its lower side), -1 (at its upper side), 0 (an equality) or 2
 /// (inactive) for a value between two bounds.
@@ -113,13 +117,13 @@ bool ActiveSetGuess::solve(const Problem& problem, const Eigen::VectorXd& at, Ei
     for (Eigen::Index j = 0; j < n; ++j)
         row_size += A.col(j).cwiseAbs();
 
-    if (gather(problem, at, at_) && solveWith(problem, at_, u)) {
+    if (gather(problem, at, at_) && solveRepairing(problem, at_, u)) {
         remembered_ = at_; // (within the reserved capacity)
         remembered_n_ = n;
         remembered_m_ = m;
         return true;
     }
-    if (remembered_.empty() || remembered_n_ != n || remembered_m_ != m || !solveWith(problem, remembered_, u))
+    if (remembered_.empty() || remembered_n_ != n || remembered_m_ != m || !solveRepairing(problem, remembered_, u))
         return false;
     // The remembered set held: what is active at u is this cycle's.
     if (!gather(problem, u, remembered_))
@@ -135,8 +139,28 @@ void ActiveSetGuess::remember(const Problem& problem, const Eigen::VectorXd& sol
         remembered_.clear();
 }
 
-bool ActiveSetGuess::solveWith(const Problem& problem, const std::vector<Active>& active, Eigen::VectorXd& u)
+bool ActiveSetGuess::solveRepairing(const Problem& problem, std::vector<Active>& active, Eigen::VectorXd& u)
 {
+    Repair repair;
+    for (int attempt = 0;; ++attempt) {
+        if (solveWith(problem, active, u, repair))
+            return true;
+        if (attempt == kRepairs || repair.kind == Repair::Kind::None)
+            return false;
+        if (repair.kind == Repair::Kind::Drop) {
+            active.erase(active.begin() + static_cast<std::ptrdiff_t>(repair.position));
+        } else {
+            if (static_cast<Eigen::Index>(active.size()) == problem.getNumberOfVariables())
+                return false;
+            active.push_back(repair.added); // (within the reserved capacity)
+        }
+    }
+}
+
+bool ActiveSetGuess::solveWith(const Problem& problem, const std::vector<Active>& active, Eigen::VectorXd& u,
+                               Repair& repair)
+{
+    repair.kind = Repair::Kind::None;
     const auto& A = problem.getConstraintMatrix();
     const auto& lbA = problem.getLowerBound();
     const auto& ubA = problem.getUpperBound();
@@ -184,28 +208,48 @@ bool ActiveSetGuess::solveWith(const Problem& problem, const std::vector<Active>
         schur.solveInPlace(lambda);
         u.noalias() += Y * lambda;
         // Each multiplier with the sign of its side, relative to the size
-        // of the stationarity terms (H u + g = C' lambda).
+        // of the stationarity terms (H u + g = C' lambda); the most wrong
+        // one's row is the one to let go.
         const double scale = 1.0 + lambda.cwiseAbs().maxCoeff();
-        for (Eigen::Index a = 0; a < k; ++a)
-            if (active[static_cast<std::size_t>(a)].side * lambda[a] < -kOptimalityTolerance * scale)
-                return false;
+        double most_wrong = -kOptimalityTolerance * scale;
+        for (Eigen::Index a = 0; a < k; ++a) {
+            const auto& guessed = active[static_cast<std::size_t>(a)];
+            if (guessed.side != 0 && guessed.side * lambda[a] < most_wrong) {
+                most_wrong = guessed.side * lambda[a];
+                repair.kind = Repair::Kind::Drop;
+                repair.position = static_cast<std::size_t>(a);
+            }
+        }
+        if (repair.kind == Repair::Kind::Drop)
+            return false;
     }
     L.triangularView<Eigen::Lower>().transpose().solveInPlace(u);
     if (!u.allFinite())
         return false;
 
     // Every row and bound holds at u, the guessed ones at their bound (which
-    // a singular C'H^-1C that still factorised would not ensure).
+    // a singular C'H^-1C that still factorised would not ensure); the most
+    // violated one, relative to its tolerance, is the one to hold.
     const double u_size = u.cwiseAbs().maxCoeff();
     auto Au = Au_.head(m);
     Au.noalias() = A * u;
     const auto row_size = row_size_.head(m);
+    double most_violated = 1.0;
+    const auto check = [&](int index, double value, double lower, double upper, double size) {
+        const double tolerance = kOptimalityTolerance * (1.0 + size);
+        const double below = (lower - value) / tolerance, above = (value - upper) / tolerance;
+        if (std::max(below, above) > most_violated) {
+            most_violated = std::max(below, above);
+            repair.kind = Repair::Kind::Add;
+            repair.added = {index, lower == upper ? 0 : below > above ? 1 : -1};
+        }
+    };
     for (Eigen::Index i = 0; i < m; ++i)
-        if (!holds(Au[i], lbA[i], ubA[i], u_size * row_size[i]))
-            return false;
+        check(static_cast<int>(i), Au[i], lbA[i], ubA[i], u_size * row_size[i]);
     for (Eigen::Index j = 0; j < n; ++j)
-        if (!holds(u[j], lb[j], ub[j], u_size))
-            return false;
+        check(static_cast<int>(m + j), u[j], lb[j], ub[j], u_size);
+    if (repair.kind == Repair::Kind::Add)
+        return false;
     for (Eigen::Index a = 0; a < k; ++a) {
         const int index = active[static_cast<std::size_t>(a)].index;
         const double value = index < m ? Au[index] : u[index - m];

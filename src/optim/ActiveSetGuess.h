@@ -22,8 +22,11 @@ class Problem;
 /// on an upper one, either on an equality). H being positive definite, such
 /// a u is the minimiser. Otherwise (a constraint the guess missed or one it
 /// should have let go, a guess that no longer matches the bounds, H or
-/// C'H^-1C not positive definite) solve() says no and the caller asks a
-/// backend. Allocates only in reserve().
+/// C'H^-1C not positive definite) the guess is repaired a few times, as an
+/// active-set method would: the row whose multiplier has the most wrong sign
+/// let go, or else the most violated row or bound added; failing that,
+/// solve() says no and the caller asks a backend. Allocates only in
+/// reserve().
 class ActiveSetGuess {
 public:
     /// The minimiser into u (of the problem's size already) when the active
@@ -45,9 +48,18 @@ private:
     /// The constraints at a bound at `point` into `active`; false if more
     /// than n (degenerate: the backend's to sort out).
     bool gather(const Problem& problem, const Eigen::VectorXd& point, std::vector<Active>& active);
+    /// What would change a refused guess: let a guessed row go (its
+    /// multiplier has the wrong sign), hold one more (violated), or nothing.
+    struct Repair {
+        enum class Kind { None, Drop, Add } kind = Kind::None;
+        std::size_t position = 0; ///< Drop: in the guess
+        Active added{0, 0};       ///< Add
+    };
     /// The QP with `active` held, into u, if it is the optimum (H's factor
-    /// and the rows' sizes already made by solve()).
-    bool solveWith(const Problem& problem, const std::vector<Active>& active, Eigen::VectorXd& u);
+    /// and the rows' sizes already made by solve()); otherwise the repair.
+    bool solveWith(const Problem& problem, const std::vector<Active>& active, Eigen::VectorXd& u, Repair& repair);
+    /// solveWith, the guess repaired up to kRepairs times.
+    bool solveRepairing(const Problem& problem, std::vector<Active>& active, Eigen::VectorXd& u);
 
     std::vector<Active> at_, remembered_;
     Eigen::Index remembered_n_ = -1, remembered_m_ = -1; ///< the sizes of the problem remembered_ is of

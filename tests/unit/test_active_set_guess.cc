@@ -2,7 +2,9 @@
 // active inequalities (RowsFixture's, tightened), every accepted guess is
 // eiquadprog's minimiser, the guess at the minimiser itself is accepted, a
 // remembered active set serves when the point gives a wrong one, wrong
-// guesses are refused, and so is a remembered equality that has opened.
+// guesses are refused, and so is a remembered equality that has opened; a
+// guess missing the optimum's rows is repaired (each violated one held in
+// turn) up to the minimiser.
 #include "RowsFixture.h"
 
 #include "optim/ActiveSetGuess.h"
@@ -68,8 +70,8 @@ TEST(ActiveSetGuess, AcceptsOnlyTheMinimiser)
     EXPECT_LT((u - qp.minimiser).norm(), 1e-9 * (1.0 + qp.minimiser.norm()));
 
     // From random points (a fresh guess each time, nothing remembered):
-    // most guesses are wrong and refused (196 of 200 with this seed, 3 rows
-    // active at the minimiser); every accepted one is the minimiser.
+    // many guesses are wrong, even repaired, and refused; every accepted one
+    // is the minimiser.
     std::mt19937 rng(3);
     std::normal_distribution<double> normal;
     int accepted = 0, refused = 0;
@@ -88,6 +90,29 @@ TEST(ActiveSetGuess, AcceptsOnlyTheMinimiser)
     }
     EXPECT_GT(refused, 0);
     EXPECT_GT(accepted, 0) << refused << " refused";
+}
+
+TEST(ActiveSetGuess, AGuessMissingTheOptimumsRowsIsRepaired)
+{
+    TightQP qp;
+    const int n = qp.problem().getNumberOfVariables();
+    const int active = qp.activeAt(qp.minimiser);
+    ASSERT_GT(active, 0);
+    ASSERT_LE(active, 3) << "within the repairs a guess gets";
+    // A point near the minimiser at no bound: its guess holds no row, and
+    // the QP without them has another minimiser, which violates them.
+    std::mt19937 rng(5);
+    std::normal_distribution<double> normal;
+    Eigen::VectorXd at = qp.minimiser;
+    for (int trial = 0; trial < 100 && qp.activeAt(at) > 0; ++trial)
+        for (int j = 0; j < n; ++j)
+            at[j] = qp.minimiser[j] + 1e-3 * normal(rng);
+    ASSERT_EQ(qp.activeAt(at), 0);
+    optim::ActiveSetGuess guess;
+    guess.reserve(n, qp.problem().getNumberOfConstraints());
+    Eigen::VectorXd u(n);
+    ASSERT_TRUE(guess.solve(qp.problem(), at, u)) << active << " rows active at the minimiser";
+    EXPECT_LT((u - qp.minimiser).norm(), 1e-8 * (1.0 + qp.minimiser.norm()));
 }
 
 TEST(ActiveSetGuess, ARememberedActiveSetServesWhenThePointGivesAWrongOne)
