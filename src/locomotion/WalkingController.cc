@@ -103,15 +103,18 @@ void WalkingController::walk(const FootstepPlan& plan, const WalkTiming& timing,
     if (planned_ && isWalking(start_time))
         throw Error("walking controller: a walk is under way until " +
                     std::to_string(start_time_ + pattern_.schedule().duration()) + " s");
+    planFromRest(plan, timing, lift, start_time);
+}
+
+void WalkingController::planFromRest(const FootstepPlan& plan, const WalkTiming& timing, double lift,
+                                     double start_time)
+{
     if (plan.size() < 1)
         throw Error("walking controller: a plan of no step");
     const auto& robot = parts_.com->robot();
     const WalkSchedule schedule(plan.size(), timing);
     std::vector<SwingTrajectory> swings;
-    for (int k = 0; k < plan.size(); ++k) {
-        const Side side = plan.steps()[k].side;
-        swings.emplace_back(plan.footAfter(side, k), plan.steps()[k].pose, lift, timing.single_support);
-    }
+    appendSwings(plan, 0, lift, timing.single_support, swings);
     pattern_ = DcmComPattern(plan, schedule, robot.getCenterOfMassPosition(), -robot.getGravity().z());
     plan_ = plan;
     swings_ = std::move(swings);
@@ -122,6 +125,15 @@ void WalkingController::walk(const FootstepPlan& plan, const WalkTiming& timing,
     phase_index_ = -1;
     released_step_ = -1;
     planned_ = true;
+}
+
+void WalkingController::appendSwings(const FootstepPlan& plan, int first, double lift, double duration,
+                                     std::vector<SwingTrajectory>& swings)
+{
+    for (int k = first; k < plan.size(); ++k) {
+        const Side side = plan.steps()[k].side;
+        swings.emplace_back(plan.footAfter(side, k), plan.steps()[k].pose, lift, duration);
+    }
 }
 
 bool WalkingController::isWalking(double t) const
@@ -150,14 +162,8 @@ void WalkingController::replace(const FootstepPlan& plan, double t)
         throw Error("walking controller: no walk under way at " + std::to_string(t) + " s to replace");
     const double local = t - start_time_;
     if (local <= 0.0) { // not started: planned anew from the same state
-        const auto& timing = pattern_.schedule().timing();
-        planned_ = false;
-        try {
-            walk(plan, timing, lift_, start_time_);
-        } catch (...) {
-            planned_ = true;
-            throw;
-        }
+        const WalkTiming timing = pattern_.schedule().timing();
+        planFromRest(plan, timing, lift_, start_time_);
         return;
     }
     const int kept = stepsKept(t);
@@ -180,17 +186,8 @@ void WalkingController::replace(const FootstepPlan& plan, double t)
         } catch (const Error&) {
             continue; // no time left in the phase under way, or no next phase
         }
-        double excess = 0.0, at = local;
-        DcmComPattern::Sample moved;
-        for (double tau = local; tau <= next.begin + next.duration; tau += 0.001) {
-            candidate.sample(tau, moved);
-            const Eigen::Vector2d zmp = moved.zmp.head<2>();
-            const double distance = (clampToSupport(zmp, spliced, schedule.phaseAt(tau)) - zmp).norm();
-            if (distance > excess) {
-                excess = distance;
-                at = tau;
-            }
-        }
+        double at = local;
+        const double excess = supportExcess(candidate, spliced, local, next.begin + next.duration, at);
         if (excess < outside) {
             outside = excess;
             where = at;
@@ -204,14 +201,30 @@ void WalkingController::replace(const FootstepPlan& plan, double t)
                     " mm outside the feet at " + std::to_string(start_time_ + where) +
                     " s: too far from the walk under way (replace it nearer, or later)");
     std::vector<SwingTrajectory> swings(swings_.begin(), swings_.begin() + kept);
-    for (int k = kept; k < spliced.size(); ++k) {
-        const Side side = spliced.steps()[k].side;
-        swings.emplace_back(spliced.footAfter(side, k), spliced.steps()[k].pose, lift_,
-                            schedule.timing().single_support);
-    }
+    appendSwings(spliced, kept, lift_, schedule.timing().single_support, swings);
     plan_ = spliced;
     pattern_ = std::move(pattern);
     swings_ = std::move(swings);
+}
+
+double WalkingController::supportExcess(const DcmComPattern& pattern, const FootstepPlan& plan, double from,
+                                        double to, double& at) const
+{
+    // Every millisecond: between two of them the ZMP moves less than the
+    // tolerance allows.
+    const auto& schedule = pattern.schedule();
+    DcmComPattern::Sample sample;
+    double excess = 0.0;
+    for (double tau = from; tau <= to; tau += 0.001) {
+        pattern.sample(tau, sample);
+        const Eigen::Vector2d zmp = sample.zmp.head<2>();
+        const double distance = (clampToSupport(zmp, plan, schedule.phaseAt(tau)) - zmp).norm();
+        if (distance > excess) {
+            excess = distance;
+            at = tau;
+        }
+    }
+    return excess;
 }
 
 Eigen::Vector2d WalkingController::clampToSupport(const Eigen::Vector2d& p, const FootstepPlan& plan,

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <memory>
+#include <vector>
 
 namespace orca::task {
 class CoMTask;
@@ -86,6 +87,15 @@ private:
     /// p clamped to the support polygon of `plan`'s feet down in `phase`.
     Eigen::Vector2d clampToSupport(const Eigen::Vector2d& p, const FootstepPlan& plan,
                                    const WalkSchedule::Phase& phase) const;
+    /// Plans `plan` from the robot's state, at rest (walk() without its check).
+    void planFromRest(const FootstepPlan& plan, const WalkTiming& timing, double lift, double start_time);
+    /// The swings of `plan`'s steps from `first` on, appended to `swings`.
+    static void appendSwings(const FootstepPlan& plan, int first, double lift, double duration,
+                             std::vector<SwingTrajectory>& swings);
+    /// How far `pattern`'s ZMP leaves `plan`'s support from `from` to `to`
+    /// (s from the walk's start), at its farthest (m), and when (`at`).
+    double supportExcess(const DcmComPattern& pattern, const FootstepPlan& plan, double from, double to,
+                         double& at) const;
     /// The swinging foot's reference, tau into the phase.
     void drive(const WalkSchedule::Phase& phase, double tau);
 
