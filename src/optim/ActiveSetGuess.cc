@@ -38,12 +38,18 @@ int sideAt(double value, double lower, double upper)
     return 2;
 }
 
-/// lower <= value <= upper, to the tolerance relative to the size of the
-/// terms that make the value (round-off, not a violation, is forgiven).
+/// How far value is outside [lower, upper], in tolerances relative to the
+/// size of the terms that make the value (up to 1 is round-off, forgiven);
+/// negative inside.
+double violation(double value, double lower, double upper, double size)
+{
+    return std::max(lower - value, value - upper) / (kOptimalityTolerance * (1.0 + size));
+}
+
+/// lower <= value <= upper, to the tolerance.
 bool holds(double value, double lower, double upper, double size)
 {
-    const double tolerance = kOptimalityTolerance * (1.0 + size);
-    return value >= lower - tolerance && value <= upper + tolerance;
+    return violation(value, lower, upper, size) <= 1.0;
 }
 } // namespace
 
@@ -236,12 +242,11 @@ bool ActiveSetGuess::solveWith(const Problem& problem, const std::vector<Active>
     const auto row_size = row_size_.head(m);
     double most_violated = 1.0;
     const auto check = [&](int index, double value, double lower, double upper, double size) {
-        const double tolerance = kOptimalityTolerance * (1.0 + size);
-        const double below = (lower - value) / tolerance, above = (value - upper) / tolerance;
-        if (std::max(below, above) > most_violated) {
-            most_violated = std::max(below, above);
+        const double by = violation(value, lower, upper, size);
+        if (by > most_violated) {
+            most_violated = by;
             repair.kind = Repair::Kind::Add;
-            repair.added = {index, lower == upper ? 0 : below > above ? 1 : -1};
+            repair.added = {index, lower == upper ? 0 : value < lower ? 1 : -1};
         }
     };
     for (Eigen::Index i = 0; i < m; ++i)
