@@ -72,9 +72,14 @@ void ActiveSetGuess::reserve(Eigen::Index n, Eigen::Index m)
         Au_.resize(m);
         row_size_.resize(m);
     }
+    if (Gu_.size() < n) {
+        Gu_.resize(n);
+        held_size_.resize(n);
+    }
 }
 
-bool ActiveSetGuess::gather(const Problem& problem, const Eigen::VectorXd& point, std::vector<Active>& active)
+bool ActiveSetGuess::gather(const Problem& problem, const Eigen::VectorXd& point, Eigen::Index capacity,
+                            std::vector<Active>& active)
 {
     const auto& A = problem.getConstraintMatrix();
     const auto& lb = problem.getVariableLowerBound();
@@ -85,7 +90,7 @@ bool ActiveSetGuess::gather(const Problem& problem, const Eigen::VectorXd& point
     const auto add = [&](Eigen::Index index, int side) {
         if (side == 2)
             return true;
-        if (static_cast<Eigen::Index>(active.size()) == n)
+        if (static_cast<Eigen::Index>(active.size()) == capacity)
             return false;
         active.push_back({static_cast<int>(index), side}); // (within the reserved capacity)
         return true;
@@ -101,70 +106,84 @@ bool ActiveSetGuess::gather(const Problem& problem, const Eigen::VectorXd& point
     return true;
 }
 
-bool ActiveSetGuess::solve(const Problem& problem, const Eigen::VectorXd& at, Eigen::VectorXd& u)
+bool ActiveSetGuess::solve(const Problem& problem, const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
+                           const Eigen::Ref<const Eigen::MatrixXd>& G, const Eigen::Ref<const Eigen::VectorXd>& h,
+                           const Eigen::VectorXd& at, Eigen::VectorXd& u)
 {
     const Eigen::Index n = problem.getNumberOfVariables();
     const Eigen::Index m = problem.getNumberOfConstraints();
-    if (at.size() != n || u.size() != n || n == 0 || C_.cols() != n || Au_.size() < m)
+    const Eigen::Index held = G.rows();
+    if (at.size() != n || u.size() != n || n == 0 || C_.cols() != n || Au_.size() < m || H.rows() != n ||
+        g.size() != n || held > n || (held > 0 && G.cols() != n) || h.size() != held)
         return false;
     // What every guess shares: H = L L', w = L^-1 g, and the rows' sizes
     // for the feasibility check (sum_j |A_ij|, column by column).
     auto L = L_.topLeftCorner(n, n);
-    L = problem.getHessian();
+    L = H;
     Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L);
     if (llt.info() != Eigen::Success)
         return false;
     auto w = w_.head(n);
-    w = problem.getGradient();
+    w = g;
     L.triangularView<Eigen::Lower>().solveInPlace(w);
     const auto& A = problem.getConstraintMatrix();
     auto row_size = row_size_.head(m);
     row_size.setZero();
     for (Eigen::Index j = 0; j < n; ++j)
         row_size += A.col(j).cwiseAbs();
+    auto held_size = held_size_.head(held);
+    held_size.setZero();
+    for (Eigen::Index j = 0; j < n && held > 0; ++j)
+        held_size += G.col(j).cwiseAbs();
 
-    if (gather(problem, at, at_) && solveRepairing(problem, at_, u)) {
+    const Eigen::Index capacity = n - held;
+    if (gather(problem, at, capacity, at_) && solveRepairing(problem, G, h, at_, u)) {
         remembered_ = at_; // (within the reserved capacity)
         remembered_n_ = n;
         remembered_m_ = m;
         return true;
     }
-    if (remembered_.empty() || remembered_n_ != n || remembered_m_ != m || !solveRepairing(problem, remembered_, u))
+    if (remembered_.empty() || remembered_n_ != n || remembered_m_ != m ||
+        static_cast<Eigen::Index>(remembered_.size()) > capacity || !solveRepairing(problem, G, h, remembered_, u))
         return false;
     // The remembered set held: what is active at u is this cycle's.
-    if (!gather(problem, u, remembered_))
+    if (!gather(problem, u, capacity, remembered_))
         remembered_.clear();
     return true;
 }
 
-void ActiveSetGuess::remember(const Problem& problem, const Eigen::VectorXd& solution)
+void ActiveSetGuess::remember(const Problem& problem, const Eigen::VectorXd& solution, Eigen::Index held)
 {
     remembered_n_ = problem.getNumberOfVariables();
     remembered_m_ = problem.getNumberOfConstraints();
-    if (solution.size() != C_.cols() || Au_.size() < remembered_m_ || !gather(problem, solution, remembered_))
+    if (solution.size() != C_.cols() || Au_.size() < remembered_m_ ||
+        !gather(problem, solution, remembered_n_ - held, remembered_))
         remembered_.clear();
 }
 
-bool ActiveSetGuess::solveRepairing(const Problem& problem, std::vector<Active>& active, Eigen::VectorXd& u)
+bool ActiveSetGuess::solveRepairing(const Problem& problem, const Eigen::Ref<const Eigen::MatrixXd>& G,
+                                    const Eigen::Ref<const Eigen::VectorXd>& h, std::vector<Active>& active,
+                                    Eigen::VectorXd& u)
 {
     Repair repair;
     for (int attempt = 0;; ++attempt) {
-        if (solveWith(problem, active, u, repair))
+        if (solveWith(problem, G, h, active, u, repair))
             return true;
         if (attempt == kRepairs || repair.kind == Repair::Kind::None)
             return false;
         if (repair.kind == Repair::Kind::Drop) {
             active.erase(active.begin() + static_cast<std::ptrdiff_t>(repair.position));
         } else {
-            if (static_cast<Eigen::Index>(active.size()) == problem.getNumberOfVariables())
+            if (static_cast<Eigen::Index>(active.size()) + G.rows() == problem.getNumberOfVariables())
                 return false;
             active.push_back(repair.added); // (within the reserved capacity)
         }
     }
 }
 
-bool ActiveSetGuess::solveWith(const Problem& problem, const std::vector<Active>& active, Eigen::VectorXd& u,
-                               Repair& repair)
+bool ActiveSetGuess::solveWith(const Problem& problem, const Eigen::Ref<const Eigen::MatrixXd>& G,
+                               const Eigen::Ref<const Eigen::VectorXd>& h, const std::vector<Active>& active,
+                               Eigen::VectorXd& u, Repair& repair)
 {
     repair.kind = Repair::Kind::None;
     const auto& A = problem.getConstraintMatrix();
@@ -174,12 +193,18 @@ bool ActiveSetGuess::solveWith(const Problem& problem, const std::vector<Active>
     const auto& ub = problem.getVariableUpperBound();
     const Eigen::Index n = problem.getNumberOfVariables();
     const Eigen::Index m = problem.getNumberOfConstraints();
-    const auto k = static_cast<Eigen::Index>(active.size());
-    // The guessed rows, each at the bound of its side; a guess whose side
-    // no longer matches the bounds (an equality that has opened, a side
-    // that has gone) is refused: its multiplier's sign would be unchecked.
-    for (Eigen::Index a = 0; a < k; ++a) {
-        const auto [index, side] = active[static_cast<std::size_t>(a)];
+    const Eigen::Index held = G.rows();
+    const auto k = held + static_cast<Eigen::Index>(active.size());
+    // G's rows, then the guessed ones, each at the bound of its side; a
+    // guess whose side no longer matches the bounds (an equality that has
+    // opened, a side that has gone) is refused: its multiplier's sign would
+    // be unchecked.
+    if (held > 0) {
+        C_.topRows(held) = G;
+        d_.head(held) = h;
+    }
+    for (Eigen::Index a = held; a < k; ++a) {
+        const auto [index, side] = active[static_cast<std::size_t>(a - held)];
         const bool row = index < m;
         const double lower = row ? lbA[index] : lb[index - m];
         const double upper = row ? ubA[index] : ub[index - m];
@@ -213,17 +238,17 @@ bool ActiveSetGuess::solveWith(const Problem& problem, const std::vector<Active>
             return false;
         schur.solveInPlace(lambda);
         u.noalias() += Y * lambda;
-        // Each multiplier with the sign of its side, relative to the size
-        // of the stationarity terms (H u + g = C' lambda); the most wrong
-        // one's row is the one to let go.
+        // Each guessed row's multiplier with the sign of its side, relative
+        // to the size of the stationarity terms (H u + g = C' lambda); the
+        // most wrong one's row is the one to let go.
         const double scale = 1.0 + lambda.cwiseAbs().maxCoeff();
         double most_wrong = -kOptimalityTolerance * scale;
-        for (Eigen::Index a = 0; a < k; ++a) {
-            const auto& guessed = active[static_cast<std::size_t>(a)];
+        for (Eigen::Index a = held; a < k; ++a) {
+            const auto& guessed = active[static_cast<std::size_t>(a - held)];
             if (guessed.side != 0 && guessed.side * lambda[a] < most_wrong) {
                 most_wrong = guessed.side * lambda[a];
                 repair.kind = Repair::Kind::Drop;
-                repair.position = static_cast<std::size_t>(a);
+                repair.position = static_cast<std::size_t>(a - held);
             }
         }
         if (repair.kind == Repair::Kind::Drop)
@@ -233,8 +258,8 @@ bool ActiveSetGuess::solveWith(const Problem& problem, const std::vector<Active>
     if (!u.allFinite())
         return false;
 
-    // Every row and bound holds at u, the guessed ones at their bound (which
-    // a singular C'H^-1C that still factorised would not ensure); the most
+    // Every row and bound holds at u, the held ones at their value (which a
+    // singular C'H^-1C that still factorised would not ensure); the most
     // violated one, relative to its tolerance, is the one to hold.
     const double u_size = u.cwiseAbs().maxCoeff();
     auto Au = Au_.head(m);
@@ -255,8 +280,15 @@ bool ActiveSetGuess::solveWith(const Problem& problem, const std::vector<Active>
         check(static_cast<int>(m + j), u[j], lb[j], ub[j], u_size);
     if (repair.kind == Repair::Kind::Add)
         return false;
-    for (Eigen::Index a = 0; a < k; ++a) {
-        const int index = active[static_cast<std::size_t>(a)].index;
+    if (held > 0) {
+        auto Gu = Gu_.head(held);
+        Gu.noalias() = G * u;
+        for (Eigen::Index i = 0; i < held; ++i)
+            if (!holds(Gu[i], h[i], h[i], u_size * held_size_[i]))
+                return false;
+    }
+    for (Eigen::Index a = held; a < k; ++a) {
+        const int index = active[static_cast<std::size_t>(a - held)].index;
         const double value = index < m ? Au[index] : u[index - m];
         const double size = index < m ? u_size * row_size[index] : u_size;
         if (!holds(value, d_[a], d_[a], size))

@@ -1,12 +1,12 @@
 #pragma once
 
+#include <orca/optim/Problem.h>
+
 #include <Eigen/Core>
 
 #include <vector>
 
 namespace orca::optim {
-
-class Problem;
 
 /// A QP solved by guessing its active set, for when good guesses are at
 /// hand: the constraints at a bound at a given point (for a level of a
@@ -25,16 +25,29 @@ class Problem;
 /// C'H^-1C not positive definite) the guess is repaired a few times, as an
 /// active-set method would: the row whose multiplier has the most wrong sign
 /// let go, or else the most violated row or bound added; failing that,
-/// solve() says no and the caller asks a backend. Allocates only in
-/// reserve().
+/// solve() says no and the caller asks a backend.
+///
+/// A level of a cascade also holds the levels above, G u = h: those rows are
+/// held in every guess, as equalities (a null-space elimination of them,
+/// LowerLevelElimination, is then left to the rare level the guess misses).
+/// Allocates only in reserve().
 class ActiveSetGuess {
 public:
     /// The minimiser into u (of the problem's size already) when the active
     /// set at `at`, or the one remembered for a problem of these sizes, is
     /// the optimum's.
-    bool solve(const Problem& problem, const Eigen::VectorXd& at, Eigen::VectorXd& u);
-    /// Keeps the active set at `solution` (a backend's) for the next solve.
-    void remember(const Problem& problem, const Eigen::VectorXd& solution);
+    bool solve(const Problem& problem, const Eigen::VectorXd& at, Eigen::VectorXd& u)
+    {
+        return solve(problem, problem.getHessian(), problem.getGradient(), Eigen::MatrixXd(), Eigen::VectorXd(), at, u);
+    }
+    /// The same with the cost 1/2 u'H u + g'u in place of the problem's (of
+    /// which only the rows and bounds are read), and G u = h held too.
+    bool solve(const Problem& problem, const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
+               const Eigen::Ref<const Eigen::MatrixXd>& G, const Eigen::Ref<const Eigen::VectorXd>& h,
+               const Eigen::VectorXd& at, Eigen::VectorXd& u);
+    /// Keeps the active set at `solution` (a backend's) for the next solve,
+    /// with `held` rows held besides.
+    void remember(const Problem& problem, const Eigen::VectorXd& solution, Eigen::Index held = 0);
     /// Makes the buffers for problems of n variables and up to m rows now.
     void reserve(Eigen::Index n, Eigen::Index m);
 
@@ -46,8 +59,10 @@ private:
         int side;
     };
     /// The constraints at a bound at `point` into `active`; false if more
-    /// than n (degenerate: the backend's to sort out).
-    bool gather(const Problem& problem, const Eigen::VectorXd& point, std::vector<Active>& active);
+    /// than `capacity` (n less the held rows; more is degenerate: the
+    /// backend's to sort out).
+    bool gather(const Problem& problem, const Eigen::VectorXd& point, Eigen::Index capacity,
+                std::vector<Active>& active);
     /// What would change a refused guess: let a guessed row go (its
     /// multiplier has the wrong sign), hold one more (violated), or nothing.
     struct Repair {
@@ -55,19 +70,25 @@ private:
         std::size_t position = 0; ///< Drop: in the guess
         Active added{0, 0};       ///< Add
     };
-    /// The QP with `active` held, into u, if it is the optimum (H's factor
-    /// and the rows' sizes already made by solve()); otherwise the repair.
-    bool solveWith(const Problem& problem, const std::vector<Active>& active, Eigen::VectorXd& u, Repair& repair);
+    /// The QP with G's rows and `active` held, into u, if it is the optimum
+    /// (H's factor, w and the rows' sizes already made by solve());
+    /// otherwise the repair.
+    bool solveWith(const Problem& problem, const Eigen::Ref<const Eigen::MatrixXd>& G,
+                   const Eigen::Ref<const Eigen::VectorXd>& h, const std::vector<Active>& active, Eigen::VectorXd& u,
+                   Repair& repair);
     /// solveWith, the guess repaired up to kRepairs times.
-    bool solveRepairing(const Problem& problem, std::vector<Active>& active, Eigen::VectorXd& u);
+    bool solveRepairing(const Problem& problem, const Eigen::Ref<const Eigen::MatrixXd>& G,
+                        const Eigen::Ref<const Eigen::VectorXd>& h, std::vector<Active>& active, Eigen::VectorXd& u);
 
     std::vector<Active> at_, remembered_;
     Eigen::Index remembered_n_ = -1, remembered_m_ = -1; ///< the sizes of the problem remembered_ is of
-    // n x n, n: the variables (k <= n active rows, their first k rows or columns).
+    // n x n, n: the variables (k <= n rows held: G's, then the active ones;
+    // their first k rows or columns).
     Eigen::MatrixXd L_;              ///< H's Cholesky factor
-    Eigen::MatrixXd C_, Y_, S_;      ///< the active rows, L^-1 C', Y'Y
-    Eigen::VectorXd d_, w_, lambda_; ///< their bounds, L^-1 g, the multipliers
+    Eigen::MatrixXd C_, Y_, S_;      ///< the held rows, L^-1 C', Y'Y
+    Eigen::VectorXd d_, w_, lambda_; ///< their values, L^-1 g, the multipliers
     Eigen::VectorXd Au_, row_size_;  ///< A at a point, sum_j |A_ij| (their first m entries)
+    Eigen::VectorXd Gu_, held_size_; ///< the same for G (its first rows)
 };
 
 } // namespace orca::optim

@@ -33,6 +33,8 @@ void HeldLevels::holdTasks(const QPAssembler& first, const std::vector<WeightedR
     for (const auto& task : tasks) {
         const auto& norm = *task.function;
         auto rows = appendRows(norm.rows());
+        if (first.weightedRowsOf(task, rows.leftCols(ny)))
+            continue; // (the level above's cost made them)
         first.mapToVariables(norm.E(), *task.columns, rows.leftCols(ny), offset_.head(norm.rows()));
         for (int i = 0; i < norm.rows(); ++i) // (an expression of W would be evaluated into a temporary)
             rows.row(i) *= std::sqrt(norm.getNormWeights()[i]);

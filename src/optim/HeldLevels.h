@@ -24,7 +24,8 @@ class HeldLevels {
 public:
     /// Nothing held, on v of `variables` entries (a new cycle).
     void clear(int variables);
-    /// Holds the residuals of `tasks` (their rows on v, through `first`).
+    /// Holds the residuals of `tasks` (their rows on v, through `first`:
+    /// those its last cost made, when it made them, else mapped again).
     void holdTasks(const QPAssembler& first, const std::vector<WeightedRows>& tasks);
     /// Holds the slacks of the soft ones among `constraints`, in the order
     /// the assembler gave them their variables (after y).

@@ -102,12 +102,4 @@ void LowerLevelElimination::recover(const Eigen::VectorXd& u, Eigen::VectorXd& v
         v[pivots[i]] = pivot_values_[static_cast<Eigen::Index>(i)];
 }
 
-void LowerLevelElimination::coordinatesOf(const Eigen::VectorXd& v, Eigen::VectorXd& u) const
-{
-    const auto& free = partition_.free();
-    u.resize(static_cast<Eigen::Index>(free.size()));
-    for (std::size_t k = 0; k < free.size(); ++k)
-        u[static_cast<Eigen::Index>(k)] = v[free[k]];
-}
-
 } // namespace orca::optim

@@ -30,6 +30,8 @@ public:
     /// The level's cost on v, for the assembler to fill.
     Eigen::MatrixXd& hessian() { return H_; }
     Eigen::VectorXd& gradient() { return g_; }
+    const Eigen::MatrixXd& hessian() const { return H_; }
+    const Eigen::VectorXd& gradient() const { return g_; }
 
     /// The problem on u from the first level's problem (its constraints) and
     /// G v = h, with h = G v* at the last level's solution v*. Where v* is
@@ -42,8 +44,6 @@ public:
     const Problem& problem() const { return reduced_; }
     /// v = N u + v0.
     void recover(const Eigen::VectorXd& u, Eigen::VectorXd& v) const;
-    /// The u of a v on which G v = h holds (its free entries).
-    void coordinatesOf(const Eigen::VectorXd& v, Eigen::VectorXd& u) const;
 
 private:
     Eigen::MatrixXd H_;

@@ -339,6 +339,7 @@ void QPAssembler::addIdentityTask(double w, const Eigen::VectorXd& W, const Eige
                 g[index + k] += w * W[row + k] * f[row + k];
             }
         } else {
+            dense_weighted_ = true;
             dense_weight_.segment(index, rows) += w * W.segment(row, rows);
             dense_target_.segment(index, rows) += w * W.segment(row, rows).cwiseProduct(f.segment(row, rows));
         }
@@ -404,8 +405,8 @@ void QPAssembler::forEachRowBlock(const std::vector<BoundedRows>& constraints, b
     }
 }
 
-ReturnCode QPAssembler::build(int size, const std::vector<WeightedRows>& cost,
-                              const std::vector<BoundedRows>& constraints)
+ReturnCode QPAssembler::build(int size, const std::vector<WeightedRows>* shared,
+                              const std::vector<WeightedRows>& cost, const std::vector<BoundedRows>& constraints)
 {
     shared_cost_built_ = false;
     if (gatherDetermined(constraints)) {
@@ -516,7 +517,21 @@ ReturnCode QPAssembler::build(int size, const std::vector<WeightedRows>& cost,
                 (c.function->lowerBound().array() != c.function->upperBound().array()).count());
     qp_.slacks_ = slacks;
 
-    buildCost(cost, qp_.H_, qp_.g_);
+    // The cost is linear in its tasks (their rows' Gram, the dense rows'
+    // summed weights): a shared part is made apart, then added.
+    const int nv = ny + slacks;
+    if (shared) {
+        shared_hessian_.setZero(nv, nv);
+        shared_gradient_.setZero(nv);
+        addCost(*shared, shared_hessian_, shared_gradient_);
+        shared_cost_built_ = true;
+        qp_.H_ = shared_hessian_;
+        qp_.g_ = shared_gradient_;
+    } else {
+        qp_.H_.setZero(nv, nv);
+        qp_.g_.setZero(nv);
+    }
+    addCost(cost, qp_.H_, qp_.g_);
 
     // Inequalities on y: every inequality row (without the reduction, every
     // row), and the bounds of X's columns on dense rows of P. The bounds of
@@ -612,16 +627,13 @@ void QPAssembler::addSoftRows(double w, const Eigen::Ref<const Eigen::MatrixXd>&
     }
 }
 
-void QPAssembler::buildCost(const std::vector<WeightedRows>& cost, Eigen::MatrixXd& H, Eigen::VectorXd& g)
+void QPAssembler::addCost(const std::vector<WeightedRows>& cost, Eigen::MatrixXd& H, Eigen::VectorXd& g)
 {
-    // g task by task, H = R' R with R the rows sqrt(w W) E P of every task
+    // g task by task, H += R' R with R the rows sqrt(w W) E P of every task
     // stacked, made once at the end. The slacks of the soft constraints get
     // no cost here.
     const auto ny = dense_rows_.cols();
     const auto dense_rows = dense_rows_.rows();
-    const int slacks = qp_.slacks_;
-    H.setZero(ny + slacks, ny + slacks);
-    g.setZero(ny + slacks);
     int general_rows = 0;
     for (const auto& task : cost)
         if (!task.function->isIdentity())
@@ -634,6 +646,8 @@ void QPAssembler::buildCost(const std::vector<WeightedRows>& cost, Eigen::Matrix
         task_offsets_.resize(general_rows);
     dense_weight_.setZero(dense_rows);
     dense_target_.setZero(dense_rows);
+    dense_weighted_ = false;
+    task_rows_.clear(); // (within the capacity of the largest level seen)
     int r_rows = 0;
     for (const auto& task : cost) {
         const double w = task.weight;
@@ -653,32 +667,40 @@ void QPAssembler::buildCost(const std::vector<WeightedRows>& cost, Eigen::Matrix
         Ep.array() *= norm.getNormWeights().array();
         g.head(ny).noalias() += w * EP.transpose() * Ep;
         EP = (w * norm.getNormWeights()).cwiseSqrt().asDiagonal() * EP;
+        task_rows_.push_back({task.function, task.columns, r_rows, rows});
         r_rows += rows;
     }
-    if (ny > 0)
+    if (dense_weighted_)
         r_rows += addDenseRows(r_rows, g);
     if (r_rows == 0)
         return;
     math::addGram(cost_rows_.topRows(r_rows), H.topLeftCorner(ny, ny));
 }
 
-ReturnCode QPAssembler::buildLowerLevel(std::size_t level, const std::vector<WeightedRows>& shared,
-                                        const std::vector<WeightedRows>& cost, const HeldLevels& held,
-                                        const Eigen::VectorXd& y_star)
+bool QPAssembler::weightedRowsOf(const WeightedRows& task, Eigen::Ref<Eigen::MatrixXd> out) const
 {
-    while (lower_levels_.size() < level)
-        lower_levels_.push_back(std::make_unique<LowerLevelElimination>());
-    auto& lower = *lower_levels_[level - 1];
-    // The cost is linear in its tasks (their rows' Gram, the dense rows'
-    // summed weights): the shared part once a cycle, the level's own added.
+    for (const auto& made : task_rows_)
+        if (made.function == task.function && made.columns == task.columns) {
+            out = cost_rows_.middleRows(made.first, made.rows) / std::sqrt(task.weight);
+            return true;
+        }
+    return false;
+}
+
+ReturnCode QPAssembler::buildLowerLevelCost(const std::vector<WeightedRows>& cost, Eigen::MatrixXd& H,
+                                            Eigen::VectorXd& g)
+{
     if (!shared_cost_built_) {
-        buildCost(shared, shared_hessian_, shared_gradient_);
-        shared_cost_built_ = true;
+        error_ = "a lower level of a cascade was built after a first level without a shared cost";
+        return ReturnCode::InvalidInput;
     }
-    buildCost(cost, lower.hessian(), lower.gradient());
-    lower.hessian() += shared_hessian_;
-    lower.gradient() += shared_gradient_;
-    return lower.build(qp_, held.G(), held.h(), y_star);
+    H = shared_hessian_;
+    g = shared_gradient_;
+    addCost(cost, H, g);
+    const auto ny = dense_rows_.cols();
+    for (int s = 0; s < qp_.slacks_; ++s)
+        H(ny + s, ny + s) = 1.0;
+    return ReturnCode::Success;
 }
 
 void QPAssembler::mapToVariables(const Eigen::MatrixXd& C, const std::vector<Segment>& columns,

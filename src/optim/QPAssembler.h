@@ -6,11 +6,9 @@
 #include <orca/optim/ReturnCode.h>
 
 #include "optim/EqualityPartition.h"
-#include "optim/LowerLevelElimination.h"
 
 #include <Eigen/Core>
 
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -43,10 +41,10 @@ class HeldLevels;
 /// as rows; that is the reference the tests compare the reduced QP with.
 /// Either way recover() maps the QP's solution back to the full X.
 ///
-/// A lower level of a cascade (buildLowerLevel) keeps the first level's
-/// variables, inequalities and bounds, takes its own cost on them, and holds
-/// the levels above at their optimum (HeldLevels), which it eliminates in
-/// turn (LowerLevelElimination).
+/// A lower level of a cascade keeps the first level's variables,
+/// inequalities and bounds, takes its own cost on them
+/// (buildLowerLevelCost), and holds the levels above at their optimum
+/// (HeldLevels; eliminated by LowerLevelElimination for a backend).
 class QPAssembler {
 public:
     void setReduction(bool reduce) { reduce_ = reduce; }
@@ -57,7 +55,19 @@ public:
     /// bounds cross or the equalities contradict each other, InvalidInput
     /// when determined rows are not the identity on their columns (error()
     /// says which). Allocates only when sizes change.
-    ReturnCode build(int size, const std::vector<WeightedRows>& cost, const std::vector<BoundedRows>& constraints);
+    ReturnCode build(int size, const std::vector<WeightedRows>& cost, const std::vector<BoundedRows>& constraints)
+    {
+        return build(size, nullptr, cost, constraints);
+    }
+    /// The first level of a cascade: the cost of `shared` and `cost`, where
+    /// `shared` is the part every level of the cascade has (the
+    /// regularisation, whose weight reaches every dense row of P): its
+    /// Hessian and gradient on y, made once, are kept for the lower levels.
+    ReturnCode build(int size, const std::vector<WeightedRows>& shared, const std::vector<WeightedRows>& cost,
+                     const std::vector<BoundedRows>& constraints)
+    {
+        return build(size, &shared, cost, constraints);
+    }
     const Problem& problem() const { return qp_; }
     /// With no variable left (the equalities determine X): whether the
     /// inequalities hold at X = p.
@@ -65,26 +75,19 @@ public:
     /// X = P y + p (y: the solution of problem(), its slacks left out).
     void recover(const Eigen::VectorXd& y, Eigen::VectorXd& x) const;
 
-    /// Level `level` (1, 2, ...) of a cascade on problem()'s variables y:
-    /// the cost of `shared` and `cost`, problem()'s inequalities and bounds,
-    /// and `held` (G y = h at the last level's solution y_star) eliminated.
-    /// `shared` is the cost every lower level of the cycle has (the
-    /// regularisation, whose weight reaches every dense row of P): built at
-    /// the cycle's first lower level, after build(), and added to the others.
-    ReturnCode buildLowerLevel(std::size_t level, const std::vector<WeightedRows>& shared,
-                               const std::vector<WeightedRows>& cost, const HeldLevels& held,
-                               const Eigen::VectorXd& y_star);
-    const Problem& lowerLevelProblem(std::size_t level) const { return lower_levels_[level - 1]->problem(); }
-    /// y from the lower level's solution u.
-    void recoverLowerLevel(std::size_t level, const Eigen::VectorXd& u, Eigen::VectorXd& y) const
-    {
-        lower_levels_[level - 1]->recover(u, y);
-    }
-    /// The lower level's u of a y that holds the levels above.
-    void lowerLevelCoordinates(std::size_t level, const Eigen::VectorXd& y, Eigen::VectorXd& u) const
-    {
-        lower_levels_[level - 1]->coordinatesOf(y, u);
-    }
+    /// The cost of a level below the first of a cascade, on problem()'s
+    /// variables v (y, then the slacks), after the first level's
+    /// build(size, shared, cost, constraints): that of `cost` and the first
+    /// level's `shared`. The slacks, which every lower level holds
+    /// (HeldLevels::holdSlacks), get a unit cost that changes nothing there
+    /// and keeps H positive definite. InvalidInput without a shared cost.
+    ReturnCode buildLowerLevelCost(const std::vector<WeightedRows>& cost, Eigen::MatrixXd& H, Eigen::VectorXd& g);
+
+    /// out = W^1/2 E P for `task` (on y) from the rows sqrt(w W) E P that
+    /// the cost added last made for it, without mapping E again (the level
+    /// below holds them); false, out untouched, if it made none (a task of
+    /// weight 0, or whose E is the identity, has none of its own).
+    bool weightedRowsOf(const WeightedRows& task, Eigen::Ref<Eigen::MatrixXd> out) const;
 
     /// out = C P and offset = C p for a matrix C on the columns `columns` of
     /// X: its rows on problem()'s y.
@@ -94,6 +97,10 @@ public:
     const std::string& error() const { return error_; }
 
 private:
+    /// build(), with or without a shared part of the cost.
+    ReturnCode build(int size, const std::vector<WeightedRows>* shared, const std::vector<WeightedRows>& cost,
+                     const std::vector<BoundedRows>& constraints);
+
     /// Consecutive columns of X mapped alike, to consecutive indices: copied
     /// (to columns of z, or of y) or multiplied (by rows of T, or of P).
     struct Run {
@@ -137,10 +144,11 @@ private:
     template <class Matrix, class Out>
     void mapThroughP(const Matrix& C, const std::vector<Segment>& columns, const Eigen::MatrixBase<Out>& out,
                      Eigen::Ref<Eigen::VectorXd> offset) const;
-    /// The cost of `cost` on y (then the slacks, at no cost):
-    /// H = sum w (EP)' W EP, g = sum w (EP)' W (Ep + f). Allocates only when
-    /// sizes grow.
-    void buildCost(const std::vector<WeightedRows>& cost, Eigen::MatrixXd& H, Eigen::VectorXd& g);
+    /// Adds the cost of `cost` on y (then the slacks, at no cost) to H and g
+    /// (of those sizes already): H += sum w (EP)' W EP,
+    /// g += sum w (EP)' W (Ep + f). The rows of R it leaves in cost_rows_
+    /// are those of the last `cost` added. Allocates only when sizes grow.
+    void addCost(const std::vector<WeightedRows>& cost, Eigen::MatrixXd& H, Eigen::VectorXd& g);
     /// H += w P_S' W P_S, g += w P_S' W (p_S + f), with S the columns of a
     /// task whose E is the identity: directly on unit rows of P, through
     /// dense_weight_ and dense_target_ on dense ones.
@@ -196,17 +204,24 @@ private:
     /// consecutive entries of each row (math::addGram).
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> cost_rows_;
     Eigen::VectorXd task_offsets_;  ///< E p + f of the tasks' rows, stacked as R
+    /// Per task that has rows in R, the last addCost's: which, and where.
+    struct TaskRows {
+        const math::WeightedEuclidianNormFunction* function;
+        const std::vector<Segment>* columns;
+        int first, rows;
+    };
+    std::vector<TaskRows> task_rows_;
     Eigen::MatrixXd soft_rows_;     ///< a soft constraint's C P
     Eigen::VectorXd soft_offset_;   ///< and its C p
     Eigen::VectorXd dense_weight_, dense_target_; ///< per dense row of P: sum of w W, of w W f
+    bool dense_weighted_ = false;                 ///< whether any has a weight
     mutable Eigen::MatrixXd gathered_; ///< mapThroughP's columns of C on dense rows of P
     mutable Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> row_block_; ///< and its rows
     Problem qp_;
 
-    std::vector<std::unique_ptr<LowerLevelElimination>> lower_levels_;
-    Eigen::MatrixXd shared_hessian_; ///< the lower levels' shared cost, this cycle's
+    Eigen::MatrixXd shared_hessian_; ///< the cascade's shared cost, this cycle's
     Eigen::VectorXd shared_gradient_;
-    bool shared_cost_built_ = false; ///< since the last build()
+    bool shared_cost_built_ = false; ///< by the last build()
 };
 
 } // namespace orca::optim

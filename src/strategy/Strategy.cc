@@ -15,11 +15,12 @@ std::unique_ptr<Strategy> Strategy::create(ResolutionStrategy strategy, QPSolver
     }
 }
 
-ReturnCode Strategy::solveFirstLevel(const std::vector<WeightedRows>& cost, const Formulation& formulation,
-                                     Eigen::VectorXd& x)
+ReturnCode Strategy::solveFirstLevel(const std::vector<WeightedRows>* shared, const std::vector<WeightedRows>& cost,
+                                     const Formulation& formulation, Eigen::VectorXd& x)
 {
     ++solved_levels_;
-    ReturnCode code = assembler_.build(formulation.size, cost, formulation.constraints);
+    ReturnCode code = shared ? assembler_.build(formulation.size, *shared, cost, formulation.constraints)
+                             : assembler_.build(formulation.size, cost, formulation.constraints);
     if (code != ReturnCode::Success)
         return code;
     const Problem& problem = assembler_.problem();

@@ -54,7 +54,14 @@ protected:
     /// mapped back to X into x. When the equalities determine X there is
     /// nothing to solve, only to check: the QP then has no variable.
     ReturnCode solveFirstLevel(const std::vector<WeightedRows>& cost, const Formulation& formulation,
-                               Eigen::VectorXd& x);
+                               Eigen::VectorXd& x)
+    {
+        return solveFirstLevel(nullptr, cost, formulation, x);
+    }
+    /// The first level of a cascade: the cost of `shared` (which every level
+    /// has, kept by the assembler for the levels below) and `cost`.
+    ReturnCode solveFirstLevel(const std::vector<WeightedRows>* shared, const std::vector<WeightedRows>& cost,
+                               const Formulation& formulation, Eigen::VectorXd& x);
 
     QPAssembler assembler_;
     std::unique_ptr<QPSolver> solver_;

@@ -4,13 +4,17 @@
 // remembered active set serves when the point gives a wrong one, wrong
 // guesses are refused, and so is a remembered equality that has opened; a
 // guess missing the optimum's rows is repaired (each violated one held in
-// turn) up to the minimiser.
+// turn) up to the minimiser; rows held as equalities give the minimiser
+// their elimination gives.
 #include "RowsFixture.h"
 
 #include "optim/ActiveSetGuess.h"
+#include "optim/LowerLevelElimination.h"
 #include "optim/QPAssembler.h"
 
 #include <orca/optim/QPSolver.h>
+
+#include <Eigen/Cholesky>
 
 #include <gtest/gtest.h>
 
@@ -159,4 +163,83 @@ TEST(ActiveSetGuess, ARememberedEqualityThatHasOpenedIsRefused)
     if (guess.solve(qp.problem(), pinned, u)) {
         EXPECT_LT((u - qp.minimiser).norm(), 1e-8 * (1.0 + qp.minimiser.norm()));
     }
+}
+
+TEST(ActiveSetGuess, HeldRowsAreHeldAsEqualitiesAsTheEliminationHoldsThem)
+{
+    // Two random rows held at a feasible point x0 (the minimiser moved along
+    // its active rows, so that it keeps them and stays inside the others):
+    // the guess with G u = h held must give the minimiser that eliminating
+    // G (LowerLevelElimination) and asking eiquadprog gives. (On X, without
+    // the reduction, and looser bounds: room for the held rows beside the
+    // active ones among 8 variables.)
+    TightQP qp(false);
+    qp.inequality.lowerBound().setConstant(-1.0);
+    qp.inequality.upperBound().setConstant(1.0);
+    qp.bound.lowerBound().setConstant(-1.0);
+    qp.bound.upperBound().setConstant(1.0);
+    qp.solve();
+    const auto& problem = qp.problem();
+    const int n = problem.getNumberOfVariables();
+    const int m = problem.getNumberOfConstraints();
+    const auto& A = problem.getConstraintMatrix();
+    std::vector<Eigen::VectorXd> active;
+    const Eigen::VectorXd Am = A * qp.minimiser;
+    for (int i = 0; i < m; ++i)
+        if (std::min(Am[i] - problem.getLowerBound()[i], problem.getUpperBound()[i] - Am[i]) < 1e-9)
+            active.push_back(A.row(i).transpose());
+    for (int j = 0; j < n; ++j)
+        if (std::min(qp.minimiser[j] - problem.getVariableLowerBound()[j],
+                     problem.getVariableUpperBound()[j] - qp.minimiser[j]) < 1e-9)
+            active.push_back(Eigen::VectorXd::Unit(n, j));
+    ASSERT_FALSE(active.empty());
+    Eigen::MatrixXd C(active.size(), n);
+    for (std::size_t a = 0; a < active.size(); ++a)
+        C.row(static_cast<Eigen::Index>(a)) = active[a].transpose();
+    std::mt19937 rng(9);
+    std::normal_distribution<double> normal;
+    Eigen::VectorXd direction(n);
+    for (int j = 0; j < n; ++j)
+        direction[j] = normal(rng);
+    direction -= C.transpose() * (C * C.transpose()).ldlt().solve(C * direction);
+    const Eigen::VectorXd x0 = qp.minimiser + 1e-3 * direction.normalized();
+    const Eigen::VectorXd Ax0 = A * x0;
+    ASSERT_TRUE((Ax0.array() >= problem.getLowerBound().array() - 1e-12).all() &&
+                (Ax0.array() <= problem.getUpperBound().array() + 1e-12).all() &&
+                (x0.array() >= problem.getVariableLowerBound().array() - 1e-12).all() &&
+                (x0.array() <= problem.getVariableUpperBound().array() + 1e-12).all())
+        << "x0 must be feasible";
+    Eigen::MatrixXd G(2, n);
+    for (Eigen::Index k = 0; k < G.size(); ++k)
+        G.data()[k] = normal(rng);
+    const Eigen::VectorXd h = G * x0;
+
+    optim::LowerLevelElimination elimination;
+    elimination.hessian() = problem.getHessian();
+    elimination.gradient() = problem.getGradient();
+    ASSERT_EQ(elimination.build(problem, G, h, x0), optim::ReturnCode::Success);
+    auto solver = optim::QPSolver::create(optim::QPSolverImplType::eiquadprog);
+    ASSERT_EQ(solver->solve(elimination.problem()), optim::ReturnCode::Success);
+    Eigen::VectorXd expected;
+    elimination.recover(solver->getPrimalSolution(), expected);
+    ASSERT_GT((expected - qp.minimiser).norm(), 1e-6) << "the held rows must move the minimiser";
+
+    optim::ActiveSetGuess guess;
+    guess.reserve(n, m);
+    Eigen::VectorXd u(n);
+    if (!guess.solve(problem, problem.getHessian(), problem.getGradient(), G, h, x0, u)) {
+        // The active set at x0 may be several rows off: the minimiser's,
+        // remembered, is then the one to hold.
+        guess.remember(problem, expected, G.rows());
+        ASSERT_TRUE(guess.solve(problem, problem.getHessian(), problem.getGradient(), G, h, x0, u));
+    }
+    EXPECT_LT((u - expected).norm(), 1e-8 * (1.0 + expected.norm()));
+    EXPECT_LT((G * u - h).cwiseAbs().maxCoeff(), 1e-10 * (1.0 + h.cwiseAbs().maxCoeff()));
+
+    // Held rows that x0 does not satisfy and that move u out of the
+    // constraints' reach are not the optimum: refused, never a wrong u.
+    const Eigen::VectorXd far = G * (x0 + Eigen::VectorXd::Constant(n, 10.0));
+    optim::ActiveSetGuess fresh;
+    fresh.reserve(n, m);
+    EXPECT_FALSE(fresh.solve(problem, problem.getHessian(), problem.getGradient(), G, far, x0, u));
 }
