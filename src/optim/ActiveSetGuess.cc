@@ -1,10 +1,9 @@
 #include "optim/ActiveSetGuess.h"
 
+#include "math/Cholesky.h"
 #include "optim/AbsentBound.h"
 
 #include <orca/optim/Problem.h>
-
-#include <Eigen/Cholesky>
 
 #include <algorithm>
 #include <cmath>
@@ -120,12 +119,11 @@ bool ActiveSetGuess::solve(const Problem& problem, const Eigen::MatrixXd& H, con
     // for the feasibility check (sum_j |A_ij|, column by column).
     auto L = L_.topLeftCorner(n, n);
     L = H;
-    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L);
-    if (llt.info() != Eigen::Success)
+    if (!math::choleskyInPlace(L))
         return false;
     auto w = w_.head(n);
     w = g;
-    L.triangularView<Eigen::Lower>().solveInPlace(w);
+    math::solveLowerInPlace(L, w);
     const auto& A = problem.getConstraintMatrix();
     auto row_size = row_size_.head(m);
     row_size.setZero();
@@ -227,16 +225,16 @@ bool ActiveSetGuess::solveWith(const Problem& problem, const Eigen::Ref<const Ei
         // Y = L^-1 C', S = Y'Y, S lambda = d + Y'w, u = L^-T (Y lambda - w).
         auto Y = Y_.leftCols(k);
         Y = C_.topRows(k).transpose();
-        L.triangularView<Eigen::Lower>().solveInPlace(Y);
+        math::solveLowerInPlace(L, Y);
         auto S = S_.topLeftCorner(k, k);
         S.noalias() = Y.transpose() * Y;
         auto lambda = lambda_.head(k);
         lambda = d_.head(k);
         lambda.noalias() += Y.transpose() * w;
-        Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> schur(S);
-        if (schur.info() != Eigen::Success)
+        if (!math::choleskyInPlace(S))
             return false;
-        schur.solveInPlace(lambda);
+        math::solveLowerInPlace(S, lambda);
+        math::solveLowerTransposedInPlace(S, lambda);
         u.noalias() += Y * lambda;
         // Each guessed row's multiplier with the sign of its side, relative
         // to the size of the stationarity terms (H u + g = C' lambda); the
@@ -254,7 +252,7 @@ bool ActiveSetGuess::solveWith(const Problem& problem, const Eigen::Ref<const Ei
         if (repair.kind == Repair::Kind::Drop)
             return false;
     }
-    L.triangularView<Eigen::Lower>().transpose().solveInPlace(u);
+    math::solveLowerTransposedInPlace(L, u);
     if (!u.allFinite())
         return false;
 

@@ -4,6 +4,7 @@
 add_executable(orca_private_tests
   test_active_set_guess.cc
   test_add_gram.cc
+  test_cholesky.cc
   test_equality_partition.cc
   test_held_levels.cc
   test_qp_assembler.cc)
