@@ -44,6 +44,26 @@ void orthonormaliseRows(const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Ref<E
     }
 }
 
+/// The same for the rows of an identity task, W^1/2 on its columns: they
+/// are orthogonal already, so Q's row i is the unit row of the task's i-th
+/// column and L = W^1/2 (a row of weight 0, or on a column past dnu, is
+/// zero there: dependent). Rows x nv instead of Gram-Schmidt's rows^2 x nv.
+void unitRows(const WeightedRows& task, const Eigen::VectorXd& sqrt_weights, int nv, Eigen::MatrixXd& Q,
+              Eigen::MatrixXd& L)
+{
+    Q.setZero();
+    L.setZero();
+    int row = 0;
+    for (const auto& segment : *task.columns)
+        for (int c = 0; c < segment.size; ++c, ++row) {
+            const int col = segment.start + c;
+            if (col < nv && sqrt_weights[row] > 0.0) {
+                Q(row, col) = 1.0;
+                L(row, row) = sqrt_weights[row];
+            }
+        }
+}
+
 bool onAcceleration(const WeightedRows& task, int nv)
 {
     return std::any_of(task.columns->begin(), task.columns->end(),
@@ -200,7 +220,11 @@ const std::vector<WeightedRows>& GeneralizedProjectors::project(const Formulatio
     // given as they are and project nothing).
     for (int i = 0; i < count; ++i) {
         Prioritised& p = prioritised_[i];
-        if ((alpha_.row(i).array() > 0.0).any() || (alpha_.col(i).array() > 0.0).any())
+        if ((alpha_.row(i).array() <= 0.0).all() && (alpha_.col(i).array() <= 0.0).all())
+            continue;
+        if (p.task->function->isIdentity())
+            unitRows(*p.task, p.sqrt_weights, nv_, p.basis, p.in_basis);
+        else
             orthonormaliseRows(p.on_acceleration, p.basis, residual_, along_, &p.in_basis);
     }
 

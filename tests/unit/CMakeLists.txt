@@ -6,6 +6,7 @@ add_executable(orca_private_tests
   test_add_gram.cc
   test_cholesky.cc
   test_equality_partition.cc
+  test_generalized_projectors.cc
   test_held_levels.cc
   test_qp_assembler.cc)
 target_include_directories(orca_private_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../src)
