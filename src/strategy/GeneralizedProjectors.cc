@@ -17,8 +17,9 @@ constexpr double kDependent = 1e-10;
 /// orthonormal to round-off. With L (rows x rows), also M = L Q, L lower
 /// triangular, L_ii = 0 for a dependent row. `residual` has M's columns,
 /// `along` at least M's rows. No allocation.
-void orthonormaliseRows(const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Ref<Eigen::MatrixXd> Q,
-                        Eigen::VectorXd& residual, Eigen::VectorXd& along, Eigen::MatrixXd* L = nullptr)
+template <class Matrix>
+void orthonormaliseRows(const Matrix& M, Eigen::Ref<GeneralizedProjectors::Rows> Q, Eigen::VectorXd& residual,
+                        Eigen::VectorXd& along, Eigen::MatrixXd* L = nullptr)
 {
     if (L)
         L->setZero();
@@ -48,7 +49,7 @@ void orthonormaliseRows(const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Ref<E
 /// are orthogonal already, so Q's row i is the unit row of the task's i-th
 /// column and L = W^1/2 (a row of weight 0, or on a column past dnu, is
 /// zero there: dependent). Rows x nv instead of Gram-Schmidt's rows^2 x nv.
-void unitRows(const WeightedRows& task, const Eigen::VectorXd& sqrt_weights, int nv, Eigen::MatrixXd& Q,
+void unitRows(const WeightedRows& task, const Eigen::VectorXd& sqrt_weights, int nv, GeneralizedProjectors::Rows& Q,
               Eigen::MatrixXd& L)
 {
     Q.setZero();
@@ -104,6 +105,21 @@ void GeneralizedProjectors::generalizedProjector(int own)
             std::swap(order_[k - 1], order_[k]);
     }
     Prioritised& p = prioritised_[own];
+    // A task before it with the same tasks above, at the same alphas, has
+    // the same projector (the tasks of one level below the same levels).
+    for (int other = 0; other < own; ++other) {
+        const auto& same = orders_[static_cast<std::size_t>(other)];
+        if (same.empty() || same != order_ ||
+            !std::all_of(order_.begin(), order_.end(), [&](int j) { return alpha_(own, j) == alpha_(other, j); }))
+            continue;
+        const Prioritised& q = prioritised_[other];
+        p.above_rows = q.above_rows;
+        p.above.topRows(q.above_rows) = q.above.topRows(q.above_rows);
+        p.above_alpha.head(q.above_rows) = q.above_alpha.head(q.above_rows);
+        orders_[static_cast<std::size_t>(own)] = order_;
+        return;
+    }
+    orders_[static_cast<std::size_t>(own)] = order_; // (within its reserved capacity)
     int rows = 0; // stack_ has room for every task's rows
     for (const int j : order_) {
         const auto& basis = prioritised_[j].basis;
@@ -158,6 +174,11 @@ const std::vector<WeightedRows>& GeneralizedProjectors::project(const Formulatio
         if (onAcceleration(task, nv_))
             ++count;
     prioritised_.resize(count);
+    orders_.resize(count);
+    for (auto& order : orders_) {
+        order.clear();
+        order.reserve(count); // (a change of priorities then allocates nothing)
+    }
     int index = 0, all_rows = 0;
     residual_.resize(nv_);
     for (int t = 0; t < static_cast<int>(tasks.size()); ++t) {

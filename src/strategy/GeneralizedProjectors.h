@@ -47,6 +47,10 @@ namespace orca::optim {
 /// as they are.
 class GeneralizedProjectors {
 public:
+    /// Orthonormal rows, one after the other in memory (Gram-Schmidt reads
+    /// and writes whole rows).
+    using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
     /// This cycle's cost rows for the QP: the regularisation, then each task
     /// as it is, or, for a task on dnu with a task above it, as it sees dnu
     /// through its projector: on the whole X (dnu alone when the task is on
@@ -67,11 +71,11 @@ private:
         Eigen::MatrixXd on_rest;         ///< W^1/2 E on X's other columns
         Eigen::VectorXd sqrt_weights;    ///< W^1/2 (its diagonal)
         Eigen::VectorXd offset;          ///< W^1/2 f
-        Eigen::MatrixXd basis;           ///< Q: orthonormal rows (zero for a dependent one)
+        Rows basis;                      ///< Q: orthonormal rows (zero for a dependent one)
         Eigen::MatrixXd in_basis;        ///< L: W^1/2 E_a = L Q
         Eigen::VectorXd coordinates;     ///< z: dnu* = Q' z
         Eigen::VectorXd desired;         ///< dnu* = (W^1/2 E_a)^+ (-W^1/2 f)
-        Eigen::MatrixXd above;           ///< B: the orthonormal rows above it (first above_rows)
+        Rows above;                      ///< B: the orthonormal rows above it (first above_rows)
         Eigen::VectorXd above_alpha;     ///< A: their alphas
         int above_rows = 0;
         Eigen::MatrixXd along_above;     ///< E_a B' A
@@ -81,7 +85,8 @@ private:
         math::WeightedEuclidianNormFunction view; ///< [W^1/2 E_a P | W^1/2 E_r], its offset, W = 1
         std::vector<Segment> view_columns;        ///< dnu, or all of X
     };
-    /// B and A of task `own`: P = I - B' A B.
+    /// B and A of task `own`: P = I - B' A B (those of an earlier task
+    /// with the same tasks above it, at the same alphas, when there is one).
     void generalizedProjector(int own);
     /// dnu* of a task, from its orthonormal rows.
     static void leastAcceleration(Prioritised& p);
@@ -93,9 +98,10 @@ private:
     std::vector<Prioritised> prioritised_;
     std::vector<WeightedRows> cost_;
     Eigen::MatrixXd alpha_; ///< alpha(i, j): how strictly prioritised task j is above i
-    Eigen::MatrixXd stack_;
+    Rows stack_;
     Eigen::VectorXd residual_, along_; ///< Gram-Schmidt's buffers
     std::vector<int> order_;
+    std::vector<std::vector<int>> orders_; ///< per task, the order its projector was made from
     int nv_ = 0;
 };
 
