@@ -67,14 +67,10 @@ void ActiveSetGuess::reserve(Eigen::Index n, Eigen::Index m)
     }
     at_.reserve(static_cast<std::size_t>(n));
     remembered_.reserve(static_cast<std::size_t>(n));
-    if (Au_.size() < m) {
+    if (Au_.size() < m)
         Au_.resize(m);
-        row_size_.resize(m);
-    }
-    if (Gu_.size() < n) {
+    if (Gu_.size() < n)
         Gu_.resize(n);
-        held_size_.resize(n);
-    }
 }
 
 bool ActiveSetGuess::gather(const Problem& problem, const Eigen::VectorXd& point, Eigen::Index capacity,
@@ -115,8 +111,7 @@ bool ActiveSetGuess::solve(const Problem& problem, const Eigen::MatrixXd& H, con
     if (at.size() != n || u.size() != n || n == 0 || C_.cols() != n || Au_.size() < m || H.rows() != n ||
         g.size() != n || held > n || (held > 0 && G.cols() != n) || h.size() != held)
         return false;
-    // What every guess shares: H = L L', w = L^-1 g, and the rows' sizes
-    // for the feasibility check (sum_j |A_ij|, column by column).
+    // What every guess shares: H = L L', w = L^-1 g.
     auto L = L_.topLeftCorner(n, n);
     L = H;
     if (!math::choleskyInPlace(L))
@@ -124,15 +119,6 @@ bool ActiveSetGuess::solve(const Problem& problem, const Eigen::MatrixXd& H, con
     auto w = w_.head(n);
     w = g;
     math::solveLowerInPlace(L, w);
-    const auto& A = problem.getConstraintMatrix();
-    auto row_size = row_size_.head(m);
-    row_size.setZero();
-    for (Eigen::Index j = 0; j < n; ++j)
-        row_size += A.col(j).cwiseAbs();
-    auto held_size = held_size_.head(held);
-    held_size.setZero();
-    for (Eigen::Index j = 0; j < n && held > 0; ++j)
-        held_size += G.col(j).cwiseAbs();
 
     const Eigen::Index capacity = n - held;
     if (gather(problem, at, capacity, at_) && solveRepairing(problem, G, h, at_, u)) {
@@ -258,14 +244,19 @@ bool ActiveSetGuess::solveWith(const Problem& problem, const Eigen::Ref<const Ei
 
     // Every row and bound holds at u, the held ones at their value (which a
     // singular C'H^-1C that still factorised would not ensure); the most
-    // violated one, relative to its tolerance, is the one to hold.
+    // violated one, relative to its tolerance, is the one to hold. A row's
+    // tolerance scales with the size of its terms, |u| sum_j |A_ij|, taken
+    // only for the rows that need it: those outside their bounds, and the
+    // held ones (the others hold whatever their size).
     const double u_size = u.cwiseAbs().maxCoeff();
     auto Au = Au_.head(m);
     Au.noalias() = A * u;
-    const auto row_size = row_size_.head(m);
+    const auto row_size = [&](Eigen::Index i) { return u_size * A.row(i).cwiseAbs().sum(); };
     double most_violated = 1.0;
-    const auto check = [&](int index, double value, double lower, double upper, double size) {
-        const double by = violation(value, lower, upper, size);
+    const auto check = [&](int index, double value, double lower, double upper, auto size) {
+        if (value >= lower && value <= upper)
+            return;
+        const double by = violation(value, lower, upper, size());
         if (by > most_violated) {
             most_violated = by;
             repair.kind = Repair::Kind::Add;
@@ -273,22 +264,22 @@ bool ActiveSetGuess::solveWith(const Problem& problem, const Eigen::Ref<const Ei
         }
     };
     for (Eigen::Index i = 0; i < m; ++i)
-        check(static_cast<int>(i), Au[i], lbA[i], ubA[i], u_size * row_size[i]);
+        check(static_cast<int>(i), Au[i], lbA[i], ubA[i], [&] { return row_size(i); });
     for (Eigen::Index j = 0; j < n; ++j)
-        check(static_cast<int>(m + j), u[j], lb[j], ub[j], u_size);
+        check(static_cast<int>(m + j), u[j], lb[j], ub[j], [&] { return u_size; });
     if (repair.kind == Repair::Kind::Add)
         return false;
     if (held > 0) {
         auto Gu = Gu_.head(held);
         Gu.noalias() = G * u;
         for (Eigen::Index i = 0; i < held; ++i)
-            if (!holds(Gu[i], h[i], h[i], u_size * held_size_[i]))
+            if (!holds(Gu[i], h[i], h[i], u_size * G.row(i).cwiseAbs().sum()))
                 return false;
     }
     for (Eigen::Index a = held; a < k; ++a) {
         const int index = active[static_cast<std::size_t>(a - held)].index;
         const double value = index < m ? Au[index] : u[index - m];
-        const double size = index < m ? u_size * row_size[index] : u_size;
+        const double size = index < m ? row_size(index) : u_size;
         if (!holds(value, d_[a], d_[a], size))
             return false;
     }

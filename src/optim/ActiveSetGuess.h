@@ -87,8 +87,8 @@ private:
     Eigen::MatrixXd L_;              ///< H's Cholesky factor
     Eigen::MatrixXd C_, Y_, S_;      ///< the held rows, L^-1 C', Y'Y
     Eigen::VectorXd d_, w_, lambda_; ///< their values, L^-1 g, the multipliers
-    Eigen::VectorXd Au_, row_size_;  ///< A at a point, sum_j |A_ij| (their first m entries)
-    Eigen::VectorXd Gu_, held_size_; ///< the same for G (its first rows)
+    Eigen::VectorXd Au_;             ///< A at a point (its first m entries)
+    Eigen::VectorXd Gu_;             ///< G at a point (its first rows)
 };
 
 } // namespace orca::optim
