@@ -71,8 +71,7 @@ private:
         Active added{0, 0};       ///< Add
     };
     /// The QP with G's rows and `active` held, into u, if it is the optimum
-    /// (H's factor, w and the rows' sizes already made by solve());
-    /// otherwise the repair.
+    /// (H's factor and w already made by solve()); otherwise the repair.
     bool solveWith(const Problem& problem, const Eigen::Ref<const Eigen::MatrixXd>& G,
                    const Eigen::Ref<const Eigen::VectorXd>& h, const std::vector<Active>& active, Eigen::VectorXd& u,
                    Repair& repair);
