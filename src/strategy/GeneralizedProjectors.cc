@@ -105,21 +105,19 @@ void GeneralizedProjectors::generalizedProjector(int own)
             std::swap(order_[k - 1], order_[k]);
     }
     Prioritised& p = prioritised_[own];
+    orders_[static_cast<std::size_t>(own)] = order_; // (within its reserved capacity)
     // A task before it with the same tasks above, at the same alphas, has
     // the same projector (the tasks of one level below the same levels).
     for (int other = 0; other < own; ++other) {
-        const auto& same = orders_[static_cast<std::size_t>(other)];
-        if (same.empty() || same != order_ ||
+        if (orders_[static_cast<std::size_t>(other)] != order_ ||
             !std::all_of(order_.begin(), order_.end(), [&](int j) { return alpha_(own, j) == alpha_(other, j); }))
             continue;
         const Prioritised& q = prioritised_[other];
         p.above_rows = q.above_rows;
         p.above.topRows(q.above_rows) = q.above.topRows(q.above_rows);
         p.above_alpha.head(q.above_rows) = q.above_alpha.head(q.above_rows);
-        orders_[static_cast<std::size_t>(own)] = order_;
         return;
     }
-    orders_[static_cast<std::size_t>(own)] = order_; // (within its reserved capacity)
     int rows = 0; // stack_ has room for every task's rows
     for (const int j : order_) {
         const auto& basis = prioritised_[j].basis;
