@@ -40,7 +40,38 @@ void forEachPiece(const Runs& runs, const std::vector<Segment>& columns, Visit v
         offset += segment.size;
     }
 }
+
+/// Why a task's low-rank correction cannot be read, or empty: it is for an
+/// identity task, with K on its rows, B within X, and room for its rank.
+std::string correctionError(const WeightedRows& task, int size)
+{
+    const auto& c = *task.correction;
+    const bool identity = task.function->isIdentity();
+    const bool fits = c.rank >= 0 && c.K.rows() == task.rows() && c.K.cols() >= c.rank && c.B.rows() >= c.rank &&
+                      c.b.size() >= c.rank && c.B.cols() <= size;
+    if (identity && fits)
+        return {};
+    const auto name = "task '" + (task.name ? *task.name : std::string("?")) + "': ";
+    if (!identity)
+        return name + "a low-rank correction is for an identity task's rows, and this task's E is not the identity";
+    return name + "its low-rank correction of rank " + std::to_string(c.rank) + " has K " + std::to_string(c.K.rows()) +
+           "x" + std::to_string(c.K.cols()) + ", B " + std::to_string(c.B.rows()) + "x" + std::to_string(c.B.cols()) +
+           " and b of " + std::to_string(c.b.size()) + " entries; expected K of " + std::to_string(task.rows()) +
+           " rows and at least the rank's columns, B of at least the rank's rows and at most " + std::to_string(size) +
+           " columns, b of at least the rank's entries";
+}
 } // namespace
+
+ReturnCode QPAssembler::checkCorrections(const std::vector<WeightedRows>& cost, int size)
+{
+    for (const auto& task : cost)
+        if (task.correction)
+            if (auto error = correctionError(task, size); !error.empty()) {
+                error_ = std::move(error);
+                return ReturnCode::InvalidInput;
+            }
+    return ReturnCode::Success;
+}
 
 QPAssembler::RowRange QPAssembler::determinedRows(const math::ConstraintFunction* function) const
 {
@@ -346,6 +377,61 @@ void QPAssembler::addIdentityTask(double w, const Eigen::VectorXd& W, const Eige
     });
 }
 
+void QPAssembler::addCorrection(double w, const Eigen::VectorXd& W, const Eigen::VectorXd& f,
+                                const std::vector<Segment>& columns, const LowRankCorrection& correction,
+                                Eigen::MatrixXd& H, Eigen::VectorXd& g)
+{
+    // With the identity task on y, A y + a (A = S P, a = S p + f), and
+    // U y + u = B x_C - b: w || A y + a - K (U y + u) ||^2_W is the identity
+    // task's cost and
+    //     H += w (U'Z + Z'U),  Z = G U / 2 - V,
+    //     g += w (U' (G u - K'W a) - V' u),
+    // with V = K'W A and G = K'W K: products of rank k, where the rows
+    // A - K U made dense would each be mapped through P and into the Gram.
+    const int k = correction.rank;
+    const auto ny = dense_rows_.cols();
+    if (k == 0)
+        return;
+    const auto rows = W.size();
+    if (correction_rows_.rows() < 2 * k || correction_rows_.cols() != ny) {
+        correction_rows_.resize(std::max<Eigen::Index>(correction_rows_.rows(), 2 * k), ny);
+        correction_z_.resize(correction_rows_.rows() / 2 + 1, ny);
+    }
+    if (correction_offsets_.size() < 3 * k)
+        correction_offsets_.resize(3 * k);
+    if (weighted_correction_.rows() < k || weighted_correction_.cols() < rows)
+        weighted_correction_.resize(std::max<Eigen::Index>(weighted_correction_.rows(), k),
+                                    std::max(weighted_correction_.cols(), rows));
+    if (correction_gram_.rows() < k)
+        correction_gram_.resize(k, k);
+    correction_product_.resize(ny, ny); // (allocates only when ny changes)
+
+    auto KW = weighted_correction_.topLeftCorner(k, rows);
+    KW.noalias() = correction.K.leftCols(k).transpose() * W.asDiagonal();
+    auto U = correction_rows_.topRows(k);
+    auto V = correction_rows_.middleRows(k, k);
+    auto u = correction_offsets_.head(k);
+    auto KWa = correction_offsets_.segment(k, k);
+    auto Gu = correction_offsets_.segment(2 * k, k);
+    correction_columns_.assign(1, Segment{0, static_cast<int>(correction.B.cols())});
+    mapThroughP(correction.B.topRows(k), correction_columns_, U, u);
+    u -= correction.b.head(k);
+    mapThroughP(KW, columns, V, KWa);
+    KWa.noalias() += KW * f;
+    auto G = correction_gram_.topLeftCorner(k, k);
+    G.noalias() = KW * correction.K.leftCols(k);
+
+    Gu.noalias() = G * u;
+    Gu -= KWa;
+    g.head(ny).noalias() += w * (U.transpose() * Gu);
+    g.head(ny).noalias() -= w * (V.transpose() * u);
+    auto Z = correction_z_.topRows(k);
+    Z.noalias() = 0.5 * G * U;
+    Z -= V;
+    correction_product_.noalias() = U.transpose() * Z;
+    H.topLeftCorner(ny, ny) += w * (correction_product_ + correction_product_.transpose());
+}
+
 int QPAssembler::addDenseRows(int first_row, Eigen::VectorXd& g)
 {
     // sum_k omega_k (P_k' P_k, P_k' p_k) + P_k' phi_k, with omega the summed
@@ -409,6 +495,10 @@ ReturnCode QPAssembler::build(int size, const std::vector<WeightedRows>* shared,
                               const std::vector<WeightedRows>& cost, const std::vector<BoundedRows>& constraints)
 {
     shared_cost_built_ = false;
+    for (const auto* tasks : {shared, &cost})
+        if (tasks)
+            if (const ReturnCode code = checkCorrections(*tasks, size); code != ReturnCode::Success)
+                return code;
     if (gatherDetermined(constraints)) {
         classified_size_ = -1;
         // A column is given by one block at most.
@@ -656,6 +746,8 @@ void QPAssembler::addCost(const std::vector<WeightedRows>& cost, Eigen::MatrixXd
         const auto& norm = *task.function;
         if (norm.isIdentity()) {
             addIdentityTask(w, norm.getNormWeights(), norm.f(), *task.columns, H, g);
+            if (task.correction)
+                addCorrection(w, norm.getNormWeights(), norm.f(), *task.columns, *task.correction, H, g);
             continue;
         }
         const int rows = norm.rows();
@@ -694,6 +786,8 @@ ReturnCode QPAssembler::buildLowerLevelCost(const std::vector<WeightedRows>& cos
         error_ = "a lower level of a cascade was built after a first level without a shared cost";
         return ReturnCode::InvalidInput;
     }
+    if (const ReturnCode code = checkCorrections(cost, static_cast<int>(offset_.size())); code != ReturnCode::Success)
+        return code;
     H = shared_hessian_;
     g = shared_gradient_;
     addCost(cost, H, g);

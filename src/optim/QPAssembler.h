@@ -154,6 +154,14 @@ private:
     /// dense_weight_ and dense_target_ on dense ones.
     void addIdentityTask(double w, const Eigen::VectorXd& W, const Eigen::VectorXd& f,
                          const std::vector<Segment>& columns, Eigen::MatrixXd& H, Eigen::VectorXd& g);
+    /// The part of an identity task's low-rank correction (its weight w, its
+    /// W and f on the columns `columns`): rank-k terms on H and g.
+    void addCorrection(double w, const Eigen::VectorXd& W, const Eigen::VectorXd& f,
+                       const std::vector<Segment>& columns, const LowRankCorrection& correction, Eigen::MatrixXd& H,
+                       Eigen::VectorXd& g);
+    /// InvalidInput, and error() saying which and why, for a correction that
+    /// cannot be read (WeightedRows::correction) on X of `size` entries.
+    ReturnCode checkCorrections(const std::vector<WeightedRows>& cost, int size);
     /// The identity tasks' part on dense rows: g, and their weighted rows in
     /// cost_rows_ from `first_row`; returns how many.
     int addDenseRows(int first_row, Eigen::VectorXd& g);
@@ -213,6 +221,12 @@ private:
     std::vector<TaskRows> task_rows_;
     Eigen::MatrixXd soft_rows_;     ///< a soft constraint's C P
     Eigen::VectorXd soft_offset_;   ///< and its C p
+    // An identity task's low-rank correction (addCorrection): U = B P and
+    // V = K'W S P, their offsets, K'W, G = K'W K, Z and U'Z.
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> correction_rows_, correction_z_;
+    Eigen::VectorXd correction_offsets_;
+    Eigen::MatrixXd weighted_correction_, correction_gram_, correction_product_;
+    std::vector<Segment> correction_columns_;
     Eigen::VectorXd dense_weight_, dense_target_; ///< per dense row of P: sum of w W, of w W f
     bool dense_weighted_ = false;                 ///< whether any has a weight
     mutable Eigen::MatrixXd gathered_; ///< mapThroughP's columns of C on dense rows of P

@@ -79,8 +79,20 @@ bool beyondAcceleration(const WeightedRows& task, int nv)
 }
 } // namespace
 
-void GeneralizedProjectors::leastAcceleration(Prioritised& p)
+void GeneralizedProjectors::leastAcceleration(Prioritised& p) const
 {
+    // An identity task asks for dnu = -f on its columns of weight > 0 (its
+    // rows are unit rows there: the forward substitution below gives that).
+    if (p.task->function->isIdentity()) {
+        p.desired.setZero();
+        const auto& norm = *p.task->function;
+        int row = 0;
+        for (const auto& segment : *p.task->columns)
+            for (int c = 0; c < segment.size; ++c, ++row)
+                if (segment.start + c < nv_ && p.sqrt_weights[row] > 0.0)
+                    p.desired[segment.start + c] = -norm.f()[row];
+        return;
+    }
     // W^1/2 E_a = L Q (Gram-Schmidt), so dnu* = Q' z with L z = -W^1/2 f by
     // forward substitution: the least acceleration meeting the independent
     // rows (a dependent row, L_ii = 0, takes what the rows before it give).
@@ -147,6 +159,27 @@ void GeneralizedProjectors::seeThroughProjector(Prioritised& p)
     p.seen_offset.noalias() += EBA * Bd;
 }
 
+void GeneralizedProjectors::correctIdentityTask(Prioritised& p)
+{
+    // E_a P = S - (S B' A) B on dnu and the view's offset W^1/2 (f + S B'A B
+    // dnu*): the task's own rows less K (B dnu - b), K = S B' A, b = B dnu*.
+    const int k = p.above_rows;
+    auto& c = p.correction;
+    c.rank = k;
+    const auto B = p.above.topRows(k);
+    c.B.topRows(k) = B;
+    c.b.head(k).noalias() = B * p.desired;
+    int row = 0;
+    for (const auto& segment : *p.task->columns)
+        for (int i = 0; i < segment.size; ++i, ++row) {
+            const int col = segment.start + i;
+            if (col < nv_)
+                c.K.row(row).head(k) = B.col(col).transpose().cwiseProduct(p.above_alpha.head(k).transpose());
+            else
+                c.K.row(row).head(k).setZero();
+        }
+}
+
 WeightedRows GeneralizedProjectors::viewOf(Prioritised& p) const
 {
     // E = [W^1/2 E_a P | W^1/2 E_r] on dnu then the rest of X (or dnu alone),
@@ -188,25 +221,27 @@ const std::vector<WeightedRows>& GeneralizedProjectors::project(const Formulatio
         p.index = t;
         const auto& norm = *task.function;
         const int rows = norm.rows();
-        p.on_acceleration.setZero(rows, nv_);
-        p.on_rest.setZero(rows, rest_of_x);
-        int offset = 0;
-        for (const auto& segment : *task.columns) {
-            for (int c = 0; c < segment.size; ++c) {
-                const int col = segment.start + c;
-                if (col < nv_)
-                    p.on_acceleration.col(col) = norm.E().col(offset + c);
-                else
-                    p.on_rest.col(col - nv_) = norm.E().col(offset + c);
-            }
-            offset += segment.size;
-        }
-        // Into a vector first: a replicated expression is evaluated into a
-        // temporary (an allocation).
         p.sqrt_weights = norm.getNormWeights().cwiseSqrt();
-        p.on_acceleration.array().colwise() *= p.sqrt_weights.array();
-        p.on_rest.array().colwise() *= p.sqrt_weights.array();
         p.offset = p.sqrt_weights.cwiseProduct(norm.f());
+        if (!norm.isIdentity()) { // (an identity task's view is a correction of its own rows)
+            p.on_acceleration.setZero(rows, nv_);
+            p.on_rest.setZero(rows, rest_of_x);
+            int offset = 0;
+            for (const auto& segment : *task.columns) {
+                for (int c = 0; c < segment.size; ++c) {
+                    const int col = segment.start + c;
+                    if (col < nv_)
+                        p.on_acceleration.col(col) = norm.E().col(offset + c);
+                    else
+                        p.on_rest.col(col - nv_) = norm.E().col(offset + c);
+                }
+                offset += segment.size;
+            }
+            // Into a vector first: a replicated expression is evaluated into a
+            // temporary (an allocation).
+            p.on_acceleration.array().colwise() *= p.sqrt_weights.array();
+            p.on_rest.array().colwise() *= p.sqrt_weights.array();
+        }
         p.basis.resize(rows, nv_);
         p.in_basis.resize(rows, rows);
         all_rows += rows;
@@ -214,18 +249,24 @@ const std::vector<WeightedRows>& GeneralizedProjectors::project(const Formulatio
     stack_.resize(all_rows, nv_);
     along_.resize(all_rows);
     for (auto& p : prioritised_) {
-        const auto rows = p.on_acceleration.rows();
+        const int rows = p.task->rows();
         p.above.resize(all_rows, nv_);
         p.above_alpha.resize(all_rows);
-        p.along_above.resize(rows, all_rows);
-        p.desired_above.resize(all_rows);
         p.coordinates.resize(rows);
         p.desired.resize(nv_);
+        if (p.task->function->isIdentity()) {
+            p.correction.K.resize(rows, all_rows);
+            p.correction.B.resize(all_rows, nv_);
+            p.correction.b.resize(all_rows);
+            continue;
+        }
+        p.along_above.resize(rows, all_rows);
+        p.desired_above.resize(all_rows);
         p.seen.resize(rows, nv_);
         p.seen_offset.resize(rows);
         const int cols = beyondAcceleration(*p.task, nv_) ? formulation.size : nv_;
         if (p.view.rows() != rows || p.view.cols() != cols)
-            p.view.resize(static_cast<int>(rows), cols);
+            p.view.resize(rows, cols);
         p.view_columns.assign(1, Segment{0, cols});
     }
 
@@ -236,15 +277,17 @@ const std::vector<WeightedRows>& GeneralizedProjectors::project(const Formulatio
                 alpha_(i, j) =
                     std::clamp(formulation.priorities(prioritised_[i].index, prioritised_[j].index), 0.0, 1.0);
     // Orthonormal rows for the tasks above or below another (the others are
-    // given as they are and project nothing).
+    // given as they are and project nothing); an identity task needs them
+    // only above another, to be stacked into its projector.
     for (int i = 0; i < count; ++i) {
         Prioritised& p = prioritised_[i];
-        if ((alpha_.row(i).array() <= 0.0).all() && (alpha_.col(i).array() <= 0.0).all())
-            continue;
-        if (p.task->function->isIdentity())
-            unitRows(*p.task, p.sqrt_weights, nv_, p.basis, p.in_basis);
-        else
+        const bool above = (alpha_.col(i).array() > 0.0).any();
+        if (p.task->function->isIdentity()) {
+            if (above)
+                unitRows(*p.task, p.sqrt_weights, nv_, p.basis, p.in_basis);
+        } else if (above || (alpha_.row(i).array() > 0.0).any()) {
             orthonormaliseRows(p.on_acceleration, p.basis, residual_, along_, &p.in_basis);
+        }
     }
 
     // Every task as it is, but those with a task above them: their view (a
@@ -266,6 +309,11 @@ const std::vector<WeightedRows>& GeneralizedProjectors::project(const Formulatio
         }
         generalizedProjector(i);
         leastAcceleration(p);
+        if (task.function->isIdentity()) {
+            correctIdentityTask(p);
+            cost_.push_back({task.function, task.columns, task.weight, task.level, task.name, &p.correction});
+            continue;
+        }
         seeThroughProjector(p);
         cost_.push_back(viewOf(p));
     }

@@ -58,8 +58,12 @@ public:
     ///     w || W^1/2 (E_a P dnu + E_r r + f) + W^1/2 E_a (I - P) dnu* ||^2,
     /// E_a its columns on dnu, E_r those on the rest r of X, dnu* =
     /// (W^1/2 E_a)^+ (-W^1/2 f) the least acceleration it asks for (up to a
-    /// constant when E_a has dependent rows). No allocation after a task's
-    /// first cycle, whatever the priorities do.
+    /// constant when E_a has dependent rows). An identity task (a posture)
+    /// keeps its own rows with a correction of the rank of the rows above it
+    /// (WeightedRows::correction): its view is S (I - B'AB) dnu, the identity
+    /// less K B with K = S B'A, which the assembler adds as products of that
+    /// rank rather than as rows x nv dense rows. No allocation after a
+    /// task's first cycle, whatever the priorities do.
     const std::vector<WeightedRows>& project(const Formulation& formulation);
 
 private:
@@ -67,8 +71,8 @@ private:
     struct Prioritised {
         const WeightedRows* task;
         int index;                       ///< in the formulation's tasks
-        Eigen::MatrixXd on_acceleration; ///< W^1/2 E_a (rows x nv)
-        Eigen::MatrixXd on_rest;         ///< W^1/2 E on X's other columns
+        Eigen::MatrixXd on_acceleration; ///< W^1/2 E_a (rows x nv; not for an identity task)
+        Eigen::MatrixXd on_rest;         ///< W^1/2 E on X's other columns (the same)
         Eigen::VectorXd sqrt_weights;    ///< W^1/2 (its diagonal)
         Eigen::VectorXd offset;          ///< W^1/2 f
         Rows basis;                      ///< Q: orthonormal rows (zero for a dependent one)
@@ -84,14 +88,19 @@ private:
         Eigen::VectorXd seen_offset;     ///< the view's offset
         math::WeightedEuclidianNormFunction view; ///< [W^1/2 E_a P | W^1/2 E_r], its offset, W = 1
         std::vector<Segment> view_columns;        ///< dnu, or all of X
+        LowRankCorrection correction;             ///< an identity task's view: its rows less K (B dnu - b)
     };
     /// B and A of task `own`: P = I - B' A B (those of an earlier task
     /// with the same tasks above it, at the same alphas, when there is one).
     void generalizedProjector(int own);
-    /// dnu* of a task, from its orthonormal rows.
-    static void leastAcceleration(Prioritised& p);
+    /// dnu* of a task, from its orthonormal rows (an identity task's directly).
+    void leastAcceleration(Prioritised& p) const;
     /// The view's rows and offset.
     static void seeThroughProjector(Prioritised& p);
+    /// An identity task's view, its own rows corrected: E_a P = S - (S B'A) B
+    /// is the identity less rank k (the rows above), kept so for the
+    /// assembler instead of rows x nv dense rows.
+    void correctIdentityTask(Prioritised& p);
     /// The view as rows on its columns, with the task's weight.
     WeightedRows viewOf(Prioritised& p) const;
 

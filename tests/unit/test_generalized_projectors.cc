@@ -1,12 +1,14 @@
 // GeneralizedProjectors: a task whose E is the identity (the posture's
-// kind) takes its orthonormal rows as they are, without Gram-Schmidt; what
-// the QP sees of it and of the task it is above must be what the same task
-// written with an explicit identity E, through Gram-Schmidt, gives.
+// kind) takes its orthonormal rows as they are, without Gram-Schmidt, and is
+// seen as its own rows with a low-rank correction; what the QP sees of it
+// and of the task it is above must be what the same task written with an
+// explicit identity E, through Gram-Schmidt and dense rows, gives.
 #include "strategy/GeneralizedProjectors.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
+#include <utility>
 
 using namespace orca;
 
@@ -47,6 +49,28 @@ struct TwoTasks {
             0.8, 0.0;                      // and the general task above it, more
     }
 };
+
+/// A task's view as dense rows on X, weighted, and its offset:
+/// W^1/2 (E_S - K B_C) and W^1/2 (f + K b), the correction's part zero
+/// without one.
+std::pair<Eigen::MatrixXd, Eigen::VectorXd> denseView(const optim::WeightedRows& rows)
+{
+    const auto& norm = *rows.function;
+    Eigen::MatrixXd E = Eigen::MatrixXd::Zero(norm.rows(), kSize);
+    int offset = 0;
+    for (const auto& segment : *rows.columns) {
+        E.middleCols(segment.start, segment.size) = norm.E().middleCols(offset, segment.size);
+        offset += segment.size;
+    }
+    Eigen::VectorXd f = norm.f();
+    if (const auto* c = rows.correction) {
+        const int k = c->rank;
+        E.leftCols(c->B.cols()) -= c->K.leftCols(k) * c->B.topRows(k);
+        f += c->K.leftCols(k) * c->b.head(k);
+    }
+    const Eigen::VectorXd sqrt_w = norm.getNormWeights().cwiseSqrt();
+    return {sqrt_w.asDiagonal() * E, sqrt_w.cwiseProduct(f)};
+}
 } // namespace
 
 TEST(GeneralizedProjectors, AnIdentityTaskSeesAndProjectsAsItsExplicitForm)
@@ -60,20 +84,24 @@ TEST(GeneralizedProjectors, AnIdentityTaskSeesAndProjectsAsItsExplicitForm)
     const auto& seen_explicit = b.project(explicit_.formulation);
     ASSERT_EQ(seen_flagged.size(), 3u); // the regularisation, then each task's view
     ASSERT_EQ(seen_explicit.size(), 3u);
+    // The identity task's view is a correction of its own rows; the explicit
+    // one is dense.
+    EXPECT_EQ(seen_flagged[2].function, &flagged.selection);
+    ASSERT_NE(seen_flagged[2].correction, nullptr);
+    EXPECT_GT(seen_flagged[2].correction->rank, 0);
+    EXPECT_EQ(seen_explicit[2].correction, nullptr);
     for (std::size_t k = 1; k < 3; ++k) {
-        const auto& E = seen_flagged[k].function->E();
-        const auto& expected = seen_explicit[k].function->E();
-        ASSERT_EQ(E.rows(), expected.rows()) << k;
-        ASSERT_EQ(E.cols(), expected.cols()) << k;
-        EXPECT_LT((E - expected).cwiseAbs().maxCoeff(), 1e-12) << "task " << k;
-        EXPECT_LT((seen_flagged[k].function->f() - seen_explicit[k].function->f()).cwiseAbs().maxCoeff(), 1e-12)
-            << "task " << k;
+        const auto [E, f] = denseView(seen_flagged[k]);
+        const auto [expected_E, expected_f] = denseView(seen_explicit[k]);
+        EXPECT_LT((E - expected_E).cwiseAbs().maxCoeff(), 1e-12) << "task " << k;
+        EXPECT_LT((f - expected_f).cwiseAbs().maxCoeff(), 1e-12) << "task " << k;
+        EXPECT_EQ(seen_flagged[k].weight, seen_explicit[k].weight) << "task " << k;
     }
     // Each task is seen through a projector that is not the identity: its
     // view differs from its own rows W^1/2 E on dnu.
     const Eigen::MatrixXd general = flagged.general.getNormWeights().cwiseSqrt().asDiagonal() * flagged.general.E();
     Eigen::MatrixXd selection = Eigen::MatrixXd::Zero(3, kAccelerations);
     selection.middleCols(1, 3) = flagged.selection.getNormWeights().cwiseSqrt().asDiagonal().toDenseMatrix();
-    EXPECT_GT((seen_flagged[1].function->E().leftCols(kAccelerations) - general).cwiseAbs().maxCoeff(), 1e-3);
-    EXPECT_GT((seen_flagged[2].function->E().leftCols(kAccelerations) - selection).cwiseAbs().maxCoeff(), 1e-3);
+    EXPECT_GT((denseView(seen_flagged[1]).first.leftCols(kAccelerations) - general).cwiseAbs().maxCoeff(), 1e-3);
+    EXPECT_GT((denseView(seen_flagged[2]).first.leftCols(kAccelerations) - selection).cwiseAbs().maxCoeff(), 1e-3);
 }
