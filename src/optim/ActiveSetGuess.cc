@@ -120,29 +120,35 @@ bool ActiveSetGuess::solve(const Problem& problem, const Eigen::MatrixXd& H, con
     w = g;
     math::solveLowerInPlace(L, w);
 
+    // First the active set remembered, this QP's (or this level's) last
+    // one: from cycle to cycle it changes by a row or two, where the point
+    // given may have many more at their bound (a level above's optimum
+    // holds rows that the level below lets go). Then the set at `at`.
     const Eigen::Index capacity = n - held;
-    if (gather(problem, at, capacity, at_) && solveRepairing(problem, G, h, at_, u)) {
-        remembered_ = at_; // (within the reserved capacity)
-        remembered_n_ = n;
-        remembered_m_ = m;
-        return true;
+    if (remembered_n_ == n && remembered_m_ == m && static_cast<Eigen::Index>(remembered_.size()) <= capacity) {
+        at_ = remembered_; // (within the reserved capacity)
+        if (solveRepairing(problem, G, h, at_, u)) {
+            remembered_ = at_;
+            return true;
+        }
     }
-    if (remembered_.empty() || remembered_n_ != n || remembered_m_ != m ||
-        static_cast<Eigen::Index>(remembered_.size()) > capacity || !solveRepairing(problem, G, h, remembered_, u))
+    if (!gather(problem, at, capacity, at_) || !solveRepairing(problem, G, h, at_, u))
         return false;
-    // The remembered set held: what is active at u is this cycle's.
-    if (!gather(problem, u, capacity, remembered_))
-        remembered_.clear();
+    remembered_ = at_;
+    remembered_n_ = n;
+    remembered_m_ = m;
     return true;
 }
 
 void ActiveSetGuess::remember(const Problem& problem, const Eigen::VectorXd& solution, Eigen::Index held)
 {
-    remembered_n_ = problem.getNumberOfVariables();
-    remembered_m_ = problem.getNumberOfConstraints();
-    if (solution.size() != C_.cols() || Au_.size() < remembered_m_ ||
-        !gather(problem, solution, remembered_n_ - held, remembered_))
-        remembered_.clear();
+    const Eigen::Index n = problem.getNumberOfVariables();
+    const Eigen::Index m = problem.getNumberOfConstraints();
+    const bool gathered =
+        solution.size() == C_.cols() && Au_.size() >= m && gather(problem, solution, n - held, remembered_);
+    // (an empty set is an active set too: nothing remembered is marked by the sizes)
+    remembered_n_ = gathered ? n : -1;
+    remembered_m_ = gathered ? m : -1;
 }
 
 bool ActiveSetGuess::solveRepairing(const Problem& problem, const Eigen::Ref<const Eigen::MatrixXd>& G,

@@ -9,9 +9,10 @@
 namespace orca::optim {
 
 /// A QP solved by guessing its active set, for when good guesses are at
-/// hand: the constraints at a bound at a given point (for a level of a
-/// cascade, the level above's solution; for a controller's QP, the last
-/// cycle's), else the active set of the last solution remembered. The
+/// hand: the active set of the last solution remembered (the last cycle's
+/// of this QP, or of this level of a cascade), else the constraints at a
+/// bound at a given point (for a level of a cascade, the level above's
+/// solution; for a controller's QP, the last cycle's). The
 /// guessed rows are held as equalities,
 ///     min 1/2 u'H u + g'u  s.t.  C u = d,
 /// solved through the Cholesky factor of H (H = L L', Y = L^-1 C',
@@ -34,8 +35,8 @@ namespace orca::optim {
 class ActiveSetGuess {
 public:
     /// The minimiser into u (of the problem's size already) when the active
-    /// set at `at`, or the one remembered for a problem of these sizes, is
-    /// the optimum's.
+    /// set remembered for a problem of these sizes, or the one at `at`, is
+    /// the optimum's (either repaired a few times).
     bool solve(const Problem& problem, const Eigen::VectorXd& at, Eigen::VectorXd& u)
     {
         return solve(problem, problem.getHessian(), problem.getGradient(), Eigen::MatrixXd(), Eigen::VectorXd(), at, u);
@@ -80,7 +81,7 @@ private:
                         const Eigen::Ref<const Eigen::VectorXd>& h, std::vector<Active>& active, Eigen::VectorXd& u);
 
     std::vector<Active> at_, remembered_;
-    Eigen::Index remembered_n_ = -1, remembered_m_ = -1; ///< the sizes of the problem remembered_ is of
+    Eigen::Index remembered_n_ = -1, remembered_m_ = -1; ///< the sizes of the problem remembered_ is of (-1: none)
     // n x n, n: the variables (k <= n rows held: G's, then the active ones;
     // their first k rows or columns).
     Eigen::MatrixXd L_;              ///< H's Cholesky factor

@@ -20,7 +20,7 @@ namespace orca::optim {
 /// the levels below.
 ///
 /// A lower level is first solved by guessing its active set
-/// (ActiveSetGuess: the one above's at v, else its own last one), the rows
+/// (ActiveSetGuess: its own last one, else the one above's at v), the rows
 /// of the levels above held with it, which most often holds; when the guess
 /// fails the optimality conditions (and for the first problem of each size)
 /// the held rows are eliminated (LowerLevelElimination) and the level's
@@ -40,9 +40,10 @@ private:
 
     std::vector<int> levels_; ///< this cycle's levels, highest first
     /// A level below the first: its backend, keeping its warm start, a guess
-    /// of its active set (most often the one above's at v_), tried first,
-    /// and the elimination of its held rows, made for the backend (or when
-    /// the solved problem is asked for); each with buffers of its own sizes.
+    /// of its active set (its own last one, else the one above's at v_),
+    /// tried first, and the elimination of its held rows, made for the
+    /// backend (or when the solved problem is asked for); each with buffers
+    /// of its own sizes.
     struct LowerLevel {
         std::unique_ptr<QPSolver> solver;
         ActiveSetGuess guess;

@@ -1,11 +1,11 @@
 // ActiveSetGuess: a guess is kept only when it is the optimum. On a QP with
 // active inequalities (RowsFixture's, tightened), every accepted guess is
 // eiquadprog's minimiser, the guess at the minimiser itself is accepted, a
-// remembered active set serves when the point gives a wrong one, wrong
-// guesses are refused, and so is a remembered equality that has opened; a
-// guess missing the optimum's rows is repaired (each violated one held in
-// turn) up to the minimiser; rows held as equalities give the minimiser
-// their elimination gives.
+// remembered active set (an empty one too) serves when the point gives a
+// wrong one, wrong guesses are refused, and so is a remembered equality
+// that has opened; a guess missing the optimum's rows is repaired (each
+// violated one held in turn) up to the minimiser; rows held as equalities
+// give the minimiser their elimination gives.
 #include "RowsFixture.h"
 
 #include "optim/ActiveSetGuess.h"
@@ -133,6 +133,33 @@ TEST(ActiveSetGuess, ARememberedActiveSetServesWhenThePointGivesAWrongOne)
     guess.remember(qp.problem(), qp.minimiser);
     ASSERT_TRUE(guess.solve(qp.problem(), far, u));
     EXPECT_LT((u - qp.minimiser).norm(), 1e-9 * (1.0 + qp.minimiser.norm()));
+}
+
+TEST(ActiveSetGuess, AnEmptyRememberedActiveSetIsAnActiveSet)
+{
+    // Loose rows and bounds: none is active at the minimiser, and the set
+    // remembered there is empty; it is still the optimum's, and serves
+    // where the point's set (every row it violates) is wrong.
+    test::RowsFixture rows;
+    rows.inequality.lowerBound().setConstant(-1e3);
+    rows.inequality.upperBound().setConstant(1e3);
+    rows.bound.lowerBound().setConstant(-1e3);
+    rows.bound.upperBound().setConstant(1e3);
+    optim::QPAssembler assembler;
+    ASSERT_EQ(assembler.build(test::RowsFixture::kSize, rows.cost(), rows.constraints()), optim::ReturnCode::Success);
+    const auto& qp = assembler.problem();
+    auto solver = optim::QPSolver::create(optim::QPSolverImplType::eiquadprog);
+    ASSERT_EQ(solver->solve(qp), optim::ReturnCode::Success);
+    const Eigen::VectorXd minimiser = solver->getPrimalSolution();
+    const auto n = qp.getNumberOfVariables();
+    optim::ActiveSetGuess guess;
+    guess.reserve(n, qp.getNumberOfConstraints());
+    Eigen::VectorXd u(n);
+    const Eigen::VectorXd far = Eigen::VectorXd::Constant(n, 1e4);
+    EXPECT_FALSE(guess.solve(qp, far, u)) << "nothing remembered yet, and the point's set is wrong";
+    guess.remember(qp, minimiser);
+    ASSERT_TRUE(guess.solve(qp, far, u));
+    EXPECT_LT((u - minimiser).norm(), 1e-9 * (1.0 + minimiser.norm()));
 }
 
 TEST(ActiveSetGuess, ARememberedEqualityThatHasOpenedIsRefused)
