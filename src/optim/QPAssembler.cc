@@ -377,9 +377,9 @@ void QPAssembler::addIdentityTask(double w, const Eigen::VectorXd& W, const Eige
     });
 }
 
-void QPAssembler::addCorrection(double w, const Eigen::VectorXd& W, const Eigen::VectorXd& f,
-                                const std::vector<Segment>& columns, const LowRankCorrection& correction,
-                                Eigen::MatrixXd& H, Eigen::VectorXd& g)
+int QPAssembler::addCorrection(double w, const Eigen::VectorXd& W, const Eigen::VectorXd& f,
+                               const std::vector<Segment>& columns, const LowRankCorrection& correction,
+                               int first_row, int first_subtracted, Eigen::VectorXd& g)
 {
     // With the identity task on y, A y + a (A = S P, a = S p + f), and
     // U y + u = B x_C - b: w || A y + a - K (U y + u) ||^2_W is the identity
@@ -388,15 +388,17 @@ void QPAssembler::addCorrection(double w, const Eigen::VectorXd& W, const Eigen:
     //     g += w (U' (G u - K'W a) - V' u),
     // with V = K'W A and G = K'W K: products of rank k, where the rows
     // A - K U made dense would each be mapped through P and into the Gram.
+    // H's part is a difference of Grams, for addGram's kernel:
+    //     2 (U_r'Z_r + Z_r'U_r) = P_r'P_r - Q_r'Q_r,  P_r, Q_r = s U_r +- Z_r / s,
+    // rows sqrt(w/2) P_r into R after first_row, sqrt(w/2) Q_r into the
+    // subtracted rows after first_subtracted; s = (|Z_r| / |U_r|)^1/2 gives
+    // P_r and Q_r one size, so that their difference loses no more than the
+    // product would. Returns k.
     const int k = correction.rank;
     const auto ny = dense_rows_.cols();
-    if (k == 0)
-        return;
     const auto rows = W.size();
-    if (correction_rows_.rows() < 2 * k || correction_rows_.cols() != ny) {
+    if (correction_rows_.rows() < 2 * k || correction_rows_.cols() != ny)
         correction_rows_.resize(std::max<Eigen::Index>(correction_rows_.rows(), 2 * k), ny);
-        correction_z_.resize(correction_rows_.rows() / 2 + 1, ny);
-    }
     if (correction_offsets_.size() < 3 * k)
         correction_offsets_.resize(3 * k);
     if (weighted_correction_.rows() < k || weighted_correction_.cols() < rows)
@@ -404,7 +406,6 @@ void QPAssembler::addCorrection(double w, const Eigen::VectorXd& W, const Eigen:
                                     std::max(weighted_correction_.cols(), rows));
     if (correction_gram_.rows() < k)
         correction_gram_.resize(k, k);
-    correction_product_.resize(ny, ny); // (allocates only when ny changes)
 
     auto KW = weighted_correction_.topLeftCorner(k, rows);
     KW.noalias() = correction.K.leftCols(k).transpose() * W.asDiagonal();
@@ -425,11 +426,20 @@ void QPAssembler::addCorrection(double w, const Eigen::VectorXd& W, const Eigen:
     Gu -= KWa;
     g.head(ny).noalias() += w * (U.transpose() * Gu);
     g.head(ny).noalias() -= w * (V.transpose() * u);
-    auto Z = correction_z_.topRows(k);
+    auto Z = cost_rows_.middleRows(first_row, k); // Z, then P there
     Z.noalias() = 0.5 * G * U;
     Z -= V;
-    correction_product_.noalias() = U.transpose() * Z;
-    H.topLeftCorner(ny, ny) += w * (correction_product_ + correction_product_.transpose());
+    const double half = std::sqrt(0.5 * w);
+    for (int r = 0; r < k; ++r) {
+        const double norm_u = U.row(r).norm(), norm_z = Z.row(r).norm();
+        const double s = norm_u > 0.0 && norm_z > 0.0 ? std::sqrt(norm_z / norm_u) : 1.0;
+        auto P = Z.row(r);
+        auto Q = subtracted_rows_.row(first_subtracted + r);
+        Q = (half / s) * Z.row(r);          // sqrt(w/2) Z_r / s
+        P = (half * s) * U.row(r) + Q;      // sqrt(w/2) (s U_r + Z_r / s)
+        Q = P - 2.0 * Q;                    // sqrt(w/2) (s U_r - Z_r / s)
+    }
+    return k;
 }
 
 int QPAssembler::addDenseRows(int first_row, Eigen::VectorXd& g)
@@ -724,10 +734,16 @@ void QPAssembler::addCost(const std::vector<WeightedRows>& cost, Eigen::MatrixXd
     // no cost here.
     const auto ny = dense_rows_.cols();
     const auto dense_rows = dense_rows_.rows();
-    int general_rows = 0;
-    for (const auto& task : cost)
+    int general_rows = 0, subtracted_rows = 0;
+    for (const auto& task : cost) {
         if (!task.function->isIdentity())
             general_rows += task.rows();
+        else if (task.correction)
+            subtracted_rows += task.correction->rank; // and as many rows in R
+    }
+    general_rows += subtracted_rows;
+    if (subtracted_rows_.rows() < subtracted_rows || subtracted_rows_.cols() != ny)
+        subtracted_rows_.resize(std::max<Eigen::Index>(subtracted_rows_.rows(), subtracted_rows), ny);
     // The levels of a cascade have different tasks on the same y: the
     // buffers only grow, so that alternating levels do not reallocate them.
     if (cost_rows_.rows() < general_rows + dense_rows || cost_rows_.cols() != ny)
@@ -738,7 +754,7 @@ void QPAssembler::addCost(const std::vector<WeightedRows>& cost, Eigen::MatrixXd
     dense_target_.setZero(dense_rows);
     dense_weighted_ = false;
     task_rows_.clear(); // (within the capacity of the largest level seen)
-    int r_rows = 0;
+    int r_rows = 0, q_rows = 0;
     for (const auto& task : cost) {
         const double w = task.weight;
         if (w == 0.0 || ny == 0) // with no y left, the cost is a constant
@@ -746,8 +762,12 @@ void QPAssembler::addCost(const std::vector<WeightedRows>& cost, Eigen::MatrixXd
         const auto& norm = *task.function;
         if (norm.isIdentity()) {
             addIdentityTask(w, norm.getNormWeights(), norm.f(), *task.columns, H, g);
-            if (task.correction)
-                addCorrection(w, norm.getNormWeights(), norm.f(), *task.columns, *task.correction, H, g);
+            if (task.correction) {
+                const int k = addCorrection(w, norm.getNormWeights(), norm.f(), *task.columns, *task.correction,
+                                            r_rows, q_rows, g);
+                r_rows += k;
+                q_rows += k;
+            }
             continue;
         }
         const int rows = norm.rows();
@@ -767,6 +787,8 @@ void QPAssembler::addCost(const std::vector<WeightedRows>& cost, Eigen::MatrixXd
     if (r_rows == 0)
         return;
     math::addGram(cost_rows_.topRows(r_rows), H.topLeftCorner(ny, ny));
+    if (q_rows > 0)
+        math::addGram(subtracted_rows_.topRows(q_rows), H.topLeftCorner(ny, ny), -1.0);
 }
 
 bool QPAssembler::weightedRowsOf(const WeightedRows& task, Eigen::Ref<Eigen::MatrixXd> out) const

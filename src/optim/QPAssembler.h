@@ -155,10 +155,12 @@ private:
     void addIdentityTask(double w, const Eigen::VectorXd& W, const Eigen::VectorXd& f,
                          const std::vector<Segment>& columns, Eigen::MatrixXd& H, Eigen::VectorXd& g);
     /// The part of an identity task's low-rank correction (its weight w, its
-    /// W and f on the columns `columns`): rank-k terms on H and g.
-    void addCorrection(double w, const Eigen::VectorXd& W, const Eigen::VectorXd& f,
-                       const std::vector<Segment>& columns, const LowRankCorrection& correction, Eigen::MatrixXd& H,
-                       Eigen::VectorXd& g);
+    /// W and f on the columns `columns`): its terms on g, and on H as k rows
+    /// of R from `first_row` less the Gram of k rows of subtracted_rows_
+    /// from `first_subtracted`. Returns k.
+    int addCorrection(double w, const Eigen::VectorXd& W, const Eigen::VectorXd& f,
+                      const std::vector<Segment>& columns, const LowRankCorrection& correction, int first_row,
+                      int first_subtracted, Eigen::VectorXd& g);
     /// InvalidInput, and error() saying which and why, for a correction that
     /// cannot be read (WeightedRows::correction) on X of `size` entries.
     ReturnCode checkCorrections(const std::vector<WeightedRows>& cost, int size);
@@ -222,10 +224,11 @@ private:
     Eigen::MatrixXd soft_rows_;     ///< a soft constraint's C P
     Eigen::VectorXd soft_offset_;   ///< and its C p
     // An identity task's low-rank correction (addCorrection): U = B P and
-    // V = K'W S P, their offsets, K'W, G = K'W K, Z and U'Z.
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> correction_rows_, correction_z_;
+    // V = K'W S P, their offsets, K'W, G = K'W K, and the rows whose Gram
+    // H loses.
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> correction_rows_, subtracted_rows_;
     Eigen::VectorXd correction_offsets_;
-    Eigen::MatrixXd weighted_correction_, correction_gram_, correction_product_;
+    Eigen::MatrixXd weighted_correction_, correction_gram_;
     std::vector<Segment> correction_columns_;
     Eigen::VectorXd dense_weight_, dense_target_; ///< per dense row of P: sum of w W, of w W f
     bool dense_weighted_ = false;                 ///< whether any has a weight
