@@ -397,15 +397,17 @@ int QPAssembler::addCorrection(double w, const Eigen::VectorXd& W, const Eigen::
     const int k = correction.rank;
     const auto ny = dense_rows_.cols();
     const auto rows = W.size();
-    if (correction_rows_.rows() < 2 * k || correction_rows_.cols() != ny)
-        correction_rows_.resize(std::max<Eigen::Index>(correction_rows_.rows(), 2 * k), ny);
-    if (correction_offsets_.size() < 3 * k)
-        correction_offsets_.resize(3 * k);
-    if (weighted_correction_.rows() < k || weighted_correction_.cols() < rows)
-        weighted_correction_.resize(std::max<Eigen::Index>(weighted_correction_.rows(), k),
+    // Sized at the correction's capacity, not its rank (see addCost).
+    const auto capacity = correction.B.rows();
+    if (correction_rows_.rows() < 2 * capacity || correction_rows_.cols() != ny)
+        correction_rows_.resize(std::max(correction_rows_.rows(), 2 * capacity), ny);
+    if (correction_offsets_.size() < 3 * capacity)
+        correction_offsets_.resize(3 * capacity);
+    if (weighted_correction_.rows() < capacity || weighted_correction_.cols() < rows)
+        weighted_correction_.resize(std::max(weighted_correction_.rows(), capacity),
                                     std::max(weighted_correction_.cols(), rows));
-    if (correction_gram_.rows() < k)
-        correction_gram_.resize(k, k);
+    if (correction_gram_.rows() < capacity)
+        correction_gram_.resize(capacity, capacity);
 
     auto KW = weighted_correction_.topLeftCorner(k, rows);
     KW.noalias() = correction.K.leftCols(k).transpose() * W.asDiagonal();
@@ -730,16 +732,19 @@ void QPAssembler::addSoftRows(double w, const Eigen::Ref<const Eigen::MatrixXd>&
 void QPAssembler::addCost(const std::vector<WeightedRows>& cost, Eigen::MatrixXd& H, Eigen::VectorXd& g)
 {
     // g task by task, H += R' R with R the rows sqrt(w W) E P of every task
-    // stacked, made once at the end. The slacks of the soft constraints get
-    // no cost here.
+    // stacked (and a correction's first rows), made once at the end, less
+    // the Gram of the corrections' subtracted rows. The slacks of the soft
+    // constraints get no cost here.
     const auto ny = dense_rows_.cols();
     const auto dense_rows = dense_rows_.rows();
+    // (a correction's rows counted at its capacity, so that a rank that
+    // grows with the priorities finds its room made)
     int general_rows = 0, subtracted_rows = 0;
     for (const auto& task : cost) {
         if (!task.function->isIdentity())
             general_rows += task.rows();
         else if (task.correction)
-            subtracted_rows += task.correction->rank; // and as many rows in R
+            subtracted_rows += static_cast<int>(task.correction->B.rows()); // and as many rows in R
     }
     general_rows += subtracted_rows;
     if (subtracted_rows_.rows() < subtracted_rows || subtracted_rows_.cols() != ny)

@@ -146,8 +146,9 @@ private:
                      Eigen::Ref<Eigen::VectorXd> offset) const;
     /// Adds the cost of `cost` on y (then the slacks, at no cost) to H and g
     /// (of those sizes already): H += sum w (EP)' W EP,
-    /// g += sum w (EP)' W (Ep + f). The rows of R it leaves in cost_rows_
-    /// are those of the last `cost` added. Allocates only when sizes grow.
+    /// g += sum w (EP)' W (Ep + f), a task's correction included
+    /// (addCorrection). The rows of R it leaves in cost_rows_ are those of
+    /// the last `cost` added. Allocates only when sizes grow.
     void addCost(const std::vector<WeightedRows>& cost, Eigen::MatrixXd& H, Eigen::VectorXd& g);
     /// H += w P_S' W P_S, g += w P_S' W (p_S + f), with S the columns of a
     /// task whose E is the identity: directly on unit rows of P, through
@@ -209,11 +210,12 @@ private:
     Eigen::VectorXd offset_;       ///< p on every column of X
     mutable Eigen::VectorXd x_dense_;
 
-    /// R, the tasks' weighted rows on y, H = R' R: row-major, so that a task's
-    /// rows are written contiguously (mapThroughP) and H is made from
+    /// R, the tasks' weighted rows on y (and the corrections' added rows),
+    /// H = R' R less the corrections' subtracted Gram: row-major, so that a
+    /// task's rows are written contiguously (mapThroughP) and H is made from
     /// consecutive entries of each row (math::addGram).
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> cost_rows_;
-    Eigen::VectorXd task_offsets_;  ///< E p + f of the tasks' rows, stacked as R
+    Eigen::VectorXd task_offsets_;  ///< E p + f of the tasks' rows, at their rows of R
     /// Per task that has rows in R, the last addCost's: which, and where.
     struct TaskRows {
         const math::WeightedEuclidianNormFunction* function;

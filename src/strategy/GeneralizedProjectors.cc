@@ -162,22 +162,25 @@ void GeneralizedProjectors::seeThroughProjector(Prioritised& p)
 void GeneralizedProjectors::correctIdentityTask(Prioritised& p)
 {
     // E_a P = S - (S B' A) B on dnu and the view's offset W^1/2 (f + S B'A B
-    // dnu*): the task's own rows less K (B dnu - b), K = S B' A, b = B dnu*.
-    const int k = p.above_rows;
+    // dnu*): the task's own rows less K (B dnu - b), K = S B' A, b = B dnu*,
+    // on the rows of B that project (a dependent row is zero), so that the
+    // correction's rank is the projector's.
     auto& c = p.correction;
+    int k = 0;
+    for (int r = 0; r < p.above_rows; ++r) {
+        if (p.above_alpha[r] <= 0.0 || p.above.row(r).isZero(0.0))
+            continue;
+        c.B.row(k) = p.above.row(r);
+        c.b[k] = p.above.row(r).dot(p.desired);
+        int row = 0;
+        for (const auto& segment : *p.task->columns)
+            for (int i = 0; i < segment.size; ++i, ++row) {
+                const int col = segment.start + i;
+                c.K(row, k) = col < nv_ ? p.above(r, col) * p.above_alpha[r] : 0.0;
+            }
+        ++k;
+    }
     c.rank = k;
-    const auto B = p.above.topRows(k);
-    c.B.topRows(k) = B;
-    c.b.head(k).noalias() = B * p.desired;
-    int row = 0;
-    for (const auto& segment : *p.task->columns)
-        for (int i = 0; i < segment.size; ++i, ++row) {
-            const int col = segment.start + i;
-            if (col < nv_)
-                c.K.row(row).head(k) = B.col(col).transpose().cwiseProduct(p.above_alpha.head(k).transpose());
-            else
-                c.K.row(row).head(k).setZero();
-        }
 }
 
 WeightedRows GeneralizedProjectors::viewOf(Prioritised& p) const
@@ -206,9 +209,10 @@ const std::vector<WeightedRows>& GeneralizedProjectors::project(const Formulatio
             ++count;
     prioritised_.resize(count);
     orders_.resize(count);
+    order_.reserve(count); // (a change of priorities then allocates nothing)
     for (auto& order : orders_) {
         order.clear();
-        order.reserve(count); // (a change of priorities then allocates nothing)
+        order.reserve(count);
     }
     int index = 0, all_rows = 0;
     residual_.resize(nv_);
@@ -252,7 +256,6 @@ const std::vector<WeightedRows>& GeneralizedProjectors::project(const Formulatio
         const int rows = p.task->rows();
         p.above.resize(all_rows, nv_);
         p.above_alpha.resize(all_rows);
-        p.coordinates.resize(rows);
         p.desired.resize(nv_);
         if (p.task->function->isIdentity()) {
             p.correction.K.resize(rows, all_rows);
@@ -260,6 +263,7 @@ const std::vector<WeightedRows>& GeneralizedProjectors::project(const Formulatio
             p.correction.b.resize(all_rows);
             continue;
         }
+        p.coordinates.resize(rows);
         p.along_above.resize(rows, all_rows);
         p.desired_above.resize(all_rows);
         p.seen.resize(rows, nv_);

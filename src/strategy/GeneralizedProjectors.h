@@ -71,24 +71,25 @@ private:
     struct Prioritised {
         const WeightedRows* task;
         int index;                       ///< in the formulation's tasks
-        Eigen::MatrixXd on_acceleration; ///< W^1/2 E_a (rows x nv; not for an identity task)
-        Eigen::MatrixXd on_rest;         ///< W^1/2 E on X's other columns (the same)
         Eigen::VectorXd sqrt_weights;    ///< W^1/2 (its diagonal)
         Eigen::VectorXd offset;          ///< W^1/2 f
         Rows basis;                      ///< Q: orthonormal rows (zero for a dependent one)
         Eigen::MatrixXd in_basis;        ///< L: W^1/2 E_a = L Q
-        Eigen::VectorXd coordinates;     ///< z: dnu* = Q' z
         Eigen::VectorXd desired;         ///< dnu* = (W^1/2 E_a)^+ (-W^1/2 f)
         Rows above;                      ///< B: the orthonormal rows above it (first above_rows)
         Eigen::VectorXd above_alpha;     ///< A: their alphas
         int above_rows = 0;
+        LowRankCorrection correction;    ///< an identity task's view: its rows less K (B dnu - b)
+        // A task that is not an identity: its rows, and its view as dense rows.
+        Eigen::MatrixXd on_acceleration; ///< W^1/2 E_a (rows x nv)
+        Eigen::MatrixXd on_rest;         ///< W^1/2 E on X's other columns
+        Eigen::VectorXd coordinates;     ///< z: dnu* = Q' z
         Eigen::MatrixXd along_above;     ///< E_a B' A
         Eigen::VectorXd desired_above;   ///< B dnu*
         Eigen::MatrixXd seen;            ///< W^1/2 E_a P
         Eigen::VectorXd seen_offset;     ///< the view's offset
         math::WeightedEuclidianNormFunction view; ///< [W^1/2 E_a P | W^1/2 E_r], its offset, W = 1
         std::vector<Segment> view_columns;        ///< dnu, or all of X
-        LowRankCorrection correction;             ///< an identity task's view: its rows less K (B dnu - b)
     };
     /// B and A of task `own`: P = I - B' A B (those of an earlier task
     /// with the same tasks above it, at the same alphas, when there is one).

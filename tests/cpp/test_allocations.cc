@@ -327,6 +327,10 @@ TEST(AllocationsByPriority, NonePerCycleAfterTheFirstWithGeneralizedPriorities)
     long allocations = 0;
     int successes = 0;
     for (int k = 1; k <= 200; ++k) {
+        // Halfway, the momentum goes above the posture too: more rows above
+        // it, a correction of a higher rank than any before.
+        if (k == 100)
+            controller->setTaskPriority("momentum", "posture", 1.0);
         const Eigen::VectorXd q = 0.05 * std::sin(0.01 * k) * Eigen::VectorXd::Ones(n);
         const Eigen::VectorXd qd = Eigen::VectorXd::Constant(n, 0.5 * std::cos(0.01 * k));
         const long before = test::heap_allocations.load();

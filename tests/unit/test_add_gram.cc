@@ -1,4 +1,4 @@
-// math::addGram (H += R'R by register blocks) against Eigen's product.
+// math::addGram (H += scale R'R by register blocks) against Eigen's product.
 #include "math/AddGram.h"
 
 #include <gtest/gtest.h>
@@ -20,12 +20,17 @@ TEST(AddGram, AddsRtRToBothTrianglesAtEverySize)
         for (Eigen::Index k = 0; k < S.size(); ++k)
             S.data()[k] = normal(rng);
         const Eigen::MatrixXd H0 = S + S.transpose();
-        const Eigen::MatrixXd expected = H0 + R.transpose() * R;
-        Eigen::MatrixXd H = H0;
-        orca::math::addGram(R, H);
-        EXPECT_LT((H - expected).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + expected.cwiseAbs().maxCoeff()))
-            << rows << " x " << cols;
-        EXPECT_EQ(H, H.transpose()) << "symmetric to the last bit";
+        for (const double scale : {1.0, -0.7}) { // (a difference of Grams takes a negative one)
+            const Eigen::MatrixXd expected = H0 + scale * R.transpose() * R;
+            Eigen::MatrixXd H = H0;
+            if (scale == 1.0)
+                orca::math::addGram(R, H);
+            else
+                orca::math::addGram(R, H, scale);
+            EXPECT_LT((H - expected).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + expected.cwiseAbs().maxCoeff()))
+                << rows << " x " << cols << ", scale " << scale;
+            EXPECT_EQ(H, H.transpose()) << "symmetric to the last bit";
+        }
     }
 }
 

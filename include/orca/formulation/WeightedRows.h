@@ -16,7 +16,7 @@ namespace orca::optim {
 ///     x_S + f  becomes  x_S + f - K (B x_C - b)
 /// with C the first B.cols() columns of X. Only the first `rank` columns of
 /// K, rows of B and entries of b are read, so that buffers sized once serve
-/// any rank.
+/// any rank: B's rows are the capacity, by which the assembler sizes its own.
 struct LowRankCorrection {
     int rank = 0;
     Eigen::MatrixXd K; ///< rows x (at least rank)
@@ -35,8 +35,10 @@ struct WeightedRows {
     double weight = 0.0;                                           ///< w
     int level = 0;                                                 ///< the priority level, 0 the highest
     const std::string* name = nullptr;                             ///< who wrote them, for messages
-    /// Read by the cost of an identity task only (QPAssembler refuses it
-    /// elsewhere); none for a task as it is.
+    /// Read by the QP's cost, for an identity task only (QPAssembler's build
+    /// and buildLowerLevelCost refuse it on another); a cascade's held rows
+    /// (HeldLevels) are a task's own, so only a one-QP strategy gives one.
+    /// None for a task as it is.
     const LowRankCorrection* correction = nullptr;
 
     int rows() const { return function->rows(); }
