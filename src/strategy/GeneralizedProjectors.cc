@@ -45,6 +45,18 @@ void orthonormaliseRows(const Matrix& M, Eigen::Ref<GeneralizedProjectors::Rows>
     }
 }
 
+/// visit(index, col) for each column of a task, in its order: its index
+/// among the task's columns (a column of E, a row of an identity task) and
+/// its column of X.
+template <class Visit>
+void forEachColumn(const WeightedRows& task, Visit visit)
+{
+    int index = 0;
+    for (const auto& segment : *task.columns)
+        for (int c = 0; c < segment.size; ++c, ++index)
+            visit(index, segment.start + c);
+}
+
 /// The same for the rows of an identity task, W^1/2 on its columns: they
 /// are orthogonal already, so Q's row i is the unit row of the task's i-th
 /// column and L = W^1/2 (a row of weight 0, or on a column past dnu, is
@@ -54,15 +66,12 @@ void unitRows(const WeightedRows& task, const Eigen::VectorXd& sqrt_weights, int
 {
     Q.setZero();
     L.setZero();
-    int row = 0;
-    for (const auto& segment : *task.columns)
-        for (int c = 0; c < segment.size; ++c, ++row) {
-            const int col = segment.start + c;
-            if (col < nv && sqrt_weights[row] > 0.0) {
-                Q(row, col) = 1.0;
-                L(row, row) = sqrt_weights[row];
-            }
+    forEachColumn(task, [&](int row, int col) {
+        if (col < nv && sqrt_weights[row] > 0.0) {
+            Q(row, col) = 1.0;
+            L(row, row) = sqrt_weights[row];
         }
+    });
 }
 
 bool onAcceleration(const WeightedRows& task, int nv)
@@ -85,12 +94,11 @@ void GeneralizedProjectors::leastAcceleration(Prioritised& p) const
     // rows are unit rows there: the forward substitution below gives that).
     if (p.task->function->isIdentity()) {
         p.desired.setZero();
-        const auto& norm = *p.task->function;
-        int row = 0;
-        for (const auto& segment : *p.task->columns)
-            for (int c = 0; c < segment.size; ++c, ++row)
-                if (segment.start + c < nv_ && p.sqrt_weights[row] > 0.0)
-                    p.desired[segment.start + c] = -norm.f()[row];
+        const auto& f = p.task->function->f();
+        forEachColumn(*p.task, [&](int row, int col) {
+            if (col < nv_ && p.sqrt_weights[row] > 0.0)
+                p.desired[col] = -f[row];
+        });
         return;
     }
     // W^1/2 E_a = L Q (Gram-Schmidt), so dnu* = Q' z with L z = -W^1/2 f by
@@ -172,12 +180,9 @@ void GeneralizedProjectors::correctIdentityTask(Prioritised& p)
             continue;
         c.B.row(k) = p.above.row(r);
         c.b[k] = p.above.row(r).dot(p.desired);
-        int row = 0;
-        for (const auto& segment : *p.task->columns)
-            for (int i = 0; i < segment.size; ++i, ++row) {
-                const int col = segment.start + i;
-                c.K(row, k) = col < nv_ ? p.above(r, col) * p.above_alpha[r] : 0.0;
-            }
+        forEachColumn(*p.task, [&](int row, int col) {
+            c.K(row, k) = col < nv_ ? p.above(r, col) * p.above_alpha[r] : 0.0;
+        });
         ++k;
     }
     c.rank = k;
@@ -230,17 +235,12 @@ const std::vector<WeightedRows>& GeneralizedProjectors::project(const Formulatio
         if (!norm.isIdentity()) { // (an identity task's view is a correction of its own rows)
             p.on_acceleration.setZero(rows, nv_);
             p.on_rest.setZero(rows, rest_of_x);
-            int offset = 0;
-            for (const auto& segment : *task.columns) {
-                for (int c = 0; c < segment.size; ++c) {
-                    const int col = segment.start + c;
-                    if (col < nv_)
-                        p.on_acceleration.col(col) = norm.E().col(offset + c);
-                    else
-                        p.on_rest.col(col - nv_) = norm.E().col(offset + c);
-                }
-                offset += segment.size;
-            }
+            forEachColumn(task, [&](int index, int col) {
+                if (col < nv_)
+                    p.on_acceleration.col(col) = norm.E().col(index);
+                else
+                    p.on_rest.col(col - nv_) = norm.E().col(index);
+            });
             // Into a vector first: a replicated expression is evaluated into a
             // temporary (an allocation).
             p.on_acceleration.array().colwise() *= p.sqrt_weights.array();
